@@ -5,6 +5,8 @@ function(orc_library name)
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${ORC_WARNINGS})
   target_link_libraries(${name} PUBLIC ${ARG_DEPS})
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ${ORC_UNITY_BUILD}
+                                           UNITY_BUILD_BATCH_SIZE ${ORC_UNITY_BATCH})
 endfunction()
 
 add_subdirectory(core)

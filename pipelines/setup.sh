@@ -19,5 +19,6 @@ if ((${#missing[@]})); then
     { "${sudo_cmd[@]}" apt-get update -qq && "${sudo_cmd[@]}" apt-get install -y -qq "${missing[@]}"; }
 fi
 
+# Every core: the build is CPU-bound (ORC_JOBS=N to leave some for others).
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build
+cmake --build build -j "${ORC_JOBS:-$(nproc)}"

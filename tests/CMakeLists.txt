@@ -14,6 +14,8 @@ function(orc_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_compile_options(${name} PRIVATE ${ORC_WARNINGS})
   target_link_libraries(${name} PRIVATE orc_test_support GTest::gtest_main ${ARG_DEPS})
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ${ORC_UNITY_BUILD}
+                                           UNITY_BUILD_BATCH_SIZE ${ORC_UNITY_BATCH})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

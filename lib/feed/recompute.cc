@@ -49,7 +49,8 @@ double TermsHalfWidth(const RatingRules& rules, const pb::RepeatedPtrField<orc::
   return sum;
 }
 
-FieldComparison Scalar(const std::string& field, double published, double computed, double bound) {
+FieldComparison ScalarComparison(const std::string& field, double published, double computed,
+                                 double bound) {
   return {field, false, {published}, {computed}, {bound}};
 }
 
@@ -58,12 +59,12 @@ void AddNumber(const RatingRules& rules, const std::string& tod_field, const std
                const orc::v1::SingleNumber& computed, std::vector<FieldComparison>* out) {
   const double u = TermsHalfWidth(rules, rule.terms());
   const double tod = computed.tod_s_per_nm();
-  out->push_back(Scalar(tod_field, published.tod_s_per_nm(), tod,
-                        u + rules.rounding().allowance_s_per_nm() / 2 + kSlack));
+  out->push_back(ScalarComparison(tod_field, published.tod_s_per_nm(), tod,
+                                  u + rules.rounding().allowance_s_per_nm() / 2 + kSlack));
   // ToT is published from the unrounded ToD: only the inputs' rounding carries.
-  out->push_back(Scalar(tot_field, published.tot(), computed.tot(),
-                        rules.tot_numerator_s_per_nm() / (tod * tod) * u +
-                            rules.rounding().tot() / 2 + kSlack));
+  out->push_back(ScalarComparison(tot_field, published.tot(), computed.tot(),
+                                  rules.tot_numerator_s_per_nm() / (tod * tod) * u +
+                                      rules.rounding().tot() / 2 + kSlack));
 }
 
 void AddTriple(const RatingRules& rules, const std::string& where,
@@ -181,7 +182,7 @@ CertificateComparison Recompute(const RatingRules& rules, const Certificate& cer
   const double half = rules.rounding().cdl_m() / 2;
   const double cdl_bound = 0.5 * (half + 2 * rl / beat12 * rules.rounding().allowance_s_per_nm() / 2) +
                            half + kSlack;
-  f.push_back(Scalar("CDL", p.cdl_m(), s.cdl_m(), cdl_bound));
+  f.push_back(ScalarComparison("CDL", p.cdl_m(), s.cdl_m(), cdl_bound));
   return out;
 }
 

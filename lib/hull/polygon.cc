@@ -151,4 +151,9 @@ bool InsideContour(std::span<const Point2> contour, const Point2& p) {
   return inside;
 }
 
+double SignedTurn(const Point2& a, const Point2& b, const Point2& c) {
+  const double uy = b.y - a.y, uz = b.z - a.z, vy = c.y - b.y, vz = c.z - b.z;
+  return std::atan2(uy * vz - uz * vy, uy * vy + uz * vz);
+}
+
 }  // namespace orc::hull

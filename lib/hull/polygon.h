@@ -41,6 +41,10 @@ Point2 ContourCentroid(std::span<const Point2> contour);
 // cut, which add nothing to areas and moments).
 std::vector<Point2> ClipContour(std::span<const Point2> contour, double a, double b, double c);
 
+// Signed turn (rad) at b walking a -> b -> c in the (y, z) plane; positive
+// is a left turn (concave, as at a keel root when scanning a section down).
+double SignedTurn(const Point2& a, const Point2& b, const Point2& c);
+
 // Whether p lies strictly inside the closed contour (even-odd rule).
 bool InsideContour(std::span<const Point2> contour, const Point2& p);
 

@@ -78,13 +78,6 @@ Half MakeHalf(const Station& s) {
   return half;
 }
 
-// Signed turn (rad) at b walking a -> b -> c in the (y, z) plane; positive
-// is a left turn (concave, as at a keel root when scanning down).
-double Turn(const Point2& a, const Point2& b, const Point2& c) {
-  const double uy = b.y - a.y, uz = b.z - a.z, vy = c.y - b.y, vz = c.z - b.z;
-  return std::atan2(uy * vz - uz * vy, uy * vy + uz * vz);
-}
-
 // Index in the top piece of the point where it is clipped, or -1. Scans
 // down from the sheer: a point coded 16, or a left turn close to the
 // centreline that is not coded 12.
@@ -95,7 +88,7 @@ int FindClip(const HalfPiece& top, double station_max_y, const orc::v1::Strippin
     if (pts[size_t(i)].code == 16) return i;
     if (i == n - 1 || pts[size_t(i)].code == 12) continue;
     if (pts[size_t(i)].p.y > rules.left_turn_max_half_breadth_fraction() * station_max_y) continue;
-    const double turn = Turn(pts[size_t(i + 1)].p, pts[size_t(i)].p, pts[size_t(i - 1)].p);
+    const double turn = SignedTurn(pts[size_t(i + 1)].p, pts[size_t(i)].p, pts[size_t(i - 1)].p);
     if (turn > rules.left_turn_min_angle_rad()) return i;
   }
   return -1;

@@ -2,15 +2,12 @@
 
 #include <cmath>
 
+#include "lib/hull/polygon.h"
+
 namespace orc::hull {
 namespace {
 
 constexpr double kCornerRad = 0.5235987755982988;  // 30 degrees
-
-double Turn(const Point2& a, const Point2& b, const Point2& c) {
-  const double uy = b.y - a.y, uz = b.z - a.z, vy = c.y - b.y, vz = c.z - b.z;
-  return std::fabs(std::atan2(uy * vz - uz * vy, uy * vy + uz * vz));
-}
 
 Point2 Lerp(const Point2& a, const Point2& b, double ta, double tb, double t) {
   const double u = tb > ta ? (t - ta) / (tb - ta) : 0.0;
@@ -50,7 +47,7 @@ std::vector<Point2> SmoothHalfSection(const std::vector<Point2>& p) {
     return p[n - 1].y == 0 ? Point2{-p[n - 2].y, p[n - 2].z} : Reflect(p[n - 1], p[n - 2]);
   };
   std::vector<bool> corner(n, false);
-  for (size_t i = 0; i < n; ++i) corner[i] = Turn(before(i), p[i], after(i)) > kCornerRad;
+  for (size_t i = 0; i < n; ++i) corner[i] = std::fabs(SignedTurn(before(i), p[i], after(i))) > kCornerRad;
   std::vector<Point2> out;
   out.reserve(n * kSmoothingFactor);
   for (size_t i = 0; i + 1 < n; ++i) {

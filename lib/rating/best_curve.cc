@@ -6,7 +6,7 @@
 namespace orc::rating {
 namespace {
 
-constexpr double kSameAngleRad = 1e-6;
+constexpr double kSameCurveAngleRad = 1e-6;
 
 }  // namespace
 
@@ -19,13 +19,13 @@ BestCurve BestCurveOf(const orc::v1::WindPolar& wind) {
     double twa, speed;
     int configuration;
   };
-  std::map<long, Point> outside;  // by angle in steps of kSameAngleRad
+  std::map<long, Point> outside;  // by angle in steps of kSameCurveAngleRad
   for (const auto& c : wind.configurations()) {
     for (const auto& p : c.points()) {
       const double a = p.twa_rad();
       if (!p.converged() || !(p.speed_ms() > 0) || !std::isfinite(p.speed_ms())) continue;
-      if (n && a < last + kSameAngleRad) continue;
-      const long key = std::lround(a / kSameAngleRad);
+      if (n && a < last + kSameCurveAngleRad) continue;
+      const long key = std::lround(a / kSameCurveAngleRad);
       auto it = outside.find(key);
       if (it == outside.end() || p.speed_ms() > it->second.speed) {
         outside[key] = {a, p.speed_ms(), c.configuration()};

@@ -13,7 +13,7 @@ namespace {
 constexpr double kPi = units::kPi;
 constexpr double kTwoPi = 2 * units::kPi;
 constexpr double kAngleSlack = 1e-9;    // rad
-constexpr double kSameAngleRad = 1e-7;  // samples closer than this are one
+constexpr double kSameSampleRad = 1e-7;  // samples closer than this are one
 
 struct Point {
   double x, y;
@@ -83,7 +83,7 @@ ContinuousPolar::ContinuousPolar(const std::vector<PolarKnot>& knots, double ste
   // A grid angle that lands on a knot would give the hull two vertices at
   // one polar angle.
   samples.erase(std::unique(samples.begin(), samples.end(),
-                            [](double a, double b) { return b - a < kSameAngleRad; }),
+                            [](double a, double b) { return b - a < kSameSampleRad; }),
                 samples.end());
   std::vector<Point> points;
   points.reserve(2 * samples.size());

@@ -13,7 +13,7 @@ namespace {
 constexpr double kMinJib = 0.9;  // aero.depowering.min_jib_overlap
 
 // P 12, BAS 1.5, IG 12.6 (fractionality 0.9333), a 150 % genoa.
-AeroConfiguration MainAndGenoa() {
+AeroConfiguration SimpleMainAndGenoa() {
   AeroConfiguration c = testing::SingleSail();
   c.rig = {12, 1.5, 12.6, 1};
   c.effective_height.overlap = 1.5;
@@ -27,7 +27,7 @@ AeroConfiguration MainAndGenoa() {
 }
 
 TEST(Depowering, RedSplitsIntoFtjAndRfm) {
-  const AeroConfiguration c = MainAndGenoa();
+  const AeroConfiguration c = SimpleMainAndGenoa();
   const std::pair<double, std::pair<double, double>> cases[] = {
       {2.0, {1, 1}}, {1.5, {0.5, 1}}, {1.0, {0, 1}}, {0.8, {0, 0.8}}, {0.3, {0, 0.3}}};
   for (const auto& [red, expected] : cases) {
@@ -39,7 +39,7 @@ TEST(Depowering, RedSplitsIntoFtjAndRfm) {
 }
 
 TEST(Depowering, JibFootToTheMinimumJibThenMainAndJibTogether) {
-  const AeroConfiguration c = MainAndGenoa();
+  const AeroConfiguration c = SimpleMainAndGenoa();
   const Sail& main = c.sails[0];
   const Sail& jib = c.sails[1];
   // Full sail: the measured plan; b = P + BAS = 13.5 (the jib head is lower).
@@ -71,7 +71,7 @@ TEST(Depowering, JibFootToTheMinimumJibThenMainAndJibTogether) {
 }
 
 TEST(Depowering, JibAlreadySmallerThanTheMinimumKeepsItsFoot) {
-  AeroConfiguration c = MainAndGenoa();
+  AeroConfiguration c = SimpleMainAndGenoa();
   c.effective_height.overlap = 0.85;
   const ReducedPlan p = ReducePlan(c, 1, kMinJib);
   EXPECT_DOUBLE_EQ(p.overlap, 0.85);
@@ -79,7 +79,7 @@ TEST(Depowering, JibAlreadySmallerThanTheMinimumKeepsItsFoot) {
 }
 
 TEST(Depowering, MastheadJibHeadAboveTheMainsailHead) {
-  AeroConfiguration c = MainAndGenoa();
+  AeroConfiguration c = SimpleMainAndGenoa();
   c.rig.ig_m = 14;  // eq 5.45: b is the mean of the heads, (13.5 + 14) / 2
   EXPECT_DOUBLE_EQ(ReducePlan(c, 2, kMinJib).b_m, 13.75);
   // At rfm 0.5 the jib head (7) is below the mainsail head (7.5).
@@ -89,7 +89,7 @@ TEST(Depowering, MastheadJibHeadAboveTheMainsailHead) {
 }
 
 TEST(Depowering, ReefSchemeScalesAreasAndHeights) {
-  AeroConfiguration c = MainAndGenoa();
+  AeroConfiguration c = SimpleMainAndGenoa();
   c.depowering = Depowering::kReef;
   c.min_reef = 0.7;
   const ReducedPlan p = ReducePlan(c, 0.8, kMinJib);
@@ -106,7 +106,7 @@ TEST(Depowering, ReefSchemeScalesAreasAndHeights) {
 }
 
 TEST(Depowering, AreasFallMonotonicallyWithRed) {
-  const AeroConfiguration c = MainAndGenoa();
+  const AeroConfiguration c = SimpleMainAndGenoa();
   double last_area = 1e9, last_height = 1e9;
   for (int k = 200; k >= 0; --k) {
     const ReducedPlan p = ReducePlan(c, k / 100.0, kMinJib);

@@ -12,10 +12,7 @@ namespace {
 
 using units::Radians;
 
-const AeroConstants& Constants() {
-  static const AeroConstants c = CompileAeroRules(testing::Rules().aero());
-  return c;
-}
+using testing::Constants;
 
 TEST(EffectiveSpan, Eq542HandWorked) {
   const auto& r = Constants().effective_span;

@@ -14,10 +14,7 @@
 namespace orc::aero {
 namespace {
 
-const AeroConstants& Constants() {
-  static const AeroConstants c = CompileAeroRules(testing::Rules().aero());
-  return c;
-}
+using testing::Constants;
 
 // A mainsail (30 m^2, CL 1.3, CD0 0.03, KPP 0.0138, 6 m) and a jib (35 m^2,
 // CL 1.45, CD0 0.04, KPP 0.016, 4 m), unblanketed; A_ref 65.

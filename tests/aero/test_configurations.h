@@ -1,11 +1,18 @@
 #pragma once
 
+#include "lib/aero/aero_constants.h"
 #include "lib/aero/configuration.h"
 #include "lib/rules/rules.h"
 
 namespace orc::aero::testing {
 
 inline const orc::v1::Rules& Rules() { return rules::DefaultRules().rules; }
+
+// The aero constants compiled from the default rules, once.
+inline const AeroConstants& Constants() {
+  static const AeroConstants c = CompileAeroRules(Rules().aero());
+  return c;
+}
 
 // A mainsail alone with the same coefficients at every angle (CL 1.2, CD0
 // 0.05, KPP 0.01), 20 m^2 with its centre of effort 4 m above a 1 m boom:

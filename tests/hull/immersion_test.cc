@@ -8,15 +8,12 @@
 #include "lib/hull/surface.h"
 #include "lib/rules/rules.h"
 #include "tests/hull/analytic_hulls.h"
+#include "tests/hull/test_rules.h"
 
 namespace orc::hull {
 namespace {
 
 using orc::testing::WigleySpec;
-
-const orc::v1::StrippingRules& Stripping() {
-  return orc::rules::DefaultRules().rules.lpp().stripping();
-}
 
 HullGeometry Geometry(const orc::v1::Hull& hull) {
   std::vector<std::string> warnings;

@@ -8,7 +8,7 @@
 namespace orc::hydro {
 namespace {
 
-const orc::v1::HydroAppendageResiduaryRules& Rules() {
+const orc::v1::HydroAppendageResiduaryRules& AppendageRules() {
   return rules::DefaultRules().rules.hydro().appendage_residuary();
 }
 
@@ -16,7 +16,7 @@ constexpr double kRhoG = 1025 * 9.81;
 
 // Line values of the Figure 6.8 stand-in at Fn 0.4: keel 0.22, bulb 0.11.
 TEST(AppendageResiduary, LinesAttenuateLinearlyWithDepth) {
-  const AppendageResiduary a(Rules());
+  const AppendageResiduary a(AppendageRules());
   EXPECT_DOUBLE_EQ(a.Line(false, 0.4, 0.945, 9.45), 0.22);  // standard depth 0.1 LSM1
   EXPECT_DOUBLE_EQ(a.Line(true, 0.4, 1.89, 9.45), 0.11);    // 0.2 LSM1
   // 2.5 per LSM1: half at 0.2 LSM1 below the standard depth, zero at 0.4.
@@ -34,7 +34,7 @@ TEST(AppendageResiduary, LinesAttenuateLinearlyWithDepth) {
 //   top   d 0.99 c 1.25 V 0.0297   0.038530 (1.25 < 1.5 x 1.05: keel line)               1.8411 N
 // each rho g V Fn^2 x line: 61.2986 N.
 TEST(AppendageResiduary, KeelByHand) {
-  const AppendageResiduary a(Rules());
+  const AppendageResiduary a(AppendageRules());
   const HydroParameters p = testing::SysserLike();
   const auto& keel = p.conditions.front().appendages[0].strips;
   EXPECT_NEAR(a.KeelRr(keel, 0.4, 9.45, kRhoG), 61.29857049902367, 1e-9);
@@ -42,7 +42,7 @@ TEST(AppendageResiduary, KeelByHand) {
 
 TEST(AppendageResiduary, BulbByChordRatio) {
   // LSM1 20 m: chords below 0.05 LSM1 = 1 m are free of the long-chord reduction.
-  const AppendageResiduary a(Rules());
+  const AppendageResiduary a(AppendageRules());
   std::vector<AppendageStrip> keel(2);
   for (auto& s : keel) {
     s.volume_m3 = 0.1;
@@ -64,7 +64,7 @@ TEST(AppendageResiduary, BulbByChordRatio) {
 }
 
 TEST(AppendageResiduary, TopStrakeOnTheBulbLine) {
-  const AppendageResiduary a(Rules());
+  const AppendageResiduary a(AppendageRules());
   std::vector<AppendageStrip> keel(5);
   for (auto& s : keel) {
     s.volume_m3 = 0.02;
@@ -79,7 +79,7 @@ TEST(AppendageResiduary, TopStrakeOnTheBulbLine) {
 }
 
 TEST(AppendageResiduary, LongKeelHasNoneOfItsOwn) {
-  const AppendageResiduary a(Rules());
+  const AppendageResiduary a(AppendageRules());
   std::vector<AppendageStrip> keel(5);
   for (auto& s : keel) {
     s.volume_m3 = 0.2;

@@ -12,7 +12,7 @@
 namespace orc::hydro {
 namespace {
 
-const orc::v1::HydroFoilRules& Rules() { return rules::DefaultRules().rules.hydro().foils(); }
+const orc::v1::HydroFoilRules& FoilRules() { return rules::DefaultRules().rules.hydro().foils(); }
 
 // The fixture's leeward foil: 1.2 m^2, span 3 m, lifting 20 deg to windward
 // of vertical, centre 2.2 m to leeward and 1.0 m down. At CL 0.5, q 1e4 Pa
@@ -23,7 +23,7 @@ const orc::v1::HydroFoilRules& Rules() { return rules::DefaultRules().rules.hydr
 // 12.696, eq 3.12 0.25 q 1.2 / (pi 12.696) = 75.215 N.
 TEST(Foils, ForcesByHand) {
   const auto foils = testing::SysserLikeWithFoil().foils;
-  const FoilForces f = FoilLoads(foils, 0.5, 1e4, units::Radians(10), Rules());
+  const FoilForces f = FoilLoads(foils, 0.5, 1e4, units::Radians(10), FoilRules());
   EXPECT_NEAR(f.side_force_n, 1041.889066001582, 1e-9);
   EXPECT_NEAR(f.vertical_force_n, 5908.846518073248, 1e-9);
   EXPECT_NEAR(f.roll_moment_nm, 10351.821734419978, 1e-8);
@@ -32,7 +32,7 @@ TEST(Foils, ForcesByHand) {
 
 TEST(Foils, LiftCoefficientCappedAt09) {
   const auto foils = testing::SysserLikeWithFoil().foils;
-  const FoilForces f = FoilLoads(foils, 1.5, 1e4, units::Radians(10), Rules());
+  const FoilForces f = FoilLoads(foils, 1.5, 1e4, units::Radians(10), FoilRules());
   EXPECT_NEAR(f.vertical_force_n, 0.9 * 1e4 * 1.2 * std::cos(units::Radians(10)), 1e-9);
 }
 
@@ -41,15 +41,15 @@ TEST(Foils, FlyingClOfEq319) {
   const auto foils = testing::SysserLikeWithFoil().foils;
   const double cl = FlyingCl(foils, 9840 * 9.81, 1e5, units::Radians(10));
   EXPECT_NEAR(cl, 9840 * 9.81 / (1e5 * 1.2 * std::cos(units::Radians(10))), 1e-12);
-  EXPECT_NEAR(FoilLoads(foils, cl, 1e5, units::Radians(10), Rules()).vertical_force_n, 9840 * 9.81, 1e-6);
+  EXPECT_NEAR(FoilLoads(foils, cl, 1e5, units::Radians(10), FoilRules()).vertical_force_n, 9840 * 9.81, 1e-6);
   EXPECT_EQ(FlyingCl({}, 1, 1, 0), std::numeric_limits<double>::infinity());
 }
 
 TEST(Foils, TakeoffSpeedOfEq318) {
   // W = 9840 x 9.81 N on 1.2 cos 20 deg = 1.12763 m^2 at CL 0.9.
   const auto foils = testing::SysserLikeWithFoil().foils;
-  EXPECT_NEAR(TakeoffSpeed(foils, 9840 * 9.81, 1025, Rules()), 13.623237629866077, 1e-10);
-  EXPECT_EQ(TakeoffSpeed({}, 9840 * 9.81, 1025, Rules()), std::numeric_limits<double>::infinity());
+  EXPECT_NEAR(TakeoffSpeed(foils, 9840 * 9.81, 1025, FoilRules()), 13.623237629866077, 1e-10);
+  EXPECT_EQ(TakeoffSpeed({}, 9840 * 9.81, 1025, FoilRules()), std::numeric_limits<double>::infinity());
 }
 
 }  // namespace

@@ -5,29 +5,29 @@
 #include <cmath>
 
 #include "lib/rules/rules.h"
+#include "tests/hydro/test_rules.h"
 
 namespace orc::hydro {
 namespace {
 
-const orc::v1::HydroRules& Hydro() { return rules::DefaultRules().rules.hydro(); }
 const orc::v1::HydroAppendageViscousRules& App() { return Hydro().appendage_viscous(); }
 
 // Hand-worked values are given to 1e-9 relative: they are the same
 // arithmetic, so only rounding separates them.
-constexpr double kExact = 1e-9;
+constexpr double kFrictionExact = 1e-9;
 
 TEST(CanoeFriction, HughesLineByHand) {
   // V 3 m/s, LSM1 9.45 m: Re = 0.85 x 3 x 9.45 / 1.18831e-6 = 2.02788e7,
   // log10 Re = 7.30704, Cf = 0.066 / (7.30704 - 2.03)^2 = 0.00237008.
   const double re = 0.85 * 3 * 9.45 / Hydro().viscous().kinematic_viscosity_m2s();
   EXPECT_NEAR(re, 2.02787993e7, 1);
-  EXPECT_NEAR(CanoeFrictionCoefficient(re, Hydro().viscous()), 0.00237007885, 0.00237 * kExact);
+  EXPECT_NEAR(CanoeFrictionCoefficient(re, Hydro().viscous()), 0.00237007885, 0.00237 * kFrictionExact);
 }
 
 TEST(AppendageFriction, ValueByHand) {
   // Rn = 3 m/s x 1 m / nu = 2.52459e6, log10 = 6.40219:
   // 0.2539752 - 0.1363492 x + 0.0278513 x^2 - 0.0025252 x^3 + 0.0000853 x^4.
-  EXPECT_NEAR(AppendageFrictionCoefficient(2524593.75078894, App()), 0.0032716469336495, 0.00327 * kExact);
+  EXPECT_NEAR(AppendageFrictionCoefficient(2524593.75078894, App()), 0.0032716469336495, 0.00327 * kFrictionExact);
 }
 
 // ERRATA: eq 6.3 read with 0.0278513 (log Rn)^2 must stay close to the
@@ -57,40 +57,40 @@ TEST(AppendageFriction, PrintedReadingIsNotAFrictionLine) {
 }
 
 TEST(FormFactors, FinWithCap) {
-  EXPECT_NEAR(FinFormFactor(0.10, App()), 0.178, kExact);     // 1.75 x 0.1 + 30 x 0.1^4
-  EXPECT_NEAR(FinFormFactor(0.18, App()), 0.3464928, kExact);
-  EXPECT_NEAR(FinFormFactor(0.30, App()), 0.3464928, kExact);  // capped at 18 %
+  EXPECT_NEAR(FinFormFactor(0.10, App()), 0.178, kFrictionExact);     // 1.75 x 0.1 + 30 x 0.1^4
+  EXPECT_NEAR(FinFormFactor(0.18, App()), 0.3464928, kFrictionExact);
+  EXPECT_NEAR(FinFormFactor(0.30, App()), 0.3464928, kFrictionExact);  // capped at 18 %
   EXPECT_EQ(FinFormFactor(0.0, App()), 0.0);
 }
 
 TEST(FormFactors, BulbWithCap) {
   // -13.1753 t^3 + 9.3842 t^2 - 0.7581 t + 0.1442 at t = 0.2.
-  EXPECT_NEAR(BulbFormFactor(0.20, App()), 0.2625456, kExact);
-  EXPECT_NEAR(BulbFormFactor(0.40, App()), 0.3353234375, kExact);  // capped at 25 %
+  EXPECT_NEAR(BulbFormFactor(0.20, App()), 0.2625456, kFrictionExact);
+  EXPECT_NEAR(BulbFormFactor(0.40, App()), 0.3353234375, kFrictionExact);  // capped at 25 %
 }
 
 TEST(LiftDrag, IncrementAndCap) {
-  EXPECT_NEAR(LiftDragIncrement(0.3, App()), 0.0016 * 0.3 + 0.0032 * 0.09, kExact);
-  EXPECT_NEAR(LiftDragIncrement(-0.3, App()), 0.000768, kExact);
+  EXPECT_NEAR(LiftDragIncrement(0.3, App()), 0.0016 * 0.3 + 0.0032 * 0.09, kFrictionExact);
+  EXPECT_NEAR(LiftDragIncrement(-0.3, App()), 0.000768, kFrictionExact);
   // Capped at CL 0.5: 0.0008 + 0.0008, about 20 % of a keel's cf (1 + k).
-  EXPECT_NEAR(LiftDragIncrement(1.2, App()), 0.0016, kExact);
+  EXPECT_NEAR(LiftDragIncrement(1.2, App()), 0.0016, kFrictionExact);
 }
 
 TEST(TrimTab, ReductionByHand) {
   // F 2000 N, q 1e4 Pa, A 1.5 m2: CL = 0.75 x 2000 / 15000 = 0.1,
   // CD - 0.0034 = 0.0097 x 0.01 + 0.00029 x 0.1 = 1.26e-4, x 0.33.
-  EXPECT_NEAR(TrimTabReduction(2000, 1e4, 1.5, App()), 4.158e-5, 4.158e-5 * kExact);
+  EXPECT_NEAR(TrimTabReduction(2000, 1e4, 1.5, App()), 4.158e-5, 4.158e-5 * kFrictionExact);
   EXPECT_EQ(TrimTabReduction(2000, 0, 1.5, App()), 0);
 }
 
 TEST(Centreboard, AreaWithAndWithoutChords) {
   CentreboardData b;
   b.ecm_m = 1.2;
-  EXPECT_NEAR(CentreboardArea(b, App()), 2 * 0.6 * 1.44, kExact);  // eq 6.12
+  EXPECT_NEAR(CentreboardArea(b, App()), 2 * 0.6 * 1.44, kFrictionExact);  // eq 6.12
   b.cbtc_m = 0.5;
   b.cbmc_m = 0.6;
   b.cbrc_m = 0.7;
-  EXPECT_NEAR(CentreboardArea(b, App()), 2 * 1.2 * (0.5 + 1.2 + 0.7) / 4, kExact);  // eq 6.11
+  EXPECT_NEAR(CentreboardArea(b, App()), 2 * 1.2 * (0.5 + 1.2 + 0.7) / 4, kFrictionExact);  // eq 6.11
 }
 
 }  // namespace

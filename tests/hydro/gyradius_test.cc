@@ -8,25 +8,25 @@
 namespace orc::hydro {
 namespace {
 
-const orc::v1::HydroGyradiusRules& Rules() { return rules::DefaultRules().rules.hydro().gyradius(); }
+const orc::v1::HydroGyradiusRules& GyradiusRules() { return rules::DefaultRules().rules.hydro().gyradius(); }
 
 GyradiusTerms Of(const GyradiusInputs& in) {
-  return Gyradius(in, 9.45, 10.05, 9840, 0.3194, 1025, Rules());
+  return Gyradius(in, 9.45, 10.05, 9840, 0.3194, 1025, GyradiusRules());
 }
 
-constexpr double kExact = 1e-12;
+constexpr double kGyradiusExact = 1e-12;
 
 // Eqs 6.75-6.77: LSMH = 0.3194 (2 x 9.45 + 10.05) = 9.24663 m, KYY = 0.222
 // (10.05 + 9.24663) / 2 = 2.141926 m, KYY / LSMH = 0.231644; the fixture's
 // unmeasured rig has 2 spreader sets: + 0.002 x (6 - 2) (item 3).
 TEST(Gyradius, BaseAndRigCount) {
   const GyradiusTerms t = Of(testing::SysserLike().gyradius);
-  EXPECT_NEAR(t.lsmh_m, 9.24663, kExact);
-  EXPECT_NEAR(t.kyy_m, 2.14192593, kExact);
-  EXPECT_NEAR(t.base, 0.23164395352685252, kExact);
+  EXPECT_NEAR(t.lsmh_m, 9.24663, kGyradiusExact);
+  EXPECT_NEAR(t.kyy_m, 2.14192593, kGyradiusExact);
+  EXPECT_NEAR(t.base, 0.23164395352685252, kGyradiusExact);
   EXPECT_EQ(t.mast, 0.0);  // the default rig: no adjustment
-  EXPECT_NEAR(t.rig_count, 0.008, kExact);
-  EXPECT_NEAR(t.gyr, 0.23964395352685253, kExact);
+  EXPECT_NEAR(t.rig_count, 0.008, kGyradiusExact);
+  EXPECT_NEAR(t.gyr, 0.23964395352685253, kGyradiusExact);
 }
 
 // Items 1-2: a measured 220 kg rig at 7.0 m above the sheer against the
@@ -39,7 +39,7 @@ TEST(Gyradius, MeasuredMast) {
   in.mast_rigging_kg = 220;
   in.mast_rigging_vcg_m = 7.0;
   const GyradiusTerms t = Of(in);
-  EXPECT_NEAR(t.mast, 0.005170472748450505, kExact);
+  EXPECT_NEAR(t.mast, 0.005170472748450505, kGyradiusExact);
   EXPECT_EQ(t.rig_count, 0.0);
   // A lighter (carbon) rig lowers the gyradius.
   in.mast_rigging_kg = 120;
@@ -59,7 +59,7 @@ TEST(Gyradius, ItemsFourToNine) {
   EXPECT_DOUBLE_EQ(t.mizzen, 0.002);
   EXPECT_DOUBLE_EQ(t.carbon_rudder, -0.003);
   EXPECT_DOUBLE_EQ(t.lifelines, -0.005);
-  EXPECT_NEAR(t.gyr, t.base + 0.002 - 0.003 - 0.005, kExact);
+  EXPECT_NEAR(t.gyr, t.base + 0.002 - 0.003 - 0.005, kGyradiusExact);
 }
 
 // Item 8: (C/R_ADJ + FWD_ADJ) times (0.6763 L + 19.6926 - SA/VOL) / (0.2263 L
@@ -69,9 +69,9 @@ TEST(Gyradius, AccommodationFadesWithSailAreaVolume) {
   in.forward_accommodation = true;
   in.cruiser_racer_appendix1 = true;
   in.sail_area_m2 = 70;  // SA/VOL 15.50: full 0.004 + 0.006
-  EXPECT_NEAR(Of(in).accommodation, 0.01, kExact);
+  EXPECT_NEAR(Of(in).accommodation, 0.01, kGyradiusExact);
   in.sail_area_m2 = 110;  // 24.35: (25.946 - 24.353) / 4.785 = 0.333
-  EXPECT_NEAR(Of(in).accommodation, 0.003330127979623958, kExact);
+  EXPECT_NEAR(Of(in).accommodation, 0.003330127979623958, kGyradiusExact);
   in.sail_area_m2 = 140;  // 30.99: none
   EXPECT_EQ(Of(in).accommodation, 0.0);
 }
@@ -83,7 +83,7 @@ TEST(Gyradius, AnchorAllowanceForCruiserRacers) {
   EXPECT_EQ(Of(in).anchor, 0.0);  // not a Cruiser/Racer
   in.cruiser_racer_division = true;
   // 40 kg 4.23 m forward of the centre of gravity.
-  EXPECT_NEAR(Of(in).anchor, 0.0018290118968035342, kExact);
+  EXPECT_NEAR(Of(in).anchor, 0.0018290118968035342, kGyradiusExact);
   in.anchor_chain_kg = 400;
   in.anchor_chain_x_m = 0;
   EXPECT_DOUBLE_EQ(Of(in).anchor, 0.013);  // capped (0.0265 uncapped)

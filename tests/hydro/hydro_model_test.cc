@@ -14,7 +14,7 @@
 namespace orc::hydro {
 namespace {
 
-const orc::v1::Rules& Rules() { return rules::DefaultRules().rules; }
+const orc::v1::Rules& AllRules() { return rules::DefaultRules().rules; }
 
 HydroState Upwind() {
   HydroState s;
@@ -35,7 +35,7 @@ double Sum(const HydroForces& f) {
 }
 
 TEST(HydroModel, TotalIsTheSumOfItsComponents) {
-  const HydroModel m(testing::SysserLike(), Rules());
+  const HydroModel m(testing::SysserLike(), AllRules());
   const HydroForces f = m.Evaluate(Upwind());
   EXPECT_DOUBLE_EQ(f.total_n, Sum(f));
   for (double c : {f.viscous_canoe_n, f.viscous_appendages_n, f.propeller_n, f.transom_n,
@@ -57,10 +57,10 @@ TEST(HydroModel, TotalIsTheSumOfItsComponents) {
 // At a tabulated heel the model uses that condition alone: eq 6.2 by hand at
 // 20 deg (wetted area 25.5 m^2, LSM1 9.4875 m).
 TEST(HydroModel, CanoeFrictionAtAConditionByHand) {
-  const HydroModel m(testing::SysserLike(), Rules());
+  const HydroModel m(testing::SysserLike(), AllRules());
   HydroState s = Upwind();
   s.speed_ms = 3.0;
-  const auto& vr = Rules().hydro().viscous();
+  const auto& vr = AllRules().hydro().viscous();
   const double re = 0.85 * 3.0 * 9.4875 / vr.kinematic_viscosity_m2s();
   const double cf = 0.066 / std::pow(std::log10(re) - 2.03, 2);
   const double q = 0.5 * 1025 * 9.0;
@@ -76,7 +76,7 @@ TEST(HydroModel, CanoeFrictionAtAConditionByHand) {
 TEST(HydroModel, PropellerAndCentreboard) {
   HydroParameters p = testing::SysserLike();
   p.centreboard.ecm_m = 1.2;  // no chords: 2 x 0.6 x 1.2^2 = 1.728 m^2
-  const HydroModel m(p, Rules());
+  const HydroModel m(p, AllRules());
   const HydroForces f = m.Evaluate(Upwind());
   const double q = 0.5 * 1025 * std::pow(Upwind().speed_ms, 2);
   EXPECT_NEAR(f.propeller_n, q * 0.81 * m.pipa_m2(), 1e-9);
@@ -85,7 +85,7 @@ TEST(HydroModel, PropellerAndCentreboard) {
 }
 
 TEST(HydroModel, RailUnderAboveThirtyDegrees) {
-  const HydroModel m(testing::SysserLike(), Rules());
+  const HydroModel m(testing::SysserLike(), AllRules());
   HydroState s = Upwind();
   s.heel_rad = units::Radians(30);
   EXPECT_EQ(m.Evaluate(s).rail_under_n, 0);
@@ -101,9 +101,9 @@ TEST(HydroModel, RailUnderAboveThirtyDegrees) {
 TEST(HydroModel, MaterialLengthFactorUpwindOnly) {
   HydroParameters p = testing::SysserLike();
   p.material = HullMaterial::kSolid;  // 0.985
-  const HydroModel solid(p, Rules());
+  const HydroModel solid(p, AllRules());
   p.material = HullMaterial::kCarbon;
-  const HydroModel carbon(p, Rules());
+  const HydroModel carbon(p, AllRules());
   HydroState s = Upwind();
   EXPECT_GT(solid.Evaluate(s).residuary_canoe_n, carbon.Evaluate(s).residuary_canoe_n);
   s.upwind = false;
@@ -111,7 +111,7 @@ TEST(HydroModel, MaterialLengthFactorUpwindOnly) {
 }
 
 TEST(HydroModel, CanoeResiduaryBlendsSurfacesAndNetwork) {
-  const HydroModel m(testing::SysserLike(), Rules());
+  const HydroModel m(testing::SysserLike(), AllRules());
   HydroState s = Upwind();
   s.upwind = false;
   const HydroForces f = m.Evaluate(s);
@@ -126,7 +126,7 @@ TEST(HydroModel, CanoeResiduaryBlendsSurfacesAndNetwork) {
 // The drag curve rises with speed at every heel, so the solver's drive
 // balance has one root.
 TEST(HydroModel, DragRisesWithSpeed) {
-  const HydroModel m(testing::SysserLike(), Rules());
+  const HydroModel m(testing::SysserLike(), AllRules());
   for (double heel : {0.0, 10.0, 25.0}) {
     HydroState s = Upwind();
     s.heel_rad = units::Radians(heel);
@@ -147,10 +147,10 @@ TEST(HydroModel, LongKeelRules) {
   for (HullCondition& c : p.conditions) {
     for (AppendageStrip& s : c.appendages[0].strips) s.chord_m = 6.5;  // > 0.65 LSM1
   }
-  const HydroModel m(p, Rules());
+  const HydroModel m(p, AllRules());
   const HydroForces f = m.Evaluate(Upwind());
   EXPECT_EQ(f.residuary_appendages_n, 0);  // the keel's volume is in the canoe body's
-  const HydroModel fin(testing::SysserLike(), Rules());
+  const HydroModel fin(testing::SysserLike(), AllRules());
   HydroState s = Upwind();
   s.upwind = false;
   EXPECT_GT(m.Evaluate(s).residuary_surfaces_n, fin.Evaluate(s).residuary_surfaces_n);
@@ -159,21 +159,21 @@ TEST(HydroModel, LongKeelRules) {
 TEST(HydroModel, TrimTabLowersKeelFriction) {
   HydroParameters p = testing::SysserLike();
   p.keel_trim_tab = true;
-  const HydroModel tab(p, Rules());
+  const HydroModel tab(p, AllRules());
   // No hull lift with a trim tab (6.5): the appendages carry it all.
   EXPECT_EQ(tab.Evaluate(Upwind()).induced.hull_force_n, 0);
   // Against the same load sharing without the tab, eq 6.15 lowers the keel
   // strips' drag coefficient.
   p.keel_trim_tab = false;
   for (HullCondition& c : p.conditions) c.canoe_lateral_area_m2 = 0;
-  const HydroModel plain(p, Rules());
+  const HydroModel plain(p, AllRules());
   EXPECT_EQ(plain.Evaluate(Upwind()).induced.appendage_force_n,
             tab.Evaluate(Upwind()).induced.appendage_force_n);
   EXPECT_LT(tab.Evaluate(Upwind()).viscous_appendages_n, plain.Evaluate(Upwind()).viscous_appendages_n);
 }
 
 TEST(HydroModel, SideForceCostsAppendageFriction) {
-  const HydroModel m(testing::SysserLike(), Rules());
+  const HydroModel m(testing::SysserLike(), AllRules());
   HydroState s = Upwind();
   const double loaded = m.Evaluate(s).viscous_appendages_n;
   s.side_force_n = 0;
@@ -186,7 +186,7 @@ TEST(HydroModel, SideForceCostsAppendageFriction) {
 }
 
 TEST(HydroModel, FoilsLiftTheHull) {
-  const HydroModel m(testing::SysserLikeWithFoil(), Rules());
+  const HydroModel m(testing::SysserLikeWithFoil(), AllRules());
   HydroState s = Upwind();
   s.speed_ms = 9;
   s.foil_cl = 0;
@@ -220,7 +220,7 @@ TEST(HydroModel, NeverNaN) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0, 1);
   for (const HydroParameters& p : {testing::SysserLike(), testing::SysserLikeWithFoil()}) {
-    const HydroModel m(p, Rules());
+    const HydroModel m(p, AllRules());
     for (int i = 0; i < 20000; ++i) {
       HydroState s;
       s.speed_ms = 15 * u(rng) * u(rng);
@@ -253,7 +253,7 @@ TEST(HydroModel, StateProblems) {
 TEST(HydroModel, RejectsBadParametersWithTheirName) {
   auto message = [](HydroParameters p) {
     try {
-      HydroModel m(p, Rules());
+      HydroModel m(p, AllRules());
     } catch (const InputError& e) {
       return std::string(e.what());
     }

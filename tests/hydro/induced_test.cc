@@ -10,16 +10,16 @@
 namespace orc::hydro {
 namespace {
 
-const orc::v1::HydroInducedRules& Rules() { return rules::DefaultRules().rules.hydro().induced(); }
+const orc::v1::HydroInducedRules& InducedRules() { return rules::DefaultRules().rules.hydro().induced(); }
 
 InducedModel Model(InducedConfiguration c = InducedConfiguration::kConventional,
                    bool hull_lift = true, CanardData canard = {}) {
-  return InducedModel(Rules(), 1025, c, hull_lift, canard);
+  return InducedModel(InducedRules(), 1025, c, hull_lift, canard);
 }
 
 // Hand-worked values below come from the same formulas evaluated
 // separately (Python); they agree to rounding, 1e-9 relative.
-constexpr double kRel = 1e-9;
+constexpr double kInducedRel = 1e-9;
 
 TEST(Induced, RudderAreaRisesSinusoidallyToTwiceAt30Degrees) {
   const InducedModel m = Model();
@@ -31,7 +31,7 @@ TEST(Induced, RudderAreaRisesSinusoidallyToTwiceAt30Degrees) {
 
 TEST(Induced, HelmboldLiftSlope) {
   const InducedModel m = Model();
-  EXPECT_NEAR(m.LiftSlope(4), 3.8832220774509327, 3.88 * kRel);  // 2 pi 4 / (2 + sqrt 20)
+  EXPECT_NEAR(m.LiftSlope(4), 3.8832220774509327, 3.88 * kInducedRel);  // 2 pi 4 / (2 + sqrt 20)
   EXPECT_EQ(m.LiftSlope(0), 0);
   // Slender-body limit pi AR / 2 and the 2-D slope 2 pi at large AR.
   EXPECT_NEAR(m.LiftSlope(0.01) / (units::kPi * 0.01 / 2), 1, 0.01);
@@ -41,8 +41,8 @@ TEST(Induced, HelmboldLiftSlope) {
 TEST(Induced, WaveEnergyOfEq647) {
   const InducedModel m = Model();
   // 8 kt: 8 (1 - 0.8375 x 1.174^(-0.00248 x 8^3.5)) = 8 (1 - 0.8375 x 0.56208).
-  EXPECT_NEAR(m.WaveEnergy(8), 4.234114134761848, 4.23 * kRel);
-  EXPECT_NEAR(m.WaveEnergy(20), 19.999988970362953, 20 * kRel);  // the linear law
+  EXPECT_NEAR(m.WaveEnergy(8), 4.234114134761848, 4.23 * kInducedRel);
+  EXPECT_NEAR(m.WaveEnergy(20), 19.999988970362953, 20 * kInducedRel);  // the linear law
   EXPECT_EQ(m.WaveEnergy(0), 0);
 }
 
@@ -78,10 +78,10 @@ TEST(Induced, KeelRootFreeSurfaceFactorByHand) {
   in.fn = 0.3;
   in.tws_kt = 8;
   in.keel_root_depth_m = 0.3;
-  EXPECT_NEAR(Model().KeelRootFactor(in), 0.9208571679170434, kRel);
+  EXPECT_NEAR(Model().KeelRootFactor(in), 0.9208571679170434, kInducedRel);
   // A single canard halves the loss, twin daggerboards remove it.
   EXPECT_NEAR(Model(InducedConfiguration::kCantingKeelCanard).KeelRootFactor(in),
-              0.9604285839585217, kRel);
+              0.9604285839585217, kInducedRel);
   EXPECT_EQ(Model(InducedConfiguration::kCantingKeelTwinDaggerboards).KeelRootFactor(in), 1.0);
   // A deep root is clear of the waves: full span.
   in.keel_root_depth_m = 2;
@@ -115,13 +115,13 @@ TEST(Induced, MultiplierOfFigure610) {
 // 0.998605)^2) = 15.528 + 52.696 N; multiplier 1 at 20 deg.
 TEST(Induced, LiftLinesAndDragByHand) {
   const InducedResult r = Model().Compute(Case());
-  EXPECT_NEAR(r.leeway_rad, 0.027903614990599953, 0.0279 * kRel);
-  EXPECT_NEAR(r.hull_force_n, 558.7561012871744, 558 * kRel);
-  EXPECT_NEAR(r.appendage_force_n, 2441.2438987128257, 2441 * kRel);
-  EXPECT_NEAR(r.root_factor, 0.9986052281193264, kRel);
-  EXPECT_NEAR(r.hull_drag_n, 15.527970958500783, 15.5 * kRel);
-  EXPECT_NEAR(r.appendage_drag_n, 52.69599343055695, 52.7 * kRel);
-  EXPECT_NEAR(r.drag_n, 68.22396438905774, 68.2 * kRel);
+  EXPECT_NEAR(r.leeway_rad, 0.027903614990599953, 0.0279 * kInducedRel);
+  EXPECT_NEAR(r.hull_force_n, 558.7561012871744, 558 * kInducedRel);
+  EXPECT_NEAR(r.appendage_force_n, 2441.2438987128257, 2441 * kInducedRel);
+  EXPECT_NEAR(r.root_factor, 0.9986052281193264, kInducedRel);
+  EXPECT_NEAR(r.hull_drag_n, 15.527970958500783, 15.5 * kInducedRel);
+  EXPECT_NEAR(r.appendage_drag_n, 52.69599343055695, 52.7 * kInducedRel);
+  EXPECT_NEAR(r.drag_n, 68.22396438905774, 68.2 * kInducedRel);
   EXPECT_EQ(r.multiplier, 1.0);
 }
 
@@ -129,9 +129,9 @@ TEST(Induced, HullAsymmetryLoadsTheHull) {
   InducedInputs in = Case();
   in.hull_yaw_asymmetry_rad = 0.01;
   const InducedResult r = Model().Compute(in);
-  EXPECT_NEAR(r.leeway_rad, 0.02604109465297604, 0.026 * kRel);
-  EXPECT_NEAR(r.hull_force_n, 721.7051102949557, 721 * kRel);
-  EXPECT_NEAR(r.drag_n, 71.80139552683393, 71.8 * kRel);
+  EXPECT_NEAR(r.leeway_rad, 0.02604109465297604, 0.026 * kInducedRel);
+  EXPECT_NEAR(r.hull_force_n, 721.7051102949557, 721 * kInducedRel);
+  EXPECT_NEAR(r.drag_n, 71.80139552683393, 71.8 * kInducedRel);
   EXPECT_GT(r.drag_n, Model().Compute(Case()).drag_n);  // asymmetry costs drag
   // Twin daggerboards: the asymmetry is not used (table of 6.5).
   const InducedModel twin = Model(InducedConfiguration::kCantingKeelTwinDaggerboards);
@@ -141,7 +141,7 @@ TEST(Induced, HullAsymmetryLoadsTheHull) {
 TEST(Induced, SmallHeelMultiplied) {
   InducedInputs in = Case();
   in.heel_rad = units::Radians(5);  // rudder 2 sin 15 deg of its area, multiplier 1.15
-  EXPECT_NEAR(Model().Compute(in).drag_n, 79.83550875131836, 79.8 * kRel);
+  EXPECT_NEAR(Model().Compute(in).drag_n, 79.83550875131836, 79.8 * kInducedRel);
 }
 
 TEST(Induced, CanardDraftAndNoHullLift) {
@@ -160,7 +160,7 @@ TEST(Induced, FoilYachtsUseEq314) {
   InducedInputs in = Case();
   in.foils = true;
   // 3000^2 / (q pi (1.31 x 2.1)^2).
-  EXPECT_NEAR(Model().Compute(in).drag_n, 37.853971949186, 37.85 * kRel);
+  EXPECT_NEAR(Model().Compute(in).drag_n, 37.853971949186, 37.85 * kInducedRel);
 }
 
 }  // namespace

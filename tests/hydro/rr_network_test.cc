@@ -9,7 +9,7 @@
 namespace orc::hydro {
 namespace {
 
-const orc::v1::HydroRrNetworkRules& Rules() {
+const orc::v1::HydroRrNetworkRules& NetworkRules() {
   return rules::DefaultRules().rules.hydro().rr_network();
 }
 
@@ -25,13 +25,13 @@ NetworkInputs Typical(double fn) {
 constexpr double kRel = 1e-12;
 
 TEST(RrNetwork, ForwardPassByHand) {
-  const RrNetwork net(Rules());
+  const RrNetwork net(NetworkRules());
   // Output 0.1133766 = Rr / (W Fn^2), times 0.4^2.
   EXPECT_NEAR(net.RrPerWeight(Typical(0.40)), 0.018140263678534357, 0.0181 * kRel);
 }
 
 TEST(RrNetwork, InputsHeldInTable62Ranges) {
-  const RrNetwork net(Rules());
+  const RrNetwork net(NetworkRules());
   NetworkInputs outside = Typical(0.40);
   outside[kInLvr] = 10;   // -> 9.0
   outside[kInBtr] = 2.0;  // -> 3.1
@@ -47,7 +47,7 @@ TEST(RrNetwork, InputsHeldInTable62Ranges) {
 }
 
 TEST(RrNetwork, CwpaUpperEndRisesWithFn) {
-  const RrNetwork net(Rules());
+  const RrNetwork net(NetworkRules());
   // CWPA 0.76: held at 0.725 below Fn 0.34, at 0.7475 at Fn 0.35 (halfway
   // to 0.77 at 0.36), free at Fn 0.40 (upper end 0.77).
   const double expected[][2] = {{0.30, 0.003433080990768366},
@@ -66,7 +66,7 @@ TEST(RrNetwork, CwpaUpperEndRisesWithFn) {
 }
 
 TEST(RrNetwork, LinearToZeroBelowFn018) {
-  const RrNetwork net(Rules());
+  const RrNetwork net(NetworkRules());
   const double at018 = net.RrPerWeight(Typical(0.18));
   EXPECT_NEAR(at018, 0.0005156334098423386, 0.0005 * kRel);
   EXPECT_NEAR(net.RrPerWeight(Typical(0.09)), 0.5 * at018, 1e-15);
@@ -74,7 +74,7 @@ TEST(RrNetwork, LinearToZeroBelowFn018) {
 }
 
 TEST(RrNetwork, ShareBetweenTheLinesOfFigure67) {
-  const RrNetwork net(Rules());
+  const RrNetwork net(NetworkRules());
   // LVR 5.5: red line Fn 0.58, blue line 0.68 (stand-in).
   EXPECT_DOUBLE_EQ(net.Share(0.50, 5.5), 0.5);
   EXPECT_NEAR(net.Share(0.63, 5.5), 0.25, 1e-12);
@@ -89,7 +89,7 @@ TEST(RrNetwork, ShareBetweenTheLinesOfFigure67) {
 // surfaces within about 10-35 % over Fn 0.3-0.6 (0.68 at Fn 0.40 is the
 // largest departure with the restored weight), and not Rr / W.
 TEST(RrNetwork, TracksTheSurfacesOverFn2) {
-  const RrNetwork net(Rules());
+  const RrNetwork net(NetworkRules());
   const RrSurfaces surfaces(rules::DefaultRules().rules.hydro().rr_surfaces());
   for (size_t k = 0; k < surfaces.fn().size(); ++k) {
     const double fn = surfaces.fn()[k];
@@ -101,10 +101,10 @@ TEST(RrNetwork, TracksTheSurfacesOverFn2) {
 }
 
 TEST(RrNetwork, RejectsAMisshapenNetwork) {
-  orc::v1::HydroRrNetworkRules bad = Rules();
+  orc::v1::HydroRrNetworkRules bad = NetworkRules();
   bad.mutable_networks(0)->mutable_layers(1)->mutable_weights()->RemoveLast();
   EXPECT_THROW(RrNetwork{bad}, InputError);
-  bad = Rules();
+  bad = NetworkRules();
   bad.mutable_networks(0)->set_inputs(3, "LVR5");
   EXPECT_THROW(RrNetwork{bad}, InputError);
 }

@@ -9,12 +9,11 @@
 #include "lib/core/text.h"
 #include "lib/core/units.h"
 #include "lib/rules/rules.h"
+#include "tests/hydro/test_rules.h"
 #include "tests/support/test_data.h"
 
 namespace orc::hydro {
 namespace {
-
-const orc::v1::HydroRules& Hydro() { return rules::DefaultRules().rules.hydro(); }
 
 // One block of the CSV: Fn, the BTR header, and LVR rows.
 struct CsvBlock {

@@ -10,7 +10,7 @@
 namespace orc::hydro {
 namespace {
 
-const orc::v1::HydroTransomRules& Rules() { return rules::DefaultRules().rules.hydro().transom(); }
+const orc::v1::HydroTransomRules& TransomRules() { return rules::DefaultRules().rules.hydro().transom(); }
 
 TransomGeometry Geometry(const TransomData& t) { return {t, 9.45, 9.183}; }
 TransomData FixtureTransom() { return testing::SysserLike().transom; }
@@ -22,7 +22,7 @@ TransomData FixtureTransom() { return testing::SysserLike().transom; }
 // 0.142956 m; with the edge 0.03 m under water and no overhang,
 // WH_stern = 0.142956 + 0.03, WH_aboveWL = WH_stern - 0.02 = 0.152956 m.
 TEST(Transom, WaterLevelByHand) {
-  const TransomModel t(Geometry(FixtureTransom()), 9840, Rules());
+  const TransomModel t(Geometry(FixtureTransom()), 9840, TransomRules());
   const std::vector<double> levels = t.WaterLevels(0);
   ASSERT_EQ(t.fn_grid().size(), 41u);
   EXPECT_NEAR(t.fn_grid()[14], 0.35, 1e-12);
@@ -36,7 +36,7 @@ TEST(Transom, WaterLevelByHand) {
 // goes: 15 steps of 0.01 LSM1, each raising the stern by 700 kg x 0.0945 m
 // / (9840 kg x 25 m) x 4.67 m = 1.25577 mm.
 TEST(Transom, CrewShiftToTheLimit) {
-  const TransomModel t(Geometry(FixtureTransom()), 9840, Rules());
+  const TransomModel t(Geometry(FixtureTransom()), 9840, TransomRules());
   EXPECT_NEAR(t.crew_shift_m(), 0.15 * 9.45, 1e-12);
   EXPECT_NEAR(t.rise_m(), 0.018836615853658534, 1e-12);
   EXPECT_NEAR(t.ImmersedArea(0.35), 0.26141523221776886, 1e-12);
@@ -54,7 +54,7 @@ TEST(Transom, CrewShiftStopsWhenDry) {
   d.overhang_m = 0.15 * 9.45;
   d.area_height_m = {-0.06, 0.0, 0.2};
   d.area_m2 = {0, 0.05, 0.3};
-  const TransomModel t(Geometry(d), 9840, Rules());
+  const TransomModel t(Geometry(d), 9840, TransomRules());
   EXPECT_NEAR(t.crew_shift_m(), 13 * 0.0945, 1e-12);
   EXPECT_EQ(t.ImmersedArea(0.35), 0.0);
   EXPECT_EQ(t.Drag(1e4, 0.35, 500), 0.0);
@@ -67,9 +67,9 @@ TEST(Transom, RaisedEdgeLengthensTheOverhang) {
   d.overhang_m = 0.3;
   d.area_height_m = {0.01, 0.1, 0.3};
   d.area_m2 = {0, 0.1, 0.4};
-  const TransomModel fixed(Geometry(d), 9840, Rules());
+  const TransomModel fixed(Geometry(d), 9840, TransomRules());
   d.overhang_per_rise = 5;
-  const TransomModel growing(Geometry(d), 9840, Rules());
+  const TransomModel growing(Geometry(d), 9840, TransomRules());
   EXPECT_GT(fixed.ImmersedArea(0.35), 0);
   EXPECT_LT(growing.ImmersedArea(0.35), fixed.ImmersedArea(0.35));
 }
@@ -78,7 +78,7 @@ TEST(Transom, RaisedEdgeLengthensTheOverhang) {
 // Rf / (q AMS1c). q 1e4 Pa, Rf 500 N: Cd_hull = 0.0307314; A_Tr 0.261415
 // m^2: Cd = 0.029 x 0.0644033 / 0.175304 = 0.0106541; D = Cd q AMS1c.
 TEST(Transom, HoernerBaseDragByHand) {
-  const TransomModel t(Geometry(FixtureTransom()), 9840, Rules());
+  const TransomModel t(Geometry(FixtureTransom()), 9840, TransomRules());
   EXPECT_NEAR(t.Drag(1e4, 0.35, 500), 173.34420603176528, 1e-9);
   // More friction means a thicker boundary layer and less base drag.
   EXPECT_LT(t.Drag(1e4, 0.35, 1000), t.Drag(1e4, 0.35, 500));

@@ -14,6 +14,7 @@
 #include "lib/lpp/strips.h"
 #include "lib/rules/rules.h"
 #include "tests/hull/analytic_hulls.h"
+#include "tests/lpp/test_rules.h"
 
 namespace orc::lpp {
 namespace {
@@ -21,8 +22,6 @@ namespace {
 using hull::Waterplane;
 using orc::testing::BoxSpec;
 using orc::testing::WigleySpec;
-
-const orc::v1::LppRules& Rules() { return orc::rules::DefaultRules().rules.lpp(); }
 
 HullModel Model(const orc::v1::Hull& hull) {
   std::vector<std::string> warnings;

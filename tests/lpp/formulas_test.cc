@@ -9,11 +9,10 @@
 #include "lib/lpp/sailing_trim.h"
 #include "lib/lpp/stability.h"
 #include "lib/rules/rules.h"
+#include "tests/lpp/test_rules.h"
 
 namespace orc::lpp {
 namespace {
-
-const orc::v1::LppRules& Rules() { return orc::rules::DefaultRules().rules.lpp(); }
 
 TEST(CrewWeight, Equation4_1AndItsCap) {
   // 25.8 x 10^1.4262 = 25.8 x 26.6809 = 688.37 kg.

@@ -12,14 +12,13 @@
 #include "lib/lpp/report.h"
 #include "lib/rules/rules.h"
 #include "tests/hull/analytic_hulls.h"
+#include "tests/lpp/test_rules.h"
 #include "tests/support/test_data.h"
 
 namespace orc::lpp {
 namespace {
 
 using orc::testing::BoxSpec;
-
-const orc::v1::LppRules& Rules() { return orc::rules::DefaultRules().rules.lpp(); }
 
 BoxSpec Yacht() {
   BoxSpec b;

@@ -20,6 +20,7 @@
 #include "lib/rating/single_numbers.h"
 #include "lib/rating/time_allowances.h"
 #include "lib/rules/rules.h"
+#include "tests/rating/test_rules.h"
 #include "tests/support/test_data.h"
 
 namespace orc::rating {
@@ -27,8 +28,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using units::Radians;
-
-const orc::v1::RatingRules& Rules() { return rules::DefaultRules().rules.rating(); }
 
 // CR of one wind with a speed factor applied along the polar.
 template <class Factor>

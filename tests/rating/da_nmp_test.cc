@@ -12,13 +12,12 @@
 #include "lib/rules/rules.h"
 #include "tests/rating/synthetic_boat.h"
 #include "tests/rating/synthetic_polar.h"
+#include "tests/rating/test_rules.h"
 
 namespace orc::rating {
 namespace {
 
 using units::Radians;
-
-const orc::v1::RatingRules& Rules() { return rules::DefaultRules().rules.rating(); }
 
 DaNmpInput CruiserRacer() { return orc::testing::SyntheticCruiserRacer(); }
 

@@ -8,11 +8,10 @@
 #include "lib/rating/courses.h"
 #include "lib/rating/rules_check.h"
 #include "lib/rules/rules.h"
+#include "tests/rating/test_rules.h"
 
 namespace orc::rating {
 namespace {
-
-const orc::v1::RatingRules& Rules() { return rules::DefaultRules().rules.rating(); }
 
 // The allowance table of FIN 04140004VE8 as ORC publishes it (2026 feed).
 orc::v1::TimeAllowances PublishedTable() {

@@ -6,11 +6,10 @@
 
 #include "lib/core/units.h"
 #include "lib/rules/rules.h"
+#include "tests/rig/test_rules.h"
 
 namespace orc::rig {
 namespace {
-
-const orc::v1::RigRules& Rules() { return orc::rules::DefaultRules().rules.rig(); }
 
 orc::v1::Stays Stays(orc::v1::Adjustment backstay, int runners, orc::v1::Adjustment forestay,
                      orc::v1::ForestayEnd end = orc::v1::FORESTAY_END_UNSPECIFIED) {

@@ -8,11 +8,10 @@
 #include "lib/rig/rs_assessment.h"
 #include "lib/rig/windage.h"
 #include "lib/rules/rules.h"
+#include "tests/rig/test_rules.h"
 
 namespace orc::rig {
 namespace {
-
-const orc::v1::RigRules& Rules() { return orc::rules::DefaultRules().rules.rig(); }
 
 orc::v1::Boat MastheadBoat() {
   orc::v1::Boat boat;

@@ -27,7 +27,7 @@
 namespace orc::rig {
 namespace {
 
-const orc::v1::Rules& Rules() { return orc::rules::DefaultRules().rules; }
+const orc::v1::Rules& AllRules() { return orc::rules::DefaultRules().rules; }
 
 // Hull quantities for the sample boats: HBI and BMAX are the sheer height at
 // the mast (SFJ + J from the stem) and the beam of boat.off with the
@@ -48,12 +48,12 @@ HullInputs SampleHull(const std::string& boat) {
 orc::v1::Boat SampleBoat(const std::string& name) {
   return orc::boat::ReadBoat(
              std::string(ORC_SOURCE_DIR) + "/pipelines/sample-fleet/" + name + "/boat.txtpb",
-             Rules())
+             AllRules())
       .boat;
 }
 
 orc::v1::RigAnalysis Analyse(const std::string& name, RiganalOptions options = {}) {
-  return RunRiganal(options, SampleBoat(name), SampleHull(name), Rules().rig()).rig;
+  return RunRiganal(options, SampleBoat(name), SampleHull(name), AllRules().rig()).rig;
 }
 
 std::vector<orc::v1::ConfigurationKind> Kinds(const orc::v1::RigAnalysis& rig) {
@@ -145,7 +145,7 @@ TEST(Riganal, RatedAreasAddUp) {
 TEST(Riganal, MdlExcessIsAddedToEveryGirth) {
   orc::v1::Boat boat = SampleBoat("cr10");
   boat.mutable_rig()->set_mdl1_m(0.30);
-  const orc::v1::RigAnalysis rig = RunRiganal({}, boat, SampleHull("cr10"), Rules().rig()).rig;
+  const orc::v1::RigAnalysis rig = RunRiganal({}, boat, SampleHull("cr10"), AllRules().rig()).rig;
   // eq 5.31: 0.036 (IG RM@25 / 25)^0.25 with RM@25 in kg m.
   const double limit = 0.036 * std::pow(13.0 * 27000 / 9.81 / 25, 0.25);
   EXPECT_NEAR(rig.mainsail().mdl_max_m(), limit, 1e-12);
@@ -208,7 +208,7 @@ TEST(Riganal, DefaultsAreRecorded) {
   // A small spinnaker: the default of eqs 5.13-5.15 is run instead.
   boat.mutable_sails()->mutable_spinnakers(0)->set_sfl_m(5.5);
   boat.mutable_sails()->mutable_spinnakers(0)->set_shw_m(5.0);
-  const orc::v1::RigAnalysis rig = RunRiganal({}, boat, SampleHull("cr10"), Rules().rig()).rig;
+  const orc::v1::RigAnalysis rig = RunRiganal({}, boat, SampleHull("cr10"), AllRules().rig()).rig;
   EXPECT_TRUE(rig.spinnakers(0).default_used());
   EXPECT_DOUBLE_EQ(rig.spinnakers(0).area_m2(), rig.spinnakers(0).default_area_m2());
   std::vector<std::string> fields;
@@ -259,7 +259,7 @@ TEST(Riganal, OutputIsDeterministic) {
 TEST(Riganal, WhiskerPoleConfiguration) {
   orc::v1::Boat boat = SampleBoat("cr10");
   boat.mutable_rig()->set_wpl_m(3.0);  // below 0.9 J = 3.51: used to leeward
-  orc::v1::RigAnalysis rig = RunRiganal({}, boat, SampleHull("cr10"), Rules().rig()).rig;
+  orc::v1::RigAnalysis rig = RunRiganal({}, boat, SampleHull("cr10"), AllRules().rig()).rig;
   ASSERT_EQ(rig.configurations_size(), 4);
   const auto& w = rig.configurations(1);
   EXPECT_EQ(w.kind(), orc::v1::CONFIGURATION_KIND_WHISKER_POLE);
@@ -271,7 +271,7 @@ TEST(Riganal, WhiskerPoleConfiguration) {
       << w.sails(1).coefficients().source();
   EXPECT_NEAR(w.limits().min_twa_rad(), 60 * 3.141592653589793 / 180, 1e-12);
   boat.mutable_rig()->set_wpl_m(3.6);  // to windward: no whisker configuration
-  rig = RunRiganal({}, boat, SampleHull("cr10"), Rules().rig()).rig;
+  rig = RunRiganal({}, boat, SampleHull("cr10"), AllRules().rig()).rig;
   EXPECT_EQ(rig.configurations_size(), 3);
 }
 
@@ -288,7 +288,7 @@ TEST(Riganal, FlyingHeadsailsLegacyAndInsideTheForestay) {
   *inside = boat.sails().flying_headsails(0);
   inside->set_name("staysail");
   inside->set_inside_forestay(true);
-  const orc::v1::RigAnalysis rig = RunRiganal({}, boat, SampleHull("rc12"), Rules().rig()).rig;
+  const orc::v1::RigAnalysis rig = RunRiganal({}, boat, SampleHull("rc12"), AllRules().rig()).rig;
   ASSERT_EQ(rig.flying_headsails_size(), 3);
   const auto& old = rig.flying_headsails(1);
   EXPECT_TRUE(old.legacy());
@@ -330,7 +330,7 @@ TEST(Riganal, MizzenJoinsEveryConfiguration) {
   ys->set_ysmg_m(3.9);
   HullInputs hull = SampleHull("cr10");
   hull.hbiy_m = 0.80;
-  const orc::v1::RigAnalysis rig = RunRiganal({}, boat, hull, Rules().rig()).rig;
+  const orc::v1::RigAnalysis rig = RunRiganal({}, boat, hull, AllRules().rig()).rig;
   ASSERT_TRUE(rig.has_mizzen());
   EXPECT_NEAR(rig.mizzen().area_m2(), 6.0 * 2.2 / 2, 1e-12);
   EXPECT_NEAR(rig.mizzen().ceh_m(), 6.0 / 3 + 0.024 * 6.0, 1e-12);
@@ -356,12 +356,12 @@ TEST(Riganal, MizzenJoinsEveryConfiguration) {
               rig.mainsail().area_m2() + rig.jib().area_m2() + rig.mizzen().area_m2(), 1e-12);
   // A mizzen needs the sheer height there.
   hull.hbiy_m = 0;
-  EXPECT_THROW(RunRiganal({}, boat, hull, Rules().rig()), InputError);
+  EXPECT_THROW(RunRiganal({}, boat, hull, AllRules().rig()), InputError);
 }
 
 TEST(SailInventory, AreasForTheSailWeights) {
   // The rc12 inventory: the largest of each kind, and every flying headsail.
-  const InventoryAreas a = InventoryAreasOf(SampleBoat("rc12"), Rules().rig());
+  const InventoryAreas a = InventoryAreasOf(SampleBoat("rc12"), AllRules().rig());
   const orc::v1::RigAnalysis rig = Analyse("rc12");
   EXPECT_NEAR(a.main_m2, rig.mainsail().girth_area_m2(), 1e-12);  // no MDL excess here
   EXPECT_NEAR(a.jib_m2, rig.jib().area_m2(), 1e-12);
@@ -380,7 +380,7 @@ TEST(Riganal, HullInputsFromAFile) {
   EXPECT_DOUBLE_EQ(loaded.hull.rm25_nm, expected.rm25_nm);
   EXPECT_DOUBLE_EQ(loaded.hull.default_crew_weight_kg, expected.default_crew_weight_kg);
   const std::string from_file = io::Serialize(
-      RunRiganal({}, SampleBoat("cr10"), loaded.hull, Rules().rig()).rig, io::Format::kBinary);
+      RunRiganal({}, SampleBoat("cr10"), loaded.hull, AllRules().rig()).rig, io::Format::kBinary);
   EXPECT_EQ(from_file, io::Serialize(Analyse("cr10"), io::Format::kBinary));
   // A stage file of another schema is refused, naming it.
   try {
@@ -394,10 +394,10 @@ TEST(Riganal, HullInputsFromAFile) {
 TEST(Riganal, UnusableHullInputsAreInputErrors) {
   HullInputs hull = SampleHull("cr10");
   hull.rm25_nm = 0;
-  EXPECT_THROW(RunRiganal({}, SampleBoat("cr10"), hull, Rules().rig()), InputError);
+  EXPECT_THROW(RunRiganal({}, SampleBoat("cr10"), hull, AllRules().rig()), InputError);
   hull = SampleHull("cr10");
   hull.hbi_m = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(RunRiganal({}, SampleBoat("cr10"), hull, Rules().rig()), InputError);
+  EXPECT_THROW(RunRiganal({}, SampleBoat("cr10"), hull, AllRules().rig()), InputError);
 }
 
 }  // namespace

@@ -21,7 +21,7 @@
 namespace orc::rig {
 namespace {
 
-HullInputs Hull() {
+HullInputs BrokenBoatHull() {
   HullInputs h;
   h.hbi_m = 0.885;
   h.loa_m = 10;
@@ -54,7 +54,7 @@ void Try(const std::string& text, const std::string& dir, const std::string& wha
     return;
   }
   try {
-    const RiganalResult result = RunRiganal({}, boat, Hull(), rules.rig());
+    const RiganalResult result = RunRiganal({}, boat, BrokenBoatHull(), rules.rig());
     EXPECT_EQ(io::FindNonFinite(result.rig), "") << what;
     ++out->analysed;
   } catch (const InputError&) {

@@ -9,11 +9,10 @@
 #include "lib/rig/mainsail.h"
 #include "lib/rig/planform.h"
 #include "lib/rules/rules.h"
+#include "tests/rig/test_rules.h"
 
 namespace orc::rig {
 namespace {
-
-const orc::v1::RigRules& Rules() { return orc::rules::DefaultRules().rules.rig(); }
 
 TEST(Planform, TriangleAreaAndCentroid) {
   // A right triangle, base 4 at the foot, height 12: area 24, centroid a

@@ -10,7 +10,7 @@
 namespace orc::rig {
 namespace {
 
-const orc::v1::SpinnakerRules& Rules() {
+const orc::v1::SpinnakerRules& KiteRules() {
   return orc::rules::DefaultRules().rules.rig().spinnaker();
 }
 
@@ -30,21 +30,21 @@ TEST(Spinnaker, AreaOfEq512) { EXPECT_NEAR(SpinnakerArea(12.9, 7.1, 7.0), 75.465
 TEST(Spinnaker, DefaultSymmetric) {
   // eqs 5.13-5.15: SL 0.95 sqrt(13.4^2 + 3.9^2), SFL 1.8 max(SPL, J), SHW 0.75 SFL.
   const SpinnakerDimensions d =
-      DefaultSpinnaker(orc::v1::SPINNAKER_KIND_SYMMETRIC, RigOf(13.4, 3.9, 3.9, 0), Rules());
+      DefaultSpinnaker(orc::v1::SPINNAKER_KIND_SYMMETRIC, RigOf(13.4, 3.9, 3.9, 0), KiteRules());
   EXPECT_NEAR(d.sl, 13.258202178274399, 1e-12);
   EXPECT_NEAR(d.sfl, 7.02, 1e-12);
   EXPECT_NEAR(d.shw, 5.265, 1e-12);
   EXPECT_NEAR(SpinnakerArea(d.sl, d.sfl, d.shw), 62.04838619432419, 1e-10);
   // A pole longer than J sets the foot.
   EXPECT_NEAR(
-      DefaultSpinnaker(orc::v1::SPINNAKER_KIND_SYMMETRIC, RigOf(13.4, 3.9, 4.5, 0), Rules()).sfl,
+      DefaultSpinnaker(orc::v1::SPINNAKER_KIND_SYMMETRIC, RigOf(13.4, 3.9, 4.5, 0), KiteRules()).sfl,
       8.1, 1e-12);
 }
 
 TEST(Spinnaker, DefaultAsymmetricTakesTheLongestTack) {
   // eq 5.17: max(1.8 SPL, 1.8 J, 1.6 TPS); here 1.6 x 5.4 = 8.64 > 1.8 x 4.45.
   const SpinnakerDimensions d =
-      DefaultSpinnaker(orc::v1::SPINNAKER_KIND_ASYMMETRIC, RigOf(17.2, 4.45, 0, 5.4), Rules());
+      DefaultSpinnaker(orc::v1::SPINNAKER_KIND_ASYMMETRIC, RigOf(17.2, 4.45, 0, 5.4), KiteRules());
   EXPECT_NEAR(d.sl, 16.87801399009966, 1e-12);
   EXPECT_NEAR(d.sfl, 8.64, 1e-12);
   EXPECT_NEAR(SpinnakerArea(d.sl, d.sfl, d.shw), 97.21736058297405, 1e-10);
@@ -53,24 +53,24 @@ TEST(Spinnaker, DefaultAsymmetricTakesTheLongestTack) {
 TEST(Spinnaker, FunctionInputsOnPoleAndSprit) {
   const double lsm1 = 8.9;
   const auto pole =
-      SpinnakerFunctionsFor(true, 75.465, 62.0, RigOf(13.4, 3.9, 3.9, 0), lsm1, Rules());
+      SpinnakerFunctionsFor(true, 75.465, 62.0, RigOf(13.4, 3.9, 3.9, 0), lsm1, KiteRules());
   EXPECT_NEAR(pole.ispc_m(), 13.4 - 0.16 * 8.9, 1e-12);  // eq 5.21
   EXPECT_DOUBLE_EQ(pole.splc_m(), 3.9);
   EXPECT_DOUBLE_EQ(pole.shape_tack_m(), 3.9);
-  EXPECT_NEAR(SpinnakerCeHeight(pole, lsm1, Rules()), 0.517 * (13.4 - 1.424) + 1.424, 1e-12);
+  EXPECT_NEAR(SpinnakerCeHeight(pole, lsm1, KiteRules()), 0.517 * (13.4 - 1.424) + 1.424, 1e-12);
   const auto sprit =
-      SpinnakerFunctionsFor(false, 140, 97, RigOf(17.2, 4.45, 0, 5.4, 16.6, 0.8), lsm1, Rules());
+      SpinnakerFunctionsFor(false, 140, 97, RigOf(17.2, 4.45, 0, 5.4, 16.6, 0.8), lsm1, KiteRules());
   EXPECT_DOUBLE_EQ(sprit.ispc_m(), 17.2);
   EXPECT_NEAR(sprit.splc_m(), 0.9 * 5.4, 1e-12);  // eq 5.22: bowsprits count 0.9 TPS
   EXPECT_DOUBLE_EQ(sprit.shape_tack_m(), 5.4);
-  EXPECT_NEAR(SpinnakerCeHeight(sprit, lsm1, Rules()), 0.517 * 17.2, 1e-12);
+  EXPECT_NEAR(SpinnakerCeHeight(sprit, lsm1, KiteRules()), 0.517 * 17.2, 1e-12);
   // 2014: ISPc capped at 0.95 (P + BAS) for the Power function only.
   EXPECT_NEAR(sprit.power_ispc_m(), 0.95 * 17.4, 1e-12);
 }
 
 TEST(Spinnaker, PowerFunction) {
-  const auto& power = Rules().power();
-  auto f = SpinnakerFunctionsFor(true, 75.465, 62.0, RigOf(13.4, 3.9, 3.9, 0), 8.9, Rules());
+  const auto& power = KiteRules().power();
+  auto f = SpinnakerFunctionsFor(true, 75.465, 62.0, RigOf(13.4, 3.9, 3.9, 0), 8.9, KiteRules());
   // Hand-worked: AWAct = 0.5196 150^0.1274; f_sp = 1 - 1.488 SPLc ISPc AWAct / A - 0.17.
   EXPECT_NEAR(PowerFactor(f, power, units::Radians(150)), 1.0209592773377172, 1e-12);
   EXPECT_NEAR(PowerFactor(f, power, units::Radians(100)), 1.0053017112666123, 1e-12);
@@ -82,9 +82,9 @@ TEST(Spinnaker, PowerFunction) {
 }
 
 TEST(Spinnaker, ShapeFunction) {
-  const auto& shape = Rules().shape();
+  const auto& shape = KiteRules().shape();
   auto sprit =
-      SpinnakerFunctionsFor(false, 160, 97, RigOf(17.2, 4.45, 0, 5.4, 16.6, 0.8), 8.9, Rules());
+      SpinnakerFunctionsFor(false, 160, 97, RigOf(17.2, 4.45, 0, 5.4, 16.6, 0.8), 8.9, KiteRules());
   // Ref area 1.04625 ISP SPLc / atan(2.5 TPS / ISP) = 131.43 m^2 below the
   // sail's 160 m^2: 1 - 3 (131.43/160 - 1)^2.
   EXPECT_NEAR(ShapeFactor(sprit, shape, units::Radians(120), units::KnotsToMs(4)),
@@ -96,7 +96,7 @@ TEST(Spinnaker, ShapeFunction) {
   EXPECT_DOUBLE_EQ(ShapeFactor(sprit, shape, units::Radians(120), units::KnotsToMs(4)), 1.0);
   // A pole boat at 85 degrees uses ISP half way to ISPC; 120 m^2 is far
   // above its reference area, and the factor is held at 0.8.
-  const auto pole = SpinnakerFunctionsFor(true, 120, 62, RigOf(13.4, 3.9, 3.9, 0), 8.9, Rules());
+  const auto pole = SpinnakerFunctionsFor(true, 120, 62, RigOf(13.4, 3.9, 3.9, 0), 8.9, KiteRules());
   EXPECT_DOUBLE_EQ(ShapeFactor(pole, shape, units::Radians(85), units::KnotsToMs(4)), 0.8);
 }
 
