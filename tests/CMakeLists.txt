@@ -8,15 +8,18 @@ target_compile_definitions(orc_test_support PRIVATE
 target_link_libraries(orc_test_support PUBLIC GTest::gtest)
 
 # orc_test(name SOURCES a.cc b.cc DEPS libs...): one GoogleTest executable,
-# its cases registered with CTest one by one.
+# its cases registered with CTest one by one, named after the library they
+# test (the name up to its first _): lpp_tool_test's cases are
+# lpp.<Suite>.<Case>, so that `ctest -R '^lpp\.'` runs every lpp test.
 function(orc_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  string(REGEX REPLACE "_.*" "" library ${name})
   add_executable(${name} ${ARG_SOURCES})
   target_compile_options(${name} PRIVATE ${ORC_WARNINGS})
   target_link_libraries(${name} PRIVATE orc_test_support GTest::gtest_main ${ARG_DEPS})
   set_target_properties(${name} PROPERTIES UNITY_BUILD ${ORC_UNITY_BUILD}
                                            UNITY_BUILD_BATCH_SIZE ${ORC_UNITY_BATCH})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} TEST_PREFIX "${library}." DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(e2e)
@@ -43,8 +46,8 @@ orc_test(rig_test
 target_compile_definitions(rig_test PRIVATE ORC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 orc_test(rating_test
   SOURCES rating/continuous_polar_test.cc rating/single_numbers_test.cc rating/da_nmp_test.cc
-          rating/da_feed_test.cc
-  DEPS orc_rating orc_feed orc_rules)
+          rating/da_feed_test.cc rating/rating_inputs_test.cc
+  DEPS orc_rating orc_feed orc_certificate orc_rules)
 orc_test(feed_test
   SOURCES feed/csv_test.cc feed/feed_reader_test.cc feed/recompute_test.cc
           feed/feed_agreement_test.cc
@@ -69,7 +72,7 @@ orc_test(scoring_test
   SOURCES scoring/score_test.cc
   DEPS orc_scoring orc_rules)
 orc_test(certificate_test
-  SOURCES certificate/certify_test.cc rating/rating_inputs_test.cc
+  SOURCES certificate/certify_test.cc
   DEPS orc_certificate orc_feed orc_rules)
 add_executable(write_synthetic_polar rating/write_synthetic_polar.cc)
 target_compile_options(write_synthetic_polar PRIVATE ${ORC_WARNINGS})

@@ -5,10 +5,13 @@ target_include_directories(orc_tool PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINAR
 target_compile_options(orc_tool PRIVATE ${ORC_WARNINGS})
 target_link_libraries(orc_tool PUBLIC orc_core CLI11::CLI11)
 
+# Every executable made with orc_tool is listed in the global property
+# ORC_TOOLS, which the end-to-end test checks one by one.
 function(orc_tool name)
   add_executable(${name} ${name}.cc)
   target_compile_options(${name} PRIVATE ${ORC_WARNINGS})
   target_link_libraries(${name} PRIVATE orc_tool ${ARGN})
+  set_property(GLOBAL APPEND PROPERTY ORC_TOOLS ${name})
 endfunction()
 
 orc_tool(orcdump orc_io)

@@ -1,9 +1,15 @@
 # End-to-end tests: the executables and the fleet Makefile.
+# Every executable tools/CMakeLists.txt declares must be there.
+get_property(orc_tools GLOBAL PROPERTY ORC_TOOLS)
+list(JOIN orc_tools " " orc_tools)
 add_test(NAME e2e.tools
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools_test.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools_test.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}
+          "${orc_tools}")
 add_test(NAME e2e.fleet
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fleet_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(e2e.fleet PROPERTIES RUN_SERIAL ON)
 add_test(NAME e2e.slurm
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(e2e.slurm PROPERTIES RUN_SERIAL ON SKIP_RETURN_CODE 77 TIMEOUT 400)
+add_test(NAME e2e.layering
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh ${PROJECT_SOURCE_DIR})

@@ -14,10 +14,26 @@ cp -r "$src/pipelines/sample-fleet" "$work/fleet"
 fleet() { make -f "$src/Makefile.fleet" FLEET="$work/fleet" OUT="$work/out" BUILD="$build" -j2 "$@"; }
 stamp() { find "$work/out" -name '*.pb' -newer "$1" | sort; }
 
+# The stage files every boat gets. A new pipelines/<stage>.mk adds its file
+# here, so that a stage that silently makes nothing fails the test.
+stages="hull.pb lpp.pb rig.pb"
+declared=$(sed -n 's/^STAGE_FILES += //p' "$src"/pipelines/*.mk | tr ' ' '\n' | sort | xargs)
+[ "$declared" = "$(echo $stages | tr ' ' '\n' | sort | xargs)" ] ||
+  fail "pipelines/*.mk make '$declared', this test expects '$stages': update the list above"
+
 expect_rc 0 fleet
 boats=$(ls "$work/fleet" | wc -l)
-made=$(find "$work/out" -name '*.pb' | wc -l)
-[ "$made" -ge "$boats" ] || fail "fresh run made $made stage files for $boats boats"
+expected=$(for b in $(ls "$work/fleet"); do for s in $stages; do echo "$b/$s"; done; done | sort)
+made=$(cd "$work/out" && find . -name '*.pb' | sed 's|^\./||' | sort)
+[ "$made" = "$expected" ] ||
+  fail "a fresh run made another set of stage files than every stage of every boat:
+$(diff <(echo "$expected") <(echo "$made") | grep '^[<>]')"
+# Beside them only the summary and the logs of stages with warnings.
+for log in $(cd "$work/out" && find . -name '*.log' | sed 's|^\./||'); do
+  [ -f "$work/out/${log%.log}" ] || fail "$log is the log of a failed stage"
+done
+extra=$(cd "$work/out" && find . -type f ! -name '*.pb' ! -name '*.pb.log' ! -path ./summary.txt)
+[ -z "$extra" ] || fail "a fresh run left other files: $extra"
 expect_in "$work/out/summary.txt" "$boats boats, 0 failed stages"
 
 touch "$work/t0"

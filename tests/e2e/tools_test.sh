@@ -2,18 +2,19 @@
 # End-to-end checks of the executables: usage text, versions, exit codes, no
 # output on bad input, conversions, and that the committed sample-fleet
 # offsets are what hullgen makes from their hullgen.args.
-# Usage: tools_test.sh BIN_DIR SOURCE_DIR
+# Usage: tools_test.sh BIN_DIR SOURCE_DIR "TOOL..." (the executables the build
+# declares; every one of them must be in BIN_DIR).
 set -u
 bin=$1
 src=$2
+read -r -a tools <<<"$3"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 . "$src/tests/e2e/lib.sh"
 
-found=0
-for tool in off2hull lpp riganal vpp-solve da-nmp certify score orcdump orcfeed hullgen; do
-  [ -x "$bin/$tool" ] || continue
-  found=$((found + 1))
+((${#tools[@]})) || fail "no executables named to check"
+for tool in "${tools[@]}"; do
+  [ -x "$bin/$tool" ] || fail "$bin/$tool is missing — build it (cmake --build build) before the test"
   expect_rc 0 "$bin/$tool" --help
   expect_in "$work/stdout" "Example:"
   expect_in "$work/stdout" "Related tools:"
@@ -23,7 +24,6 @@ for tool in off2hull lpp riganal vpp-solve da-nmp certify score orcdump orcfeed 
   grep -qE "^$tool [0-9]+\.[0-9]+\.[0-9]+$" "$work/stdout" || fail "$tool --version printed '$(cat "$work/stdout")'"
   expect_rc 1 "$bin/$tool" --no-such-option
 done
-[ "$found" -ge 3 ] || fail "only $found executables found in $bin"
 
 # off2hull: success, bad input gives exit 1 and no output file.
 expect_rc 0 "$bin/off2hull" "$src/tests/data/small_metric.off" -o "$work/hull.pb"
@@ -69,4 +69,4 @@ for args in "$src"/pipelines/sample-fleet/*/hullgen.args; do
   expect_rc 0 "$bin/hullgen" $(cat "$args") -o "$work/regen.off"
   cmp -s "$work/regen.off" "$boat/boat.off" || fail "$boat/boat.off differs from hullgen $(cat "$args")"
 done
-echo "tools: all checks passed ($found executables)"
+echo "tools: all checks passed (${#tools[@]} executables)"
