@@ -13,6 +13,7 @@
 #include "lib/lpp/freeboards.h"
 #include "lib/lpp/hydrostatics.h"
 #include "lib/lpp/lengths.h"
+#include "lib/lpp/lpp_steps.h"
 #include "lib/lpp/movable_ballast.h"
 #include "lib/lpp/sailing_trim.h"
 #include "lib/lpp/stability.h"
@@ -35,13 +36,16 @@ std::string Metres(double v) { return FormatNumber(std::round(v * 1e4) / 1e4) + 
 void CheckFloats(const HullModel& model, const Waterplane& plane, const LppInputs& inputs,
                  const std::string& hull_file) {
   const std::string what = inputs.freeboard_forward_m
-                               ? "the freeboards " + Metres(*inputs.freeboard_forward_m) + " forward and " +
-                                     Metres(*inputs.freeboard_aft_m) + " aft (" + inputs.source + ")"
+                               ? "the freeboards " + Metres(*inputs.freeboard_forward_m) +
+                                     " forward and " + Metres(*inputs.freeboard_aft_m) + " aft (" +
+                                     inputs.source + ")"
                                : "the offsets' Z = 0 plane";
   const hull::Immersion canoe = hull::ImmerseBody(model.geometry(), 0, plane, {});
   if (!(canoe.volume > 0)) {
-    throw InputError(hull_file, 0, what + " put the waterline below the hull (no immersed volume) — "
-                                          "expected freeboards less than the sheer's height above the keel");
+    throw InputError(hull_file, 0,
+                     what +
+                         " put the waterline below the hull (no immersed volume) — "
+                         "expected freeboards less than the sheer's height above the keel");
   }
   for (const hull::SectionStation& st : model.geometry().stations) {
     if (st.clipped_whole) continue;
@@ -51,10 +55,11 @@ void CheckFloats(const HullModel& model, const Waterplane& plane, const LppInput
     const double sheer = std::min(st.sheer_starboard.z, st.sheer_port.z);
     const double water = plane.Offset(st.x);
     if (water > sheer) {
-      throw InputError(hull_file, st.source_line,
-                       what + " put the sheer of station " + std::to_string(st.number) + " (x " +
-                           Metres(st.x) + ") " + Metres(water - sheer) +
-                           " under water — expected freeboards that leave the sheer above the water");
+      throw InputError(
+          hull_file, st.source_line,
+          what + " put the sheer of station " + std::to_string(st.number) + " (x " + Metres(st.x) +
+              ") " + Metres(water - sheer) +
+              " under water — expected freeboards that leave the sheer above the water");
     }
   }
 }
@@ -87,106 +92,126 @@ int KeelBody(const hull::HullGeometry& g) {
 
 }  // namespace
 
-LppResult RunLpp(const orc::v1::Hull& hull, const std::string& hull_file, const LppInputs& inputs,
-                 const LppOptions& options, const orc::v1::LppRules& rules) {
-  std::string why;
-  if (!inputs.IsValid(&why)) throw InputError(inputs.source, 0, why);
-  if (!options.IsValid(&why)) throw InputError("lpp options: " + why);
-  LppResult result;
-  orc::v1::Lpp& out = result.lpp;
-  std::vector<std::string>& warnings = result.warnings;
-  if (inputs.defaults) {
-    warnings.push_back("no boat file: the hull floats at the offsets' Z = 0 with the default inputs "
-                       "(no inclining test, so the VCG is the default RM's of 4.4.5; no sails; default crew)");
+HullModel StrippedHull(const orc::v1::Hull& hull, const std::string& hull_file,
+                       const LppOptions& options, const orc::v1::LppRules& rules,
+                       std::vector<std::string>* warnings) {
+  HullModel model(hull::BuildGeometry(hull, rules.stripping(), hull_file, warnings),
+                  options.mesh_samples);
+  if (model.geometry().StationsOf(0).size() < 2) {
+    throw InputError(hull_file, 0,
+                     "appendage stripping leaves no canoe body (fewer than 2 stations) — "
+                     "expected a hull; check the point codes 14 and 16");
   }
+  return model;
+}
 
-  HullModel model(hull::BuildGeometry(hull, rules.stripping(), hull_file, &warnings), options.mesh_samples);
+MeasurementTrim FloatMeasurementTrim(const HullModel& model, const orc::v1::Hull& hull,
+                                     const std::string& hull_file, const LppInputs& inputs,
+                                     const orc::v1::LppRules& rules, orc::v1::Lpp* out,
+                                     std::vector<std::string>* warnings) {
   const hull::HullGeometry& geometry = model.geometry();
-  if (geometry.StationsOf(0).size() < 2) {
-    throw InputError(hull_file, 0, "appendage stripping leaves no canoe body (fewer than 2 stations) — "
-                                   "expected a hull; check the point codes 14 and 16");
-  }
-  double loa = hull.header().loa_m();
-  if (!(loa > 0)) loa = geometry.stations.back().x - geometry.stations.front().x;
+  MeasurementTrim m;
+  m.loa_m = hull.header().loa_m();
+  if (!(m.loa_m > 0)) m.loa_m = geometry.stations.back().x - geometry.stations.front().x;
 
-  // Measurement trim (4.2.1).
-  const FreeboardStations fbs = FindFreeboardStations(hull, geometry);
-  Waterplane plane_m = Waterplane::Level(0);
-  orc::v1::MeasurementInputs* echo = out.mutable_inputs();
+  m.freeboards = FindFreeboardStations(hull, geometry);
+  const FreeboardStations& fbs = m.freeboards;
+  m.plane = Waterplane::Level(0);
+  orc::v1::MeasurementInputs* echo = out->mutable_inputs();
   if (inputs.freeboard_forward_m) {
     if (!fbs.found) {
-      throw InputError(hull_file, 4, "the freeboards need freeboard stations — no station is coded 1 "
-                                     "and 2 (SCD) and header lines 2-3 give no positions");
+      throw InputError(hull_file, 4,
+                       "the freeboards need freeboard stations — no station is coded 1 "
+                       "and 2 (SCD) and header lines 2-3 give no positions");
     }
-    plane_m = MeasurementPlane(fbs, *inputs.freeboard_forward_m, *inputs.freeboard_aft_m);
+    m.plane = MeasurementPlane(fbs, *inputs.freeboard_forward_m, *inputs.freeboard_aft_m);
     echo->set_freeboard_source(orc::v1::VALUE_SOURCE_MEASURED);
   } else {
     echo->set_freeboard_source(orc::v1::VALUE_SOURCE_OFFSETS);
     if (!inputs.defaults) {
-      warnings.push_back(inputs.source + ": no freeboards: the hull floats at the offsets' Z = 0");
+      warnings->push_back(inputs.source + ": no freeboards: the hull floats at the offsets' Z = 0");
     }
   }
-  CheckFloats(model, plane_m, inputs, hull_file);
+  CheckFloats(model, m.plane, inputs, hull_file);
   if (fbs.found) {
-    echo->set_freeboard_forward_m(fbs.sheer_forward_z - plane_m.Offset(fbs.x_forward));
-    echo->set_freeboard_aft_m(fbs.sheer_aft_z - plane_m.Offset(fbs.x_aft));
+    echo->set_freeboard_forward_m(fbs.sheer_forward_z - m.plane.Offset(fbs.x_forward));
+    echo->set_freeboard_aft_m(fbs.sheer_aft_z - m.plane.Offset(fbs.x_aft));
   }
   const double rho_m = inputs.measurement_water_density_kgm3;
-  const double rho_s = rules.trim().sea_water_density_kgm3();
   echo->set_measurement_water_density_kgm3(rho_m);
   echo->set_sportboat(inputs.sportboat);
   if (inputs.declared_crew_kg) echo->set_declared_crew_kg(*inputs.declared_crew_kg);
 
-  const double lsm0 = Lsm0(model, plane_m, rules.lengths());
-  out.set_lsm0_m(lsm0);
-  DescribeContext ctx{&model, &rules, lsm0, rho_m, loa, true};
-  *out.mutable_measurement_trim() = Describe(ctx, plane_m);
-  const orc::v1::Hydrostatics& mt = out.measurement_trim();
-  const double mass_m = mt.displacement_kg();
-  if (geometry.Count(hull::BodyKind::kKeel) == 0 && mt.tc_m() > rules.stripping().unstripped_draft_bwl() * mt.bwl_m()) {
-    warnings.push_back(hull_file + ": no keel was stripped, yet the canoe body draws Tc " + Metres(mt.tc_m()) +
-                       " on a BWL of " + Metres(mt.bwl_m()) +
-                       " — a keel faired into the hull? Point code 16 forces a clip, 12 prevents one");
+  m.lsm0_m = Lsm0(model, m.plane, rules.lengths());
+  out->set_lsm0_m(m.lsm0_m);
+  m.context = DescribeContext{&model, &rules, m.lsm0_m, rho_m, m.loa_m, true};
+  *out->mutable_measurement_trim() = Describe(m.context, m.plane);
+  const orc::v1::Hydrostatics& mt = out->measurement_trim();
+  if (geometry.Count(hull::BodyKind::kKeel) == 0 &&
+      mt.tc_m() > rules.stripping().unstripped_draft_bwl() * mt.bwl_m()) {
+    warnings->push_back(
+        hull_file + ": no keel was stripped, yet the canoe body draws Tc " + Metres(mt.tc_m()) +
+        " on a BWL of " + Metres(mt.bwl_m()) +
+        " — a keel faired into the hull? Point code 16 forces a clip, 12 prevents one");
   }
+  return m;
+}
 
-  // The light ship's centre of gravity (4.1).
-  const bool inclined = !inputs.inclining.empty() || inputs.measured_rm1_nm.has_value();
-  const double km_m = MetacentreZ(model, plane_m, mt.volume_m3());
-  Point3 g_light{mt.lcb_m(), 0, plane_m.Offset(mt.lcb_m())};
-  if (inclined) {
-    const double gm = !inputs.inclining.empty()
-                          ? InclinedGm(inputs.inclining, mass_m)
-                          : *inputs.measured_rm1_nm / (mass_m * units::kGravity * std::sin(units::Radians(1)));
+LightShipCg FindLightShipCg(const HullModel& model, const MeasurementTrim& measurement,
+                            const LppInputs& inputs, orc::v1::Lpp* out) {
+  const orc::v1::Hydrostatics& mt = out->measurement_trim();
+  const Waterplane& plane_m = measurement.plane;
+  const double mass_m = mt.displacement_kg();
+  orc::v1::MeasurementInputs* echo = out->mutable_inputs();
+  LightShipCg light;
+  light.inclined = !inputs.inclining.empty() || inputs.measured_rm1_nm.has_value();
+  light.km_m = MetacentreZ(model, plane_m, mt.volume_m3());
+  light.g = Point3{mt.lcb_m(), 0, plane_m.Offset(mt.lcb_m())};
+  if (light.inclined) {
+    const double gm =
+        !inputs.inclining.empty()
+            ? InclinedGm(inputs.inclining, mass_m)
+            : *inputs.measured_rm1_nm / (mass_m * units::kGravity * std::sin(units::Radians(1)));
     if (!(gm > 0)) {
-      throw InputError(inputs.source, 0, "the inclining test gives GM " + Metres(gm) +
-                                             " — expected a positive GM (heel to the side the weight moved)");
+      throw InputError(inputs.source, 0,
+                       "the inclining test gives GM " + Metres(gm) +
+                           " — expected a positive GM (heel to the side the weight moved)");
     }
-    g_light.z = km_m - gm;
+    light.g.z = light.km_m - gm;
     echo->set_vcg_source(orc::v1::VALUE_SOURCE_MEASURED);
     echo->set_inclining_gm_m(gm);
     echo->set_inclining_readings(int(inputs.inclining.size()));
   } else {
     echo->set_vcg_source(orc::v1::VALUE_SOURCE_DEFAULT);
   }
-  g_light.x = LightShipLcg(mt, plane_m, g_light.z);
+  light.g.x = LightShipLcg(mt, plane_m, light.g.z);
+  return light;
+}
 
-  // Sailing trim (4.2.2): the sails' weight needs RM25 and, without an
-  // inclining test, the VCG comes from the default RM of the sailing trim;
-  // both are iterated to a fixed point.
-  const double x_mast = inputs.mast_x_m ? *inputs.mast_x_m : hull.header().sfbi_m();
-  const double sail_area = inputs.sails.upwind_area_m2 > 0
-                               ? inputs.sails.upwind_area_m2
-                               : inputs.sails.mainsail_area_m2 + inputs.sails.jib_area_m2 +
-                                     inputs.sails.mizzen_area_m2;
+SailingTrim FloatSailingTrim(const HullModel& model, const orc::v1::Hull& hull,
+                             const MeasurementTrim& measurement, const LppInputs& inputs,
+                             const orc::v1::LppRules& rules, LightShipCg* light,
+                             orc::v1::Lpp* out) {
+  const hull::HullGeometry& geometry = model.geometry();
+  const orc::v1::Hydrostatics& mt = out->measurement_trim();
+  const Waterplane& plane_m = measurement.plane;
+  const double lsm0 = measurement.lsm0_m;
+  const double mass_m = mt.displacement_kg();
+  const double rho_s = rules.trim().sea_water_density_kgm3();
   const auto& tr = rules.trim();
+  SailingTrim s;
+  s.context = measurement.context;
+  s.context.density_kgm3 = rho_s;
+  s.x_mast_m = inputs.mast_x_m ? *inputs.mast_x_m : hull.header().sfbi_m();
+  s.sail_area_m2 =
+      inputs.sails.upwind_area_m2 > 0
+          ? inputs.sails.upwind_area_m2
+          : inputs.sails.mainsail_area_m2 + inputs.sails.jib_area_m2 + inputs.sails.mizzen_area_m2;
   const double x_sails = tr.mswl_lsm0() * lsm0 + mt.lcb_m();
-  const double x_hbi = x_mast > 0 ? x_mast : x_sails;
-  const double hbi_measurement = SheerZ(geometry, x_hbi) - plane_m.Offset(x_hbi);
+  s.x_hbi_m = s.x_mast_m > 0 ? s.x_mast_m : x_sails;
+  const double hbi_measurement = SheerZ(geometry, s.x_hbi_m) - plane_m.Offset(s.x_hbi_m);
   double rm25 = 0, dhk = mt.tmax_m();
-  Waterplane plane_s = plane_m;
-  orc::v1::SailingTrim trim;
-  Loading sailing;
-  orc::v1::DefaultRm default_rm;
+  s.plane = plane_m;
   double top_volume = 0;
   {
     double low, high;
@@ -194,48 +219,54 @@ LppResult RunLpp(const orc::v1::Hull& hull, const std::string& hull_file, const 
     top_volume = Float(model, Waterplane::Level(high)).volume;
   }
   for (int it = 0; it < kTrimIterations; ++it) {
-    const LightShip light{mass_m, g_light, lsm0, mt.lcb_m(), plane_m};
-    trim = SailingTrimWeights(light, inputs.sails, rm25, hbi_measurement, dhk, tr);
-    sailing = {trim.displacement_kg() / rho_s, {trim.lcg_m(), 0, trim.vcg_m()}, rho_s};
-    if (sailing.volume_m3 >= top_volume) {
-      throw InputError(inputs.source, 0, "the sailing displacement " + FormatNumber(std::round(trim.displacement_kg())) +
-                                             " kg needs more than the hull's whole volume — expected a "
-                                             "lighter boat or a bigger hull");
+    const LightShip light_ship{mass_m, light->g, lsm0, mt.lcb_m(), plane_m};
+    s.weights = SailingTrimWeights(light_ship, inputs.sails, rm25, hbi_measurement, dhk, tr);
+    s.loading = {
+        s.weights.displacement_kg() / rho_s, {s.weights.lcg_m(), 0, s.weights.vcg_m()}, rho_s};
+    if (s.loading.volume_m3 >= top_volume) {
+      throw InputError(inputs.source, 0,
+                       "the sailing displacement " +
+                           FormatNumber(std::round(s.weights.displacement_kg())) +
+                           " kg needs more than the hull's whole volume — expected a "
+                           "lighter boat or a bigger hull");
     }
-    const Equilibrium eq = SolveFreeTrim(model, Waterplane{0, plane_s.slope, plane_s.height_m},
-                                         sailing.volume_m3, sailing.g);
-    plane_s = eq.flotation.plane;
+    const Equilibrium eq = SolveFreeTrim(model, Waterplane{0, s.plane.slope, s.plane.height_m},
+                                         s.loading.volume_m3, s.loading.g);
+    s.plane = eq.flotation.plane;
     dhk = DeepestDraft(eq.flotation);
-    if (!inclined) {
+    if (!light->inclined) {
       // eq 4.33, and back from the sailing VCG to the light ship's.
-      DescribeContext cs = ctx;
-      cs.density_kgm3 = rho_s;
-      const double hbi_s = SheerZ(geometry, x_hbi) - plane_s.Offset(x_hbi);
-      default_rm = DefaultRmTrim(model, plane_s, sailing, Describe(cs, plane_s), sail_area,
-                                 sail_area > 0 ? inputs.sails.ce_height_m : 0.0, hbi_s, dhk, inputs.sportboat,
-                                 rules.stability());
+      const double hbi_s = SheerZ(geometry, s.x_hbi_m) - s.plane.Offset(s.x_hbi_m);
+      s.default_rm =
+          DefaultRmTrim(model, s.plane, s.loading, Describe(s.context, s.plane), s.sail_area_m2,
+                        s.sail_area_m2 > 0 ? inputs.sails.ce_height_m : 0.0, hbi_s, dhk,
+                        inputs.sportboat, rules.stability());
       double others = 0;
-      for (int w = 1; w < trim.weights_size(); ++w) others += trim.weights(w).mass_kg() * trim.weights(w).z_m();
-      g_light.z = (trim.displacement_kg() * default_rm.vcg_m() - others) / mass_m;
-      g_light.x = LightShipLcg(mt, plane_m, g_light.z);
+      for (int w = 1; w < s.weights.weights_size(); ++w) {
+        others += s.weights.weights(w).mass_kg() * s.weights.weights(w).z_m();
+      }
+      light->g.z = (s.weights.displacement_kg() * s.default_rm.vcg_m() - others) / mass_m;
+      light->g.x = LightShipLcg(mt, plane_m, light->g.z);
     }
-    const double next = RightingArmAt(model, plane_s, sailing, units::Radians(25)) * sailing.volume_m3 *
-                        rho_s * units::kGravity;
+    const double next = RightingArmAt(model, s.plane, s.loading, units::Radians(25)) *
+                        s.loading.volume_m3 * rho_s * units::kGravity;
     const bool settled = std::fabs(next - rm25) <= kRm25Tolerance * std::fabs(next);
     rm25 = next;
     if (settled && it > 0) break;
   }
-  *out.mutable_sailing_trim_weights() = trim;
+  *out->mutable_sailing_trim_weights() = s.weights;
+  *out->mutable_sailing_trim() = Describe(s.context, s.plane, &s.loading.g);
+  return s;
+}
 
-  DescribeContext cs = ctx;
-  cs.density_kgm3 = rho_s;
-  *out.mutable_sailing_trim() = Describe(cs, plane_s, &sailing.g);
-  const orc::v1::Hydrostatics& hs = out.sailing_trim();
-  const double lsm1 = hs.lengths().lsm1_m();
-
-  // Effective draft (4.2.6, 4.2.7) and the centre of lateral resistance.
+std::vector<PlacedAppendage> DescribeDraft(const HullModel& model, const orc::v1::Hull& hull,
+                                           const SailingTrim& sailing, const LppInputs& inputs,
+                                           const orc::v1::LppRules& rules, orc::v1::Lpp* out) {
+  const hull::HullGeometry& geometry = model.geometry();
+  const orc::v1::Hydrostatics& hs = out->sailing_trim();
+  const Waterplane& plane_s = sailing.plane;
   const Flotation fs = Float(model, plane_s);
-  orc::v1::EffectiveDraft* draft = out.mutable_draft();
+  orc::v1::EffectiveDraft* draft = out->mutable_draft();
   const HullKeelDraft hk = MhsdOfHullAndKeel(fs, hs.btr(), rules.beam_depth());
   draft->set_mhsd_hull_keel_m(hk.mhsd_m);
   draft->set_trmax_m(hk.trmax_m);
@@ -244,144 +275,229 @@ LppResult RunLpp(const orc::v1::Hull& hull, const std::string& hull_file, const 
   if (hull.has_double_rudder_line() && hull.double_rudder().y_offset_m() != 0) {
     dxt.push_back(FromDoubleRudder(hull.double_rudder()));
   }
-  const std::vector<PlacedAppendage> placed = PlaceAppendages(model, dxt);
+  std::vector<PlacedAppendage> placed = PlaceAppendages(model, dxt);
   double mhsd_cb = 0;
   for (const PlacedAppendage& a : placed) {
     if (!IsBoard(a.input.kind)) continue;
     // eq 4.21-4.25: S at the board, DEF its tip's depth with the board down.
-    const double xy1 = ReducedDraft(CanoeSectionAt(fs, a.input.x_m), BoardDraft(a, plane_s), hs.btr());
+    const double xy1 =
+        ReducedDraft(CanoeSectionAt(fs, a.input.x_m), BoardDraft(a, plane_s), hs.btr());
     mhsd_cb = std::max(mhsd_cb, rules.beam_depth().mhsd_factor() * xy1);
   }
   draft->set_mhsd_centreboard_m(mhsd_cb);
   ApplyBulbWing(geometry, KeelBody(geometry), plane_s, rules.bulb_wing(), draft);
   draft->set_dhka_m(hs.tmax_m());
   draft->set_rm4_m(rules.stability().rm4_factor() * hs.tmax_m());  // eq 4.29
+  return placed;
+}
 
-  *out.mutable_transom() = DescribeTransom(model, plane_s, lsm0, lsm1, rules);
-  const std::vector<orc::v1::Appendage> apps = DescribeAppendages(model, plane_s, lsm1, rules.strips());
+std::vector<orc::v1::Appendage> DescribeAppendagesAndTransom(
+    const HullModel& model, const MeasurementTrim& measurement, const SailingTrim& sailing,
+    const std::vector<PlacedAppendage>& placed, const orc::v1::LppRules& rules, orc::v1::Lpp* out) {
+  const double lsm0 = measurement.lsm0_m, lsm1 = out->sailing_trim().lengths().lsm1_m();
+  *out->mutable_transom() = DescribeTransom(model, sailing.plane, lsm0, lsm1, rules);
+  std::vector<orc::v1::Appendage> apps =
+      DescribeAppendages(model, sailing.plane, lsm1, rules.strips());
   for (const orc::v1::Appendage& a : apps) {
-    *out.add_appendages() = a;
-    *out.mutable_measurement_trim()->add_appendage_states() = AppendageAt(model, a, plane_m);
-    *out.mutable_sailing_trim()->add_appendage_states() = AppendageAt(model, a, plane_s);
+    *out->add_appendages() = a;
+    *out->mutable_measurement_trim()->add_appendage_states() =
+        AppendageAt(model, a, measurement.plane);
+    *out->mutable_sailing_trim()->add_appendage_states() = AppendageAt(model, a, sailing.plane);
   }
-  cs.appendages = &apps;
   for (const PlacedAppendage& a : placed) {
-    *out.add_dimensioned_appendages() = DescribeDimensioned(a, plane_s, rules.beam_depth());
+    *out->add_dimensioned_appendages() = DescribeDimensioned(a, sailing.plane, rules.beam_depth());
   }
+  return apps;
+}
 
-  // Righting moment (4.4).
-  orc::v1::Stability* stab = out.mutable_stability();
+void DescribeStability(const HullModel& model, const MeasurementTrim& measurement,
+                       const LightShipCg& light, const SailingTrim& sailing,
+                       const LppInputs& inputs, const LppOptions& options,
+                       const orc::v1::LppRules& rules, orc::v1::Lpp* out,
+                       std::vector<std::string>* warnings) {
+  const hull::HullGeometry& geometry = model.geometry();
+  const orc::v1::Hydrostatics& mt = out->measurement_trim();
+  const orc::v1::Hydrostatics& hs = out->sailing_trim();
+  const orc::v1::SailingTrim& trim = sailing.weights;
+  const Waterplane& plane_s = sailing.plane;
+  const Loading& loading = sailing.loading;
+  const double lsm0 = measurement.lsm0_m, lsm1 = hs.lengths().lsm1_m();
+  orc::v1::Stability* stab = out->mutable_stability();
   const double weight_s = trim.displacement_kg() * units::kGravity;
-  stab->set_km_m(km_m);
-  stab->set_vcg_measurement_m(g_light.z);
-  stab->set_lcg_measurement_m(g_light.x);
-  stab->set_gm_measurement_m(km_m - g_light.z);
-  stab->set_gm_sailing_m(MetacentreZ(model, plane_s, sailing.volume_m3) - sailing.g.z);
+  stab->set_km_m(light.km_m);
+  stab->set_vcg_measurement_m(light.g.z);
+  stab->set_lcg_measurement_m(light.g.x);
+  stab->set_gm_measurement_m(light.km_m - light.g.z);
+  stab->set_gm_sailing_m(MetacentreZ(model, plane_s, loading.volume_m3) - loading.g.z);
   if (!(stab->gm_sailing_m() > 0)) {
-    warnings.push_back("sailing trim GM " + Metres(stab->gm_sailing_m()) + " is not positive: the boat is "
-                       "unstable upright");
+    warnings->push_back("sailing trim GM " + Metres(stab->gm_sailing_m()) +
+                        " is not positive: the boat is "
+                        "unstable upright");
   }
   const std::vector<double> heels = Heels(0, units::kPi, options.rm_curve_step_rad);
-  const std::vector<orc::v1::RightingArm> curve = RightingArmCurve(model, plane_s, sailing, heels, &warnings);
+  const std::vector<orc::v1::RightingArm> curve =
+      RightingArmCurve(model, plane_s, loading, heels, warnings);
   for (const auto& r : curve) *stab->add_curve() = r;
-  stab->set_lps_rad(LimitOfPositiveStability(model, plane_s, sailing, curve));
-  stab->set_rm1_nm(RightingArmAt(model, plane_s, sailing, units::Radians(1)) * weight_s);
-  stab->set_rm25_nm(RightingArmAt(model, plane_s, sailing, units::Radians(25)) * weight_s);
+  stab->set_lps_rad(LimitOfPositiveStability(model, plane_s, loading, curve));
+  stab->set_rm1_nm(RightingArmAt(model, plane_s, loading, units::Radians(1)) * weight_s);
+  stab->set_rm25_nm(RightingArmAt(model, plane_s, loading, units::Radians(25)) * weight_s);
   for (const auto& r : curve) {
     if (r.gz_m() > stab->gz_max_m()) {
       stab->set_gz_max_m(r.gz_m());
       stab->set_heel_gz_max_rad(r.heel_rad());
     }
   }
-  const double crew_kg = inputs.declared_crew_kg ? *inputs.declared_crew_kg : trim.crew_default_kg();
-  const double crewl = tr.crewl_lsm0() * lsm0 + mt.lcb_m();
+  const double crew_kg =
+      inputs.declared_crew_kg ? *inputs.declared_crew_kg : trim.crew_default_kg();
+  const double crewl = rules.trim().crewl_lsm0() * lsm0 + mt.lcb_m();
   *stab->mutable_crew() = CrewRighting(geometry, crew_kg, lsm0, crewl, inputs, rules.stability());
-  *stab->mutable_rmv() = RmvTerms(trim.displacement_kg(), lsm1, hs.b_m(), hs.ams1_m2(), rules.stability());
-  if (!inclined || sail_area > 0) {
-    if (inclined) {
+  *stab->mutable_rmv() =
+      RmvTerms(trim.displacement_kg(), lsm1, hs.b_m(), hs.ams1_m2(), rules.stability());
+  if (!light.inclined || sailing.sail_area_m2 > 0) {
+    orc::v1::DefaultRm default_rm = sailing.default_rm;
+    if (light.inclined) {
       // The default RM for comparison, at the measured VCG.
-      const double hbi_s = SheerZ(geometry, x_hbi) - plane_s.Offset(x_hbi);
+      const double hbi_s = SheerZ(geometry, sailing.x_hbi_m) - plane_s.Offset(sailing.x_hbi_m);
       const double ha = HeelingArm(inputs.sails.ce_height_m, hbi_s, hs.tmax_m(), rules.stability());
-      default_rm.set_rm1_nm(DefaultRm1(hs.btr(), hs.volume_m3(), hs.lengths().imsl_m(), sail_area, ha,
-                                       hs.b_m(), trim.displacement_kg(), rules.stability()));
+      default_rm.set_rm1_nm(DefaultRm1(hs.btr(), hs.volume_m3(), hs.lengths().imsl_m(),
+                                       sailing.sail_area_m2, ha, hs.b_m(), trim.displacement_kg(),
+                                       rules.stability()));
       default_rm.set_heeling_arm_m(ha);
-      default_rm.set_sail_area_m2(sail_area);
+      default_rm.set_sail_area_m2(sailing.sail_area_m2);
     }
     *stab->mutable_default_rm() = default_rm;
   }
+}
 
-  // Movable ballast: the asymmetric curve with it to windward (4.4.1).
-  if (!inputs.water_ballast.empty() || inputs.canting_keel) {
-    const orc::v1::Appendage* keel = nullptr;
-    for (const auto& a : out.appendages()) {
-      if (a.kind() == orc::v1::APPENDAGE_KIND_KEEL) keel = &a;
-    }
-    if (inputs.canting_keel && keel == nullptr && (!inputs.canting_keel->pivot_z_m || !inputs.canting_keel->bulb_cg_z_m)) {
-      throw InputError(inputs.source, 0, "the canting keel's pivot and bulb centre default to the keel of the "
-                                         "offsets, but no keel was stripped — expected pivot_z_m and "
-                                         "bulb_cg_depth_m in the boat file");
-    }
-    const BallastContext bc{&model, &sailing, plane_s, loa, echo->freeboard_aft_m(), stab->crew().carm_m(),
-                            options.rm_curve_step_rad, options.mesh_samples};
-    *stab->mutable_movable_ballast() = BallastedStabilityOf(bc, inputs, keel, rules.stability(), &warnings);
+void DescribeMovableBallast(const HullModel& model, const MeasurementTrim& measurement,
+                            const SailingTrim& sailing, const LppInputs& inputs,
+                            const LppOptions& options, const orc::v1::LppRules& rules,
+                            orc::v1::Lpp* out, std::vector<std::string>* warnings) {
+  if (inputs.water_ballast.empty() && !inputs.canting_keel) return;
+  const orc::v1::Appendage* keel = nullptr;
+  for (const auto& a : out->appendages()) {
+    if (a.kind() == orc::v1::APPENDAGE_KIND_KEEL) keel = &a;
   }
+  if (inputs.canting_keel && keel == nullptr &&
+      (!inputs.canting_keel->pivot_z_m || !inputs.canting_keel->bulb_cg_z_m)) {
+    throw InputError(inputs.source, 0,
+                     "the canting keel's pivot and bulb centre default to the keel of the "
+                     "offsets, but no keel was stripped — expected pivot_z_m and "
+                     "bulb_cg_depth_m in the boat file");
+  }
+  orc::v1::Stability* stab = out->mutable_stability();
+  const BallastContext bc{&model,
+                          &sailing.loading,
+                          sailing.plane,
+                          measurement.loa_m,
+                          out->inputs().freeboard_aft_m(),
+                          stab->crew().carm_m(),
+                          options.rm_curve_step_rad,
+                          options.mesh_samples};
+  *stab->mutable_movable_ballast() =
+      BallastedStabilityOf(bc, inputs, keel, rules.stability(), warnings);
+}
 
-  // The VPP's tables: heel (sailing displacement, free trim) and volume.
+void BuildVppTables(const HullModel& model, const SailingTrim& sailing,
+                    const std::vector<orc::v1::Appendage>& appendages,
+                    const std::vector<PlacedAppendage>& placed, const LppOptions& options,
+                    const orc::v1::LppRules& rules, orc::v1::Lpp* out) {
+  DescribeContext cs = sailing.context;
+  cs.appendages = &appendages;
+  const Loading& sailing_loading = sailing.loading;
   const double mhsd_factor = rules.beam_depth().mhsd_factor();
   for (double heel : options.heel_table_rad) {
     Waterplane p;
-    RightingArmAt(model, plane_s, sailing, heel, &p);
-    *out.add_heel_table() = Describe(cs, p, &sailing.g);
-    const double btr = out.heel_table(out.heel_table_size() - 1).btr();
+    RightingArmAt(model, sailing.plane, sailing_loading, heel, &p);
+    *out->add_heel_table() = Describe(cs, p, &sailing_loading.g);
+    const double btr = out->heel_table(out->heel_table_size() - 1).btr();
     const Flotation fh = Float(model, p);
-    orc::v1::AppendageWetting* wet = out.add_heel_appendage_wetting();
+    orc::v1::AppendageWetting* wet = out->add_heel_appendage_wetting();
     for (size_t k = 0; k < placed.size(); ++k) {
       const PlacedAppendage& a = placed[k];
-      wet->add_immersed_wetted_area_m2(ImmersedWettedArea(out.dimensioned_appendages(int(k)), a, p));
-      wet->add_root_depth_m(a.ribbons.empty() ? 0.0 : p.Depth(a.ribbons.front().leading_edge.front()));
-      wet->add_board_mhsd_m(IsBoard(a.input.kind)
-                                ? mhsd_factor * ReducedDraft(CanoeSectionAt(fh, a.input.x_m), BoardDraft(a, p), btr)
-                                : 0.0);
+      wet->add_immersed_wetted_area_m2(
+          ImmersedWettedArea(out->dimensioned_appendages(int(k)), a, p));
+      wet->add_root_depth_m(a.ribbons.empty() ? 0.0
+                                              : p.Depth(a.ribbons.front().leading_edge.front()));
+      wet->add_board_mhsd_m(
+          IsBoard(a.input.kind)
+              ? mhsd_factor * ReducedDraft(CanoeSectionAt(fh, a.input.x_m), BoardDraft(a, p), btr)
+              : 0.0);
     }
   }
   // Foiling yachts get the heel table at every volume too (3.5.2).
   bool foils = false;
   for (const PlacedAppendage& a : placed) {
-    foils = foils || a.input.kind == orc::v1::APPENDAGE_KIND_FOIL || a.input.kind == orc::v1::APPENDAGE_KIND_DSS;
+    foils = foils || a.input.kind == orc::v1::APPENDAGE_KIND_FOIL ||
+            a.input.kind == orc::v1::APPENDAGE_KIND_DSS;
   }
-  const double v_top = sailing.volume_m3, v_low = 0.5 * mt.volume_m3();
-  Waterplane start = plane_s;
+  const double v_top = sailing_loading.volume_m3, v_low = 0.5 * out->measurement_trim().volume_m3();
+  Waterplane start = sailing.plane;
   for (int k = 0; k < options.volume_rows; ++k) {
-    Loading light = sailing;
+    Loading light = sailing_loading;
     light.volume_m3 = v_top + (v_low - v_top) * k / (options.volume_rows - 1);
-    const Equilibrium eq = SolveFreeTrim(model, start, light.volume_m3, sailing.g);
+    const Equilibrium eq = SolveFreeTrim(model, start, light.volume_m3, sailing_loading.g);
     start = eq.flotation.plane;
-    *out.add_volume_table() = Describe(cs, start);
+    *out->add_volume_table() = Describe(cs, start);
     if (!foils) continue;
     for (double heel : options.heel_table_rad) {
       Waterplane p;
       RightingArmAt(model, start, light, heel, &p);
-      *out.add_heel_volume_table() = Describe(cs, p, &sailing.g);
+      *out->add_heel_volume_table() = Describe(cs, p, &sailing_loading.g);
     }
   }
+}
 
-  // Dimensions, sheer and freeboards.
-  orc::v1::HullDimensions* dims = out.mutable_hull();
-  dims->set_loa_m(loa);
+void DescribeDimensions(const HullModel& model, const MeasurementTrim& measurement,
+                        const SailingTrim& sailing, orc::v1::Lpp* out) {
+  const hull::HullGeometry& geometry = model.geometry();
+  const FreeboardStations& fbs = measurement.freeboards;
+  const Waterplane& plane_s = sailing.plane;
+  orc::v1::HullDimensions* dims = out->mutable_hull();
+  dims->set_loa_m(measurement.loa_m);
   dims->set_bmax_m(geometry.bmax_m);
   dims->set_stations(int(geometry.stations.size()));
   dims->set_x_forward_freeboard_m(fbs.x_forward);
   dims->set_x_aft_freeboard_m(fbs.x_aft);
   dims->set_sheer_forward_z_m(fbs.sheer_forward_z);
   dims->set_sheer_aft_z_m(fbs.sheer_aft_z);
-  for (const auto& p : SheerTable(geometry, plane_m, plane_s)) *dims->add_sheer() = p;
-  if (x_mast > 0) {
-    dims->set_x_mast_m(x_mast);
-    dims->set_hbi_m(SheerZ(geometry, x_mast) - plane_s.Offset(x_mast));
+  for (const auto& p : SheerTable(geometry, measurement.plane, plane_s)) *dims->add_sheer() = p;
+  if (sailing.x_mast_m > 0) {
+    dims->set_x_mast_m(sailing.x_mast_m);
+    dims->set_hbi_m(SheerZ(geometry, sailing.x_mast_m) - plane_s.Offset(sailing.x_mast_m));
   }
   const double x_bow = geometry.stations.front().x, x_stern = geometry.stations.back().x;
   dims->set_freeboard_bow_m(SheerZ(geometry, x_bow) - plane_s.Offset(x_bow));
   dims->set_freeboard_stern_m(SheerZ(geometry, x_stern) - plane_s.Offset(x_stern));
+}
+
+LppResult RunLpp(const orc::v1::Hull& hull, const std::string& hull_file, const LppInputs& inputs,
+                 const LppOptions& options, const orc::v1::LppRules& rules) {
+  std::string why;
+  if (!inputs.IsValid(&why)) throw InputError(inputs.source, 0, why);
+  if (!options.IsValid(&why)) throw InputError("lpp options: " + why);
+  LppResult result;
+  orc::v1::Lpp* out = &result.lpp;
+  std::vector<std::string>* warnings = &result.warnings;
+  if (inputs.defaults) {
+    warnings->push_back(
+        "no boat file: the hull floats at the offsets' Z = 0 with the default inputs "
+        "(no inclining test, so the VCG is the default RM's of 4.4.5; no sails; default crew)");
+  }
+  const HullModel model = StrippedHull(hull, hull_file, options, rules, warnings);
+  const MeasurementTrim measurement =
+      FloatMeasurementTrim(model, hull, hull_file, inputs, rules, out, warnings);
+  LightShipCg light = FindLightShipCg(model, measurement, inputs, out);
+  const SailingTrim sailing =
+      FloatSailingTrim(model, hull, measurement, inputs, rules, &light, out);
+  const std::vector<PlacedAppendage> placed =
+      DescribeDraft(model, hull, sailing, inputs, rules, out);
+  const std::vector<orc::v1::Appendage> appendages =
+      DescribeAppendagesAndTransom(model, measurement, sailing, placed, rules, out);
+  DescribeStability(model, measurement, light, sailing, inputs, options, rules, out, warnings);
+  DescribeMovableBallast(model, measurement, sailing, inputs, options, rules, out, warnings);
+  BuildVppTables(model, sailing, appendages, placed, options, rules, out);
+  DescribeDimensions(model, measurement, sailing, out);
   return result;
 }
 

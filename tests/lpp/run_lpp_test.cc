@@ -9,6 +9,7 @@
 #include "lib/core/units.h"
 #include "lib/io/provenance.h"
 #include "lib/io/stage_file.h"
+#include "lib/lpp/lpp_steps.h"
 #include "lib/lpp/report.h"
 #include "lib/rules/rules.h"
 #include "tests/hull/analytic_hulls.h"
@@ -333,6 +334,57 @@ TEST(RunLpp, OddHullsGiveFiniteFilesOrInputErrors) {
     orc::io::WriteStage(orc::testing::TempDir("odd") + "/lpp.pb", r.lpp);
     EXPECT_GT(r.lpp.stability().curve_size(), 80);
   }
+}
+
+// The first steps of RunLpp taken one by one: each fills its part of lpp.pb
+// as RunLpp does, and the light ship's centre of gravity is the inclining
+// test's, on the normal to the measurement waterplane through the centre of
+// buoyancy (4.1).
+TEST(LppSteps, MeasurementTrimAndLightShipAlone) {
+  const orc::v1::Hull hull = orc::testing::BoxHull(Yacht());
+  const LppInputs in = Measured();
+  const LppResult whole = Lpp(hull, in);
+  std::vector<std::string> warnings;
+  const HullModel model = StrippedHull(hull, "boat.off", {}, Rules(), &warnings);
+  orc::v1::Lpp out;
+  const MeasurementTrim m = FloatMeasurementTrim(model, hull, "boat.off", in, Rules(), &out, &warnings);
+  // RunLpp adds the appendages' states in a later step.
+  orc::v1::Hydrostatics expected = whole.lpp.measurement_trim();
+  expected.clear_appendage_states();
+  EXPECT_EQ(out.measurement_trim().SerializeAsString(), expected.SerializeAsString());
+  EXPECT_EQ(out.lsm0_m(), whole.lpp.lsm0_m());
+  EXPECT_NEAR(m.freeboards.sheer_forward_z - m.plane.Offset(m.freeboards.x_forward), 1.25, 1e-9);
+  const LightShipCg light = FindLightShipCg(model, m, in, &out);
+  EXPECT_TRUE(light.inclined);
+  const auto& mt = out.measurement_trim();
+  // 1e-12: the same arithmetic as the test's formula.
+  const double gm = 150 * 2.5 / (mt.displacement_kg() * std::tan(units::Radians(1.2)));
+  EXPECT_NEAR(light.g.z, light.km_m - gm, 1e-12);
+  EXPECT_NEAR(light.g.x, mt.lcb_m() + m.plane.slope * (mt.vcb_m() - light.g.z), 1e-12);
+  EXPECT_EQ(light.g.z, whole.lpp.stability().vcg_measurement_m());
+  EXPECT_EQ(out.inputs().SerializeAsString(), whole.lpp.inputs().SerializeAsString());
+}
+
+// The sailing-trim step floats the sailing displacement in sea water in
+// free trim, at the weights it reports.
+TEST(LppSteps, SailingTrimFloatsItsWeights) {
+  const orc::v1::Hull hull = orc::testing::BoxHull(Yacht());
+  const LppInputs in = Measured();
+  std::vector<std::string> warnings;
+  const HullModel model = StrippedHull(hull, "boat.off", {}, Rules(), &warnings);
+  orc::v1::Lpp out;
+  const MeasurementTrim m = FloatMeasurementTrim(model, hull, "boat.off", in, Rules(), &out, &warnings);
+  LightShipCg light = FindLightShipCg(model, m, in, &out);
+  const SailingTrim s = FloatSailingTrim(model, hull, m, in, Rules(), &light, &out);
+  const double rho = Rules().trim().sea_water_density_kgm3();
+  // 1e-9 relative: the free-trim solver's tolerance on the volume.
+  EXPECT_NEAR(out.sailing_trim().volume_m3(), s.weights.displacement_kg() / rho,
+              1e-9 * out.sailing_trim().volume_m3());
+  EXPECT_EQ(s.x_mast_m, 3.5);
+  EXPECT_EQ(s.sail_area_m2, 35 + 28);
+  orc::v1::Hydrostatics expected = Lpp(hull, in).lpp.sailing_trim();
+  expected.clear_appendage_states();
+  EXPECT_EQ(out.sailing_trim().SerializeAsString(), expected.SerializeAsString());
 }
 
 }  // namespace
