@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
 
 #include "lib/core/text.h"
@@ -215,6 +216,199 @@ int Find(std::vector<int>* parent, int i) {
   return i;
 }
 
+// A port and a starboard record at the same X are one station measured on
+// both sides; anything else at the same X is a step.
+struct Group {
+  const Station* starboard = nullptr;
+  const Station* port = nullptr;
+  const Station* both = nullptr;
+  int number = 0;
+
+  const Station& Any() const { return both ? *both : starboard ? *starboard : *port; }
+};
+
+std::vector<Group> GroupStations(const orc::v1::Hull& hull) {
+  std::vector<Group> groups;
+  for (int i = 0; i < hull.stations_size(); ++i) {
+    const Station& s = hull.stations(i);
+    if (!groups.empty()) {
+      Group& g = groups.back();
+      const bool same_x = std::fabs(g.Any().x_m() - s.x_m()) < kSameX;
+      if (same_x && !g.both && s.side() == orc::v1::STATION_SIDE_PORT && !g.port && g.starboard) {
+        g.port = &s;
+        continue;
+      }
+      if (same_x && !g.both && s.side() == orc::v1::STATION_SIDE_STARBOARD && !g.starboard &&
+          g.port) {
+        g.starboard = &s;
+        continue;
+      }
+    }
+    Group g;
+    g.number = i + 1;
+    if (s.side() == orc::v1::STATION_SIDE_PORT) {
+      g.port = &s;
+    } else if (s.side() == orc::v1::STATION_SIDE_STARBOARD) {
+      g.starboard = &s;
+    } else {
+      g.both = &s;
+    }
+    groups.push_back(g);
+  }
+  return groups;
+}
+
+struct Halves {
+  Half starboard, port;
+  bool paired = false;
+
+  double Width() const { return starboard.max_y + port.max_y; }
+};
+
+// Each group's two halves (one station measured on one side serves both).
+std::vector<Halves> HalvesOf(const std::vector<Group>& groups) {
+  std::vector<Halves> halves(groups.size());
+  for (size_t i = 0; i < groups.size(); ++i) {
+    const Group& g = groups[i];
+    halves[i].paired = g.starboard && g.port;
+    halves[i].starboard = MakeHalf(g.starboard ? *g.starboard : g.Any());
+    halves[i].port = MakeHalf(g.port ? *g.port : g.Any());
+  }
+  return halves;
+}
+
+// The appendage pieces of consecutive stations joined into bodies where
+// they overlap: a union-find over provisional body numbers.
+class BodyJoiner {
+ public:
+  // Gives each appendage piece of the station its provisional body.
+  void Join(const StationSplit& split, std::vector<Piece>* pieces, size_t first_appendage) {
+    std::vector<int> bodies_here;
+    std::vector<std::pair<double, double>> range_here;
+    for (size_t k = 0; k < split.appendages.size(); ++k) {
+      Piece& piece = (*pieces)[first_appendage + k];
+      int body = -1;
+      if (k > 0 && split.hole_above[k - 1] && !bodies_here.empty()) body = bodies_here.back();
+      for (size_t q = 0; q < prev_.size(); ++q) {
+        const bool overlaps = piece.bottom_z < prev_range_[q].second + kOverlapZ &&
+                              piece.top_z > prev_range_[q].first - kOverlapZ;
+        if (!overlaps) continue;
+        const int other = Root(prev_[q]);
+        if (body < 0) {
+          body = other;
+        } else if (Root(body) != other) {
+          parent_[size_t(other)] = Root(body);
+        }
+      }
+      if (body < 0) {
+        body = int(parent_.size());
+        parent_.push_back(body);
+      }
+      piece.body = body;  // provisional, renumbered below
+      bodies_here.push_back(body);
+      range_here.push_back({piece.bottom_z, piece.top_z});
+    }
+    prev_ = bodies_here;
+    prev_range_ = range_here;
+  }
+
+  int Root(int body) { return Find(&parent_, body); }
+  size_t Provisional() const { return parent_.size(); }
+
+ private:
+  std::vector<int> parent_;  // appendage body -> its representative
+  std::vector<int> prev_;    // appendage pieces' bodies at the previous station
+  std::vector<std::pair<double, double>> prev_range_;
+};
+
+// One station's section, its canoe pieces and its appendage pieces (their
+// bodies given by the joiner).
+SectionStation BuildStation(const Group& group, const Halves& h, bool is_narrow,
+                            const orc::v1::StrippingRules& rules, BodyJoiner* joiner,
+                            const std::function<void(int, const std::string&)>& warn) {
+  SectionStation st;
+  const Station& rec = *h.starboard.station;
+  st.x = h.paired ? 0.5 * (h.starboard.station->x_m() + h.port.station->x_m()) : rec.x_m();
+  st.source_line = std::min(h.starboard.station->source_line(), h.port.station->source_line());
+  st.number = group.number;
+  st.paired = h.paired;
+  st.code = h.starboard.station->code() != orc::v1::STATION_CODE_NONE ? h.starboard.station->code()
+                                                                       : h.port.station->code();
+  auto sheer = [](const Station& s) {
+    const auto& p = s.points(std::min(s.sheer_index(), s.points_size() - 1));
+    return Point2{p.y_m(), p.z_m()};
+  };
+  st.sheer_starboard = sheer(*h.starboard.station);
+  const Point2 port_sheer = sheer(*h.port.station);
+  st.sheer_port = {-port_sheer.y, port_sheer.z};
+  st.max_half_breadth = std::max(h.starboard.max_y, h.port.max_y);
+
+  bool has[17] = {};
+  for (int c = 0; c <= 16; ++c) has[c] = h.starboard.has_code[c] || h.port.has_code[c];
+  const bool clip_whole = has[14] || (is_narrow && !has[13]);
+  const bool never_clip = has[15];
+
+  StationSplit s = SplitHalf(h.starboard, clip_whole, never_clip, rules);
+  StationSplit p = h.paired ? SplitHalf(h.port, clip_whole, never_clip, rules) : s;
+  if (h.paired && (s.canoe.size() != p.canoe.size() || s.appendages.size() != p.appendages.size())) {
+    warn(st.source_line, "station " + std::to_string(st.number) +
+                             ": port and starboard sections split into different pieces (" +
+                             std::to_string(s.canoe.size() + s.appendages.size()) + " and " +
+                             std::to_string(p.canoe.size() + p.appendages.size()) +
+                             ") — the starboard section is used for both sides");
+    p = s;
+  }
+  st.clipped_whole = s.clipped_whole;
+  st.clipped_at_point = s.clipped_at_point || p.clipped_at_point;
+  st.never_clipped = s.never_clipped;
+  for (size_t k = 0; k < s.canoe.size(); ++k) {
+    if (s.canoe[k].points.empty()) continue;
+    st.pieces.push_back(MakePiece(s.canoe[k], p.canoe[k], 0));
+  }
+  const size_t first_appendage = st.pieces.size();
+  for (size_t k = 0; k < s.appendages.size(); ++k) {
+    st.pieces.push_back(MakePiece(s.appendages[k], p.appendages[k], -1));
+  }
+  joiner->Join(s, &st.pieces, first_appendage);
+  return st;
+}
+
+// A stripped body of no width anywhere (a stem or stern edge drawn as a
+// line) is dropped; the others are renumbered 1.. in order of first
+// appearance, and each body's first and last station recorded.
+void NumberBodies(BodyJoiner* joiner, HullGeometry* geometry) {
+  std::vector<double> body_area(joiner->Provisional(), 0.0);
+  for (const SectionStation& st : geometry->stations) {
+    for (const Piece& piece : st.pieces) {
+      if (!piece.closed_surface) body_area[size_t(joiner->Root(piece.body))] += ContourArea(piece.contour);
+    }
+  }
+  for (SectionStation& st : geometry->stations) {
+    std::erase_if(st.pieces, [&](const Piece& piece) {
+      return !piece.closed_surface && body_area[size_t(joiner->Root(piece.body))] < kMinPieceArea;
+    });
+  }
+  std::vector<int> index(joiner->Provisional(), -1);
+  for (SectionStation& st : geometry->stations) {
+    for (Piece& piece : st.pieces) {
+      if (piece.closed_surface) continue;  // canoe body
+      const int root = joiner->Root(piece.body);
+      if (index[size_t(root)] < 0) {
+        index[size_t(root)] = int(geometry->bodies.size());
+        geometry->bodies.push_back({BodyKind::kSkeg, "", -1, -1});
+      }
+      piece.body = index[size_t(root)];
+    }
+  }
+  for (size_t i = 0; i < geometry->stations.size(); ++i) {
+    for (const Piece& piece : geometry->stations[i].pieces) {
+      Body& b = geometry->bodies[size_t(piece.body)];
+      if (b.first_station < 0) b.first_station = int(i);
+      b.last_station = int(i);
+    }
+  }
+}
+
 }  // namespace
 
 const char* BodyKindName(BodyKind kind) {
@@ -245,208 +439,21 @@ std::vector<int> HullGeometry::StationsOf(int body) const {
   return out;
 }
 
-HullGeometry BuildGeometry(const orc::v1::Hull& hull, const orc::v1::StrippingRules& rules,
-                           const std::string& file, std::vector<std::string>* warnings) {
-  auto warn = [&](int line, const std::string& what) {
-    if (warnings) warnings->push_back(file + ":" + std::to_string(line) + ": " + what);
-  };
-
-  // Group the stations: a port and a starboard record at the same X are one
-  // station measured on both sides; anything else at the same X is a step.
-  struct Group {
-    const Station* starboard = nullptr;
-    const Station* port = nullptr;
-    const Station* both = nullptr;
-    int number = 0;
-  };
-  std::vector<Group> groups;
-  for (int i = 0; i < hull.stations_size(); ++i) {
-    const Station& s = hull.stations(i);
-    if (!groups.empty()) {
-      Group& g = groups.back();
-      const Station* any = g.both ? g.both : g.starboard ? g.starboard : g.port;
-      const bool same_x = std::fabs(any->x_m() - s.x_m()) < kSameX;
-      if (same_x && !g.both && s.side() == orc::v1::STATION_SIDE_PORT && !g.port && g.starboard) {
-        g.port = &s;
-        continue;
-      }
-      if (same_x && !g.both && s.side() == orc::v1::STATION_SIDE_STARBOARD && !g.starboard &&
-          g.port) {
-        g.starboard = &s;
-        continue;
-      }
-    }
-    Group g;
-    g.number = i + 1;
-    if (s.side() == orc::v1::STATION_SIDE_PORT) {
-      g.port = &s;
-    } else if (s.side() == orc::v1::STATION_SIDE_STARBOARD) {
-      g.starboard = &s;
-    } else {
-      g.both = &s;
-    }
-    groups.push_back(g);
-  }
-
-  HullGeometry geometry;
-  geometry.loa_m = hull.header().loa_m();
-  struct Halves {
-    Half starboard, port;
-    bool paired = false;
-  };
-  std::vector<Halves> halves(groups.size());
-  for (size_t i = 0; i < groups.size(); ++i) {
-    const Group& g = groups[i];
-    const Station* one = g.both ? g.both : g.starboard ? g.starboard : g.port;
-    halves[i].paired = g.starboard && g.port;
-    halves[i].starboard = MakeHalf(g.starboard ? *g.starboard : *one);
-    halves[i].port = MakeHalf(g.port ? *g.port : *one);
-    geometry.bmax_m =
-        std::max(geometry.bmax_m, halves[i].starboard.max_y + halves[i].port.max_y);
-  }
-
-  // Stations ahead of the first full-width one taper to the stem.
-  const double narrow = rules.narrow_station_fraction() * geometry.bmax_m;
-  size_t first_wide = 0;
-  while (first_wide < groups.size() &&
-         halves[first_wide].starboard.max_y + halves[first_wide].port.max_y < narrow) {
-    ++first_wide;
-  }
-
-  geometry.bodies.push_back({BodyKind::kCanoe, "canoe body", -1, -1});
-  std::vector<int> parent;             // appendage body -> its representative
-  std::vector<std::vector<int>> prev;  // appendage pieces' bodies at the previous station
-  std::vector<std::pair<double, double>> prev_range;
-
-  for (size_t i = 0; i < groups.size(); ++i) {
-    const Halves& h = halves[i];
-    SectionStation st;
-    const Station& rec = *h.starboard.station;
-    st.x = h.paired ? 0.5 * (h.starboard.station->x_m() + h.port.station->x_m()) : rec.x_m();
-    st.source_line = std::min(h.starboard.station->source_line(), h.port.station->source_line());
-    st.number = groups[i].number;
-    st.paired = h.paired;
-    st.code = h.starboard.station->code() != orc::v1::STATION_CODE_NONE ? h.starboard.station->code()
-                                                                         : h.port.station->code();
-    auto sheer = [](const Station& s) {
-      const auto& p = s.points(std::min(s.sheer_index(), s.points_size() - 1));
-      return Point2{p.y_m(), p.z_m()};
-    };
-    st.sheer_starboard = sheer(*h.starboard.station);
-    const Point2 port_sheer = sheer(*h.port.station);
-    st.sheer_port = {-port_sheer.y, port_sheer.z};
-    st.max_half_breadth = std::max(h.starboard.max_y, h.port.max_y);
-
-    bool has[17] = {};
-    for (int c = 0; c <= 16; ++c) has[c] = h.starboard.has_code[c] || h.port.has_code[c];
-    const double width = h.starboard.max_y + h.port.max_y;
-    const bool is_narrow = width < narrow && i >= first_wide && !has[13];
-    const bool clip_whole = has[14] || is_narrow;
-    const bool never_clip = has[15];
-
-    StationSplit s = SplitHalf(h.starboard, clip_whole, never_clip, rules);
-    StationSplit p = h.paired ? SplitHalf(h.port, clip_whole, never_clip, rules) : s;
-    if (h.paired && (s.canoe.size() != p.canoe.size() || s.appendages.size() != p.appendages.size())) {
-      warn(st.source_line, "station " + std::to_string(st.number) +
-                               ": port and starboard sections split into different pieces (" +
-                               std::to_string(s.canoe.size() + s.appendages.size()) + " and " +
-                               std::to_string(p.canoe.size() + p.appendages.size()) +
-                               ") — the starboard section is used for both sides");
-      p = s;
-    }
-    st.clipped_whole = s.clipped_whole;
-    st.clipped_at_point = s.clipped_at_point || p.clipped_at_point;
-    st.never_clipped = s.never_clipped;
-    for (size_t k = 0; k < s.canoe.size(); ++k) {
-      if (s.canoe[k].points.empty()) continue;
-      st.pieces.push_back(MakePiece(s.canoe[k], p.canoe[k], 0));
-    }
-
-    // Join the appendage pieces to the bodies of the previous station.
-    std::vector<int> bodies_here;
-    std::vector<std::pair<double, double>> range_here;
-    for (size_t k = 0; k < s.appendages.size(); ++k) {
-      Piece piece = MakePiece(s.appendages[k], p.appendages[k], -1);
-      int body = -1;
-      if (k > 0 && s.hole_above[k - 1] && !bodies_here.empty()) body = bodies_here.back();
-      for (size_t q = 0; q < prev.size(); ++q) {
-        const bool overlaps = piece.bottom_z < prev_range[q].second + kOverlapZ &&
-                              piece.top_z > prev_range[q].first - kOverlapZ;
-        if (!overlaps) continue;
-        const int other = Find(&parent, prev[q][0]);
-        if (body < 0) {
-          body = other;
-        } else if (Find(&parent, body) != other) {
-          parent[size_t(other)] = Find(&parent, body);
-        }
-      }
-      if (body < 0) {
-        body = int(parent.size());
-        parent.push_back(body);
-      }
-      piece.body = body;  // provisional, renumbered below
-      bodies_here.push_back(body);
-      range_here.push_back({piece.bottom_z, piece.top_z});
-      st.pieces.push_back(std::move(piece));
-    }
-    prev.clear();
-    for (int b : bodies_here) prev.push_back({b});
-    prev_range = range_here;
-    geometry.stations.push_back(std::move(st));
-  }
-
-  // A stripped body of no width anywhere (a stem or stern edge drawn as a
-  // line) is dropped.
-  std::vector<double> body_area(parent.size(), 0.0);
-  for (const SectionStation& st : geometry.stations) {
-    for (const Piece& piece : st.pieces) {
-      if (!piece.closed_surface) body_area[size_t(Find(&parent, piece.body))] += ContourArea(piece.contour);
-    }
-  }
-  for (SectionStation& st : geometry.stations) {
-    std::erase_if(st.pieces, [&](const Piece& piece) {
-      return !piece.closed_surface && body_area[size_t(Find(&parent, piece.body))] < kMinPieceArea;
-    });
-  }
-  // Renumber the appendage bodies 1.. in order of first appearance.
-  std::vector<int> index(parent.size(), -1);
-  for (SectionStation& st : geometry.stations) {
-    for (Piece& piece : st.pieces) {
-      if (piece.closed_surface) continue;  // canoe body
-      const int root = Find(&parent, piece.body);
-      if (index[size_t(root)] < 0) {
-        index[size_t(root)] = int(geometry.bodies.size());
-        geometry.bodies.push_back({BodyKind::kSkeg, "", -1, -1});
-      }
-      piece.body = index[size_t(root)];
-    }
-  }
-  for (size_t i = 0; i < geometry.stations.size(); ++i) {
-    for (const Piece& piece : geometry.stations[i].pieces) {
-      Body& b = geometry.bodies[size_t(piece.body)];
-      if (b.first_station < 0) b.first_station = int(i);
-      b.last_station = int(i);
-    }
-  }
-
-  // Name the stripped bodies: the aftmost in the aft part of the canoe body
-  // is the rudder, the deepest of the others the keel.
-  const Body& canoe = geometry.bodies[0];
-  if (canoe.first_station < 0) {
-    return geometry;
-  }
-  const double x0 = geometry.stations[size_t(canoe.first_station)].x;
-  const double x1 = geometry.stations[size_t(canoe.last_station)].x;
+void NameStrippedBodies(const orc::v1::StrippingRules& rules, HullGeometry* geometry) {
+  const Body& canoe = geometry->bodies[0];
+  if (canoe.first_station < 0) return;
+  const double x0 = geometry->stations[size_t(canoe.first_station)].x;
+  const double x1 = geometry->stations[size_t(canoe.last_station)].x;
   const double rudder_from = x1 - rules.rudder_zone_aft_fraction() * (x1 - x0);
-  const size_t nb = geometry.bodies.size();
+  const size_t nb = geometry->bodies.size();
   std::vector<double> centre(nb, 0), bottom(nb, 0);
   for (size_t b = 1; b < nb; ++b) {
-    const Body& body = geometry.bodies[b];
-    centre[b] = 0.5 * (geometry.stations[size_t(body.first_station)].x +
-                       geometry.stations[size_t(body.last_station)].x);
+    const Body& body = geometry->bodies[b];
+    centre[b] = 0.5 * (geometry->stations[size_t(body.first_station)].x +
+                       geometry->stations[size_t(body.last_station)].x);
     bottom[b] = 1e300;
     for (int i = body.first_station; i <= body.last_station; ++i) {
-      for (const Piece& piece : geometry.stations[size_t(i)].pieces) {
+      for (const Piece& piece : geometry->stations[size_t(i)].pieces) {
         if (piece.body == int(b)) bottom[b] = std::min(bottom[b], piece.bottom_z);
       }
     }
@@ -460,7 +467,7 @@ HullGeometry BuildGeometry(const orc::v1::Hull& hull, const orc::v1::StrippingRu
   }
   int skegs = 0;
   for (size_t b = 1; b < nb; ++b) {
-    Body& body = geometry.bodies[b];
+    Body& body = geometry->bodies[b];
     if (int(b) == keel) {
       body.kind = BodyKind::kKeel;
       body.name = "keel";
@@ -472,6 +479,32 @@ HullGeometry BuildGeometry(const orc::v1::Hull& hull, const orc::v1::StrippingRu
       body.name = "skeg " + std::to_string(++skegs);
     }
   }
+}
+
+HullGeometry BuildGeometry(const orc::v1::Hull& hull, const orc::v1::StrippingRules& rules,
+                           const std::string& file, std::vector<std::string>* warnings) {
+  auto warn = [&](int line, const std::string& what) {
+    if (warnings) warnings->push_back(file + ":" + std::to_string(line) + ": " + what);
+  };
+  const std::vector<Group> groups = GroupStations(hull);
+  const std::vector<Halves> halves = HalvesOf(groups);
+  HullGeometry geometry;
+  geometry.loa_m = hull.header().loa_m();
+  for (const Halves& h : halves) geometry.bmax_m = std::max(geometry.bmax_m, h.Width());
+
+  // Stations ahead of the first full-width one taper to the stem.
+  const double narrow = rules.narrow_station_fraction() * geometry.bmax_m;
+  size_t first_wide = 0;
+  while (first_wide < halves.size() && halves[first_wide].Width() < narrow) ++first_wide;
+
+  geometry.bodies.push_back({BodyKind::kCanoe, "canoe body", -1, -1});
+  BodyJoiner joiner;
+  for (size_t i = 0; i < groups.size(); ++i) {
+    const bool is_narrow = halves[i].Width() < narrow && i >= first_wide;
+    geometry.stations.push_back(BuildStation(groups[i], halves[i], is_narrow, rules, &joiner, warn));
+  }
+  NumberBodies(&joiner, &geometry);
+  NameStrippedBodies(rules, &geometry);
   return geometry;
 }
 

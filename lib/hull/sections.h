@@ -89,4 +89,10 @@ struct HullGeometry {
 HullGeometry BuildGeometry(const orc::v1::Hull& hull, const orc::v1::StrippingRules& rules,
                            const std::string& file, std::vector<std::string>* warnings);
 
+// The last step of BuildGeometry: names the stripped bodies (bodies 1..,
+// their stations set). The aftmost one centred in the aft part of the canoe
+// body (rules.rudder_zone_aft_fraction) is the rudder, the deepest of the
+// others the keel, the rest skegs numbered from forward.
+void NameStrippedBodies(const orc::v1::StrippingRules& rules, HullGeometry* geometry);
+
 }  // namespace orc::hull

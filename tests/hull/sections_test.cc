@@ -53,6 +53,25 @@ TEST(Stripping, FinKeelAndRudderLeaveTheBoxAsCanoeBody) {
   EXPECT_NEAR(rudder.volume, b.rudder_thickness * b.rudder_span * (b.rudder_x1 - b.rudder_x0), 1e-9);
 }
 
+// The naming step alone: the aftmost body centred in the aft
+// rudder_zone_aft_fraction of the canoe body is the rudder; with no zone
+// there is no rudder, and the body behind the keel is a skeg.
+TEST(Stripping, NamingTakesTheRudderFromTheAftZone) {
+  HullGeometry g = Build(orc::testing::BoxHull(Appended()));
+  const int keel = BodyOf(g, BodyKind::kKeel), rudder = BodyOf(g, BodyKind::kRudder);
+  ASSERT_GT(keel, 0);
+  ASSERT_GT(rudder, 0);
+  orc::v1::StrippingRules rules = Stripping();
+  rules.set_rudder_zone_aft_fraction(0);
+  NameStrippedBodies(rules, &g);
+  EXPECT_EQ(g.Count(BodyKind::kRudder), 0);
+  EXPECT_EQ(g.bodies[size_t(keel)].name, "keel");
+  EXPECT_EQ(g.bodies[size_t(rudder)].name, "skeg 1");
+  NameStrippedBodies(Stripping(), &g);
+  EXPECT_EQ(g.bodies[size_t(rudder)].kind, BodyKind::kRudder);
+  EXPECT_EQ(g.bodies[size_t(rudder)].name, "rudder");
+}
+
 TEST(Stripping, AppendageRootsAndWettedAreas) {
   const BoxSpec b = Appended();
   const HullGeometry g = Build(orc::testing::BoxHull(b));
