@@ -139,18 +139,11 @@ ImpliedWind Implied(const CourseCurve& curve, double s_per_nm, double lo, double
   return {hi, +1};
 }
 
-}  // namespace
+using CertificatesByRef = std::map<std::string, const RaceCertificate*>;
 
-double CourseDistance(const orc::v1::Course& course) {
-  if (course.kind() != CourseKind::COURSE_KIND_CONSTRUCTED) return course.distance_nm();
-  double d = 0;
-  for (const auto& leg : course.legs()) d += leg.distance_nm();
-  return d;
-}
-
-void CheckRace(const io::TextInput& input, const Race& race,
-               const std::vector<RaceCertificate>& certificates, const RatingRules& rules) {
-  std::map<std::string, const RaceCertificate*> by_ref;
+// Every certificate has a RefNo of its own and a usable allowance table.
+CertificatesByRef IndexCertificates(const std::vector<RaceCertificate>& certificates) {
+  CertificatesByRef by_ref;
   for (const RaceCertificate& c : certificates) {
     const std::string& ref = c.certificate.identity().ref_no();
     if (ref.empty()) throw InputError(c.path, 0, "no RefNo — expected identity.ref_no");
@@ -162,8 +155,12 @@ void CheckRace(const io::TextInput& input, const Race& race,
     const std::string problem = rating::TableProblem(c.certificate.allowances());
     if (!problem.empty()) throw InputError(c.path, 0, "allowance table: " + problem);
   }
+  return by_ref;
+}
+
+// The course's kind, and a constructed course's legs.
+void CheckCourse(const io::TextInput& input, const Race& race) {
   const auto& course = race.course();
-  const ScoringMethod method = race.method();
   using K = CourseKind;
   if (course.kind() == K::COURSE_KIND_UNSPECIFIED) {
     input.Fail("course.kind", "missing — expected WINDWARD_LEEWARD, ALL_PURPOSE, COASTAL, "
@@ -189,6 +186,13 @@ void CheckRace(const io::TextInput& input, const Race& race,
   } else if (!course.legs().empty()) {
     input.Fail("course.legs", "legs on a course that is not constructed — expected kind COURSE_KIND_CONSTRUCTED");
   }
+}
+
+// The method, and what it needs of the course and the wind.
+void CheckMethod(const io::TextInput& input, const Race& race, const RatingRules& rules) {
+  const auto& course = race.course();
+  const ScoringMethod method = race.method();
+  using K = CourseKind;
   if (method == ScoringMethod::SCORING_METHOD_UNSPECIFIED) {
     input.Fail("method", "missing — expected SCORING_METHOD_TIME_ON_DISTANCE, _TIME_ON_TIME, "
                          "_TRIPLE_NUMBER or _PERFORMANCE_CURVE");
@@ -230,6 +234,14 @@ void CheckRace(const io::TextInput& input, const Race& race,
       race.triple() == TripleRange::TRIPLE_RANGE_UNSPECIFIED && race.wind_speed_kt() == 0) {
     input.Fail("triple", "missing — expected TRIPLE_RANGE_LOW, _MEDIUM or _HIGH, or wind_speed_kt");
   }
+}
+
+// Every entry names one given certificate once, with a time if it finished
+// and none if not, and the scratch boat is entered.
+void CheckEntries(const io::TextInput& input, const Race& race,
+                  const std::vector<RaceCertificate>& certificates, const CertificatesByRef& by_ref) {
+  const auto& course = race.course();
+  const bool single = course.kind() == CourseKind::COURSE_KIND_SINGLE_NUMBER;
   if (race.entries().empty()) input.Fail("entries", "none — expected at least one boat");
   std::set<std::string> entered;
   for (int i = 0; i < race.entries_size(); ++i) {
@@ -275,16 +287,10 @@ void CheckRace(const io::TextInput& input, const Race& race,
   }
 }
 
-orc::v1::Results RunScore(const RatingRules& rules, const Race& race,
-                          const std::vector<RaceCertificate>& certificates) {
-  std::map<std::string, const orc::v1::Certificate*> by_ref;
-  for (const RaceCertificate& c : certificates) by_ref[c.certificate.identity().ref_no()] = &c.certificate;
-  const double distance = CourseDistance(race.course());
-  const bool pcs = race.method() == ScoringMethod::SCORING_METHOD_PERFORMANCE_CURVE;
+using ByRef = std::map<std::string, const orc::v1::Certificate*>;
 
-  orc::v1::Results out;
-  out.set_race_name(race.name());
-  out.set_distance_nm(distance);
+// One result row an entry, in entry order, before scoring.
+std::vector<orc::v1::Result> EntryRows(const Race& race, const ByRef& by_ref) {
   std::vector<orc::v1::Result> rows;
   for (const auto& e : race.entries()) {
     const orc::v1::Certificate& c = *by_ref.at(e.certificate());
@@ -296,67 +302,82 @@ orc::v1::Results RunScore(const RatingRules& rules, const Race& race,
     if (Finished(e)) r.set_elapsed_s(Elapsed(e));
     rows.push_back(r);
   }
+  return rows;
+}
 
+// Time on Distance, Time on Time or triple number: one coefficient a boat.
+void CorrectByCoefficient(const RatingRules& rules, const Race& race, const ByRef& by_ref,
+                          double distance, std::vector<orc::v1::Result>* rows,
+                          orc::v1::Results* out) {
   std::string what;
-  if (!pcs) {
-    std::vector<double> coefficient;
-    for (const auto& e : race.entries()) {
-      coefficient.push_back(Coefficient(rules, race, *by_ref.at(e.certificate()), &what));
-    }
-    const double lowest = *std::min_element(coefficient.begin(), coefficient.end());
-    const bool tod = race.method() == ScoringMethod::SCORING_METHOD_TIME_ON_DISTANCE;
-    for (size_t i = 0; i < rows.size(); ++i) {
-      rows[i].set_coefficient(coefficient[i]);
-      if (rows[i].status() != EntryStatus::ENTRY_STATUS_FINISHED) continue;
-      const double et = rows[i].elapsed_s();
-      rows[i].set_corrected_s(tod ? et - (coefficient[i] - lowest) * distance  // eq 8.1-8.2
-                                  : coefficient[i] * et);                      // eq 8.3, 8.4
-    }
-    out.set_coefficient_name(tod ? "ToD s/NM" : "ToT");
-    out.set_method(std::string(tod ? "Time on Distance" : "Time on Time") + ", " + what +
-                   (tod ? ", " + Words(distance) + " NM, against the lowest ToD " +
-                              Words(lowest) + " s/NM"
-                        : ""));
-  } else {
-    const double lo = rules.scoring().pcs_min_wind_kt(), hi = rules.scoring().pcs_max_wind_kt();
-    std::vector<CourseCurve> curves;
-    for (const auto& e : race.entries()) {
-      curves.emplace_back(rules, *by_ref.at(e.certificate()), race.course());
-    }
-    size_t scratch = 0;
-    for (size_t i = 0; i < rows.size(); ++i) {
-      const auto& s = by_ref.at(race.entries(int(i)).certificate())->scoring();
-      const auto& best = by_ref.at(race.entries(int(scratch)).certificate())->scoring();
-      if (race.scratch().empty() ? s.gph_s_per_nm() < best.gph_s_per_nm()
-                                 : rows[i].ref_no() == race.scratch()) {
-        scratch = i;
-      }
-    }
-    out.set_scratch_ref_no(rows[scratch].ref_no());
-    out.set_coefficient_name("allowance s/NM");
-    for (size_t i = 0; i < rows.size(); ++i) {
-      orc::v1::Result& r = rows[i];
-      if (r.status() != EntryStatus::ENTRY_STATUS_FINISHED) continue;
-      const ImpliedWind w = Implied(curves[i], r.elapsed_s() / distance, lo, hi);
-      r.set_implied_wind_kt(w.kt);
-      r.set_implied_wind_held(w.held != 0);
-      r.set_coefficient(curves[i](w.kt));
-      r.set_corrected_s(r.elapsed_s() * curves[scratch](w.kt) / curves[i](w.kt));
-      if (w.held < 0) {
-        r.set_note("slower than its " + Words(lo) + " kt allowance: implied wind held at " +
-                   Words(lo) + " kt, corrected by the allowance ratio there");
-      } else if (w.held > 0) {
-        r.set_note("faster than its " + Words(hi) + " kt allowance: implied wind held at " +
-                   Words(hi) + " kt, corrected by the allowance ratio there");
-      }
-    }
-    out.set_method("Performance curve, " + std::string(CourseName(race.course().kind())) + ", " +
-                   Words(distance) + " NM, implied wind within " + Words(lo) + ".." +
-                   Words(hi) + " kt, scratch " + rows[scratch].ref_no() +
-                   (race.scratch().empty() ? " (lowest GPH)" : ""));
+  std::vector<double> coefficient;
+  for (const auto& e : race.entries()) {
+    coefficient.push_back(Coefficient(rules, race, *by_ref.at(e.certificate()), &what));
   }
+  const double lowest = *std::min_element(coefficient.begin(), coefficient.end());
+  const bool tod = race.method() == ScoringMethod::SCORING_METHOD_TIME_ON_DISTANCE;
+  for (size_t i = 0; i < rows->size(); ++i) {
+    orc::v1::Result& r = (*rows)[i];
+    r.set_coefficient(coefficient[i]);
+    if (r.status() != EntryStatus::ENTRY_STATUS_FINISHED) continue;
+    const double et = r.elapsed_s();
+    r.set_corrected_s(tod ? et - (coefficient[i] - lowest) * distance  // eq 8.1-8.2
+                          : coefficient[i] * et);                      // eq 8.3, 8.4
+  }
+  out->set_coefficient_name(tod ? "ToD s/NM" : "ToT");
+  out->set_method(std::string(tod ? "Time on Distance" : "Time on Time") + ", " + what +
+                  (tod ? ", " + Words(distance) + " NM, against the lowest ToD " + Words(lowest) +
+                             " s/NM"
+                       : ""));
+}
 
-  // Places by corrected time to the second; ties share a place.
+// Performance-curve scoring: each finisher's implied wind on its course
+// curve, corrected by the scratch boat's allowance there.
+void CorrectByPerformanceCurve(const RatingRules& rules, const Race& race, const ByRef& by_ref,
+                               double distance, std::vector<orc::v1::Result>* rows,
+                               orc::v1::Results* out) {
+  const double lo = rules.scoring().pcs_min_wind_kt(), hi = rules.scoring().pcs_max_wind_kt();
+  std::vector<CourseCurve> curves;
+  for (const auto& e : race.entries()) {
+    curves.emplace_back(rules, *by_ref.at(e.certificate()), race.course());
+  }
+  size_t scratch = 0;
+  for (size_t i = 0; i < rows->size(); ++i) {
+    const auto& s = by_ref.at(race.entries(int(i)).certificate())->scoring();
+    const auto& best = by_ref.at(race.entries(int(scratch)).certificate())->scoring();
+    if (race.scratch().empty() ? s.gph_s_per_nm() < best.gph_s_per_nm()
+                               : (*rows)[i].ref_no() == race.scratch()) {
+      scratch = i;
+    }
+  }
+  out->set_scratch_ref_no((*rows)[scratch].ref_no());
+  out->set_coefficient_name("allowance s/NM");
+  for (size_t i = 0; i < rows->size(); ++i) {
+    orc::v1::Result& r = (*rows)[i];
+    if (r.status() != EntryStatus::ENTRY_STATUS_FINISHED) continue;
+    const ImpliedWind w = Implied(curves[i], r.elapsed_s() / distance, lo, hi);
+    r.set_implied_wind_kt(w.kt);
+    r.set_implied_wind_held(w.held != 0);
+    r.set_coefficient(curves[i](w.kt));
+    r.set_corrected_s(r.elapsed_s() * curves[scratch](w.kt) / curves[i](w.kt));
+    if (w.held < 0) {
+      r.set_note("slower than its " + Words(lo) + " kt allowance: implied wind held at " +
+                 Words(lo) + " kt, corrected by the allowance ratio there");
+    } else if (w.held > 0) {
+      r.set_note("faster than its " + Words(hi) + " kt allowance: implied wind held at " +
+                 Words(hi) + " kt, corrected by the allowance ratio there");
+    }
+  }
+  out->set_method("Performance curve, " + std::string(CourseName(race.course().kind())) + ", " +
+                  Words(distance) + " NM, implied wind within " + Words(lo) + ".." + Words(hi) +
+                  " kt, scratch " + (*rows)[scratch].ref_no() +
+                  (race.scratch().empty() ? " (lowest GPH)" : ""));
+}
+
+// Places by corrected time to the second (ties share a place), finishers
+// first, then the boats that did not finish with entries + 1 points.
+void PlaceAndList(std::vector<orc::v1::Result>* rows_in, orc::v1::Results* out) {
+  std::vector<orc::v1::Result>& rows = *rows_in;
   std::vector<size_t> finishers, others;
   for (size_t i = 0; i < rows.size(); ++i) {
     (rows[i].status() == EntryStatus::ENTRY_STATUS_FINISHED ? finishers : others).push_back(i);
@@ -373,19 +394,53 @@ orc::v1::Results RunScore(const RatingRules& rules, const Race& race,
     const bool same_as_next = k + 1 < finishers.size() && second(finishers[k]) == second(finishers[k + 1]);
     r.set_tied(same_as_before || same_as_next);
   }
-  for (size_t i : finishers) *out.add_results() = rows[i];
+  for (size_t i : finishers) *out->add_results() = rows[i];
   for (size_t i : others) {
     orc::v1::Result& r = rows[i];
     r.set_points(double(rows.size()) + 1);  // RRS A5.2
     r.set_note(StatusName(r.status()));
-    *out.add_results() = r;
+    *out->add_results() = r;
   }
   if (std::any_of(rows.begin(), rows.end(), [](const auto& r) { return r.tied(); })) {
-    out.add_notes("Equal corrected times to the second share a place; the next place is skipped.");
+    out->add_notes("Equal corrected times to the second share a place; the next place is skipped.");
   }
   if (!others.empty()) {
-    out.add_notes("Boats that did not finish (DNF, DNS, DSQ, OCS) score entries + 1 points.");
+    out->add_notes("Boats that did not finish (DNF, DNS, DSQ, OCS) score entries + 1 points.");
   }
+}
+
+}  // namespace
+
+double CourseDistance(const orc::v1::Course& course) {
+  if (course.kind() != CourseKind::COURSE_KIND_CONSTRUCTED) return course.distance_nm();
+  double d = 0;
+  for (const auto& leg : course.legs()) d += leg.distance_nm();
+  return d;
+}
+
+void CheckRace(const io::TextInput& input, const Race& race,
+               const std::vector<RaceCertificate>& certificates, const RatingRules& rules) {
+  const CertificatesByRef by_ref = IndexCertificates(certificates);
+  CheckCourse(input, race);
+  CheckMethod(input, race, rules);
+  CheckEntries(input, race, certificates, by_ref);
+}
+
+orc::v1::Results RunScore(const RatingRules& rules, const Race& race,
+                          const std::vector<RaceCertificate>& certificates) {
+  ByRef by_ref;
+  for (const RaceCertificate& c : certificates) by_ref[c.certificate.identity().ref_no()] = &c.certificate;
+  const double distance = CourseDistance(race.course());
+  orc::v1::Results out;
+  out.set_race_name(race.name());
+  out.set_distance_nm(distance);
+  std::vector<orc::v1::Result> rows = EntryRows(race, by_ref);
+  if (race.method() == ScoringMethod::SCORING_METHOD_PERFORMANCE_CURVE) {
+    CorrectByPerformanceCurve(rules, race, by_ref, distance, &rows, &out);
+  } else {
+    CorrectByCoefficient(rules, race, by_ref, distance, &rows, &out);
+  }
+  PlaceAndList(&rows, &out);
   return out;
 }
 
