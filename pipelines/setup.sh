@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libprotobuf-dev
           protobuf-compiler libcli11-dev libgtest-dev libbenchmark-dev
-          slurmctld slurmd slurm-client)
+          python3 clang-format slurmctld slurmd slurm-client)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -105,3 +105,16 @@ if(benchmark_FOUND)
   target_compile_options(aero_bench PRIVATE ${ORC_WARNINGS})
   target_link_libraries(aero_bench PRIVATE orc_aero orc_io orc_test_support benchmark::benchmark)
 endif()
+
+# Generated tables of the rules data: scripts/hydro_tables.py makes them
+# again from their sources (those in ../shared when present) and fails when
+# lib/rules/orc-2026.txtpb no longer holds them.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME rules.hydro_tables
+    COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/hydro_tables.py check
+            ${PROJECT_SOURCE_DIR}/lib/rules/orc-2026.txtpb)
+  set_tests_properties(rules.hydro_tables PROPERTIES SKIP_RETURN_CODE 77)
+else()
+  message(WARNING "python3 not found: the check of the generated rules tables is not run")
+endif()

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Writes the large tables of the hydro rules data (lib/rules/orc-2026.txtpb)
-from their sources, as protobuf text to paste into the hydro section:
+from their sources, as protobuf text to paste into the hydro section, and
+checks that the rules file still holds what the sources give:
 
   hydro_tables.py rr-surfaces ../shared/data/orc-rules/rr-surfaces-2013.csv
       the 24 RR surfaces of 6.3.1 (2013 edition), one LVR row per line;
@@ -8,12 +9,24 @@ from their sources, as protobuf text to paste into the hydro section:
       the first network of Appendix B, with the lost Layer 1 weight
       (row 4) restored as 0 at position 2 (see stand_ins);
   hydro_tables.py wave-energy
-      the Figure 6.14 stand-in baselines (see stand_ins).
+      the Figure 6.14 stand-in baselines (see stand_ins);
+  hydro_tables.py check lib/rules/orc-2026.txtpb [SHARED_DIR]
+      every table above, regenerated, must appear verbatim in the rules
+      file. The wave-energy baselines need no source; the other two are
+      checked when SHARED_DIR (default: ../shared beside the checkout, or
+      $ORC_SHARED_DIR) holds their sources, and skipped with a message when
+      not. Exit 0 when all checked tables match, 1 when one is stale (edit
+      the rules file or the script so that they agree), 77 when no table
+      could be checked.
 
-The data live in the txtpb; this script only documents how they were made.
+The data live in the txtpb; this script documents how they were made and
+keeps them honest.
 """
+import contextlib
 import csv
+import io
 import math
+import os
 import sys
 
 
@@ -91,13 +104,54 @@ def wave_energy():
         print("      energy: [" + ", ".join(f"{e:.4f}" for e in energy) + "] }")
 
 
+def generated(kind, source=None):
+    """The text a command prints, as a string."""
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        {"rr-surfaces": rr_surfaces, "network": network, "wave-energy": wave_energy}[kind](
+            *([source] if source else []))
+    return out.getvalue()
+
+
+def check(rules_path, shared=None):
+    here = os.path.dirname(os.path.abspath(__file__))
+    if shared is None:
+        shared = os.environ.get("ORC_SHARED_DIR") or os.path.join(here, "..", "..", "shared")
+    rules = open(rules_path, encoding="utf-8").read()
+    tables = [
+        ("wave-energy", None),
+        ("rr-surfaces", os.path.join(shared, "data", "orc-rules", "rr-surfaces-2013.csv")),
+        ("network", os.path.join(shared, "reference", "orc-vpp-2026.txt")),
+    ]
+    checked, stale = 0, 0
+    for kind, source in tables:
+        if source is not None and not os.path.exists(source):
+            print(f"hydro_tables: {kind}: skipped, {source} is not present")
+            continue
+        text = generated(kind, source)
+        checked += 1
+        if text in rules:
+            print(f"hydro_tables: {kind}: {rules_path} holds it ({text.count(chr(10))} lines)")
+            continue
+        stale += 1
+        first = next(line for line in text.splitlines() if line not in rules)
+        print(f"hydro_tables: {kind}: {rules_path} is stale; first line it lacks:\n  {first[:160]}\n"
+              f"  regenerate with: scripts/hydro_tables.py {kind} {source or ''}".rstrip())
+    if stale:
+        return 1
+    return 0 if checked else 77
+
+
 if __name__ == "__main__":
-    kind = sys.argv[1]
+    kind = sys.argv[1] if len(sys.argv) > 1 else ""
     if kind == "rr-surfaces":
         rr_surfaces(sys.argv[2])
     elif kind == "network":
         network(sys.argv[2])
     elif kind == "wave-energy":
         wave_energy()
+    elif kind == "check":
+        sys.exit(check(sys.argv[2], sys.argv[3] if len(sys.argv) > 3 else None))
     else:
-        sys.exit("usage: hydro_tables.py rr-surfaces CSV | network SPEC | wave-energy")
+        sys.exit("usage: hydro_tables.py rr-surfaces CSV | network SPEC | wave-energy | "
+                 "check RULES [SHARED_DIR]")
