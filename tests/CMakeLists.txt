@@ -30,6 +30,10 @@ orc_test(core_test
 orc_test(io_test
   SOURCES io/stage_file_test.cc io/text_input_test.cc
   DEPS orc_io orc_rules)
+orc_test(rules_test
+  SOURCES rules/stand_ins_test.cc
+  DEPS orc_rules orc_io orc_proto)
+target_compile_definitions(rules_test PRIVATE ORC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 orc_test(offsets_test
   SOURCES offsets/off_parser_test.cc offsets/hullgen_test.cc
   DEPS orc_offsets)

@@ -8,8 +8,10 @@
 #include "lib/io/atomic_file.h"
 #include "lib/io/provenance.h"
 #include "lib/io/stage_file.h"
+#include "lib/rating/da_nmp.h"
 #include "lib/rating/rating_inputs.h"
 #include "lib/rules/rules.h"
+#include "lib/rules/stand_ins.h"
 #include "tools/common/tool.h"
 
 int main(int argc, char** argv) {
@@ -52,6 +54,8 @@ int main(int argc, char** argv) {
     in.RecordIn(&provenance);
     provenance.Rules(rules.id)
         .Options("ref_no=" + options.ref_no + "\nissue_date=" + options.issue_date);
+    provenance.StandInsOf(rated).StandIns(
+        orc::rules::StandInsIn(rules.rules, {orc::rating::kRulesRead}));
     provenance.StampInto(&certificate);
     orc::io::WriteStage(output, certificate);
     if (!html.empty()) {

@@ -9,6 +9,7 @@
 #include "lib/rating/da_nmp_input.h"
 #include "lib/rating/rating_inputs.h"
 #include "lib/rules/rules.h"
+#include "lib/rules/stand_ins.h"
 #include "tools/common/tool.h"
 
 namespace {
@@ -70,7 +71,8 @@ int main(int argc, char** argv) {
     orc::io::ProvenanceBuilder provenance(*orc::v1::Rated::descriptor(), "da-nmp");
     provenance.Input("polar", polar_sha);
     in.RecordIn(&provenance);
-    provenance.Rules(rules.id).Options("da=" + da);
+    provenance.Rules(rules.id).Options("da=" + da).StandInsOf(polar);
+    provenance.StandIns(orc::rules::StandInsIn(rules.rules, {orc::rating::kRulesRead}));
     for (const std::string& w : warnings) {
       provenance.Warning(w);
       tool.Warn(w);

@@ -13,6 +13,7 @@
 #include "lib/lpp/report.h"
 #include "lib/rig/sail_inventory.h"
 #include "lib/rules/rules.h"
+#include "lib/rules/stand_ins.h"
 #include "proto/hull.pb.h"
 #include "tools/common/tool.h"
 
@@ -78,7 +79,12 @@ int main(int argc, char** argv) {
     provenance.Input("hull", hull_sha);
     if (!boat_sha.empty()) provenance.Input("boat", boat_sha);
     if (!rules.file_sha256.empty()) provenance.Input("rules", rules.file_sha256);
-    provenance.Rules(rules.id).Options(options.Canonical());
+    provenance.Rules(rules.id).Options(options.Canonical()).StandInsOf(hull);
+    provenance.StandIns(orc::rules::StandInsIn(rules.rules, {orc::lpp::kRulesRead}));
+    if (!boat_sha.empty()) {
+      provenance.StandIns(orc::rules::StandInsIn(
+          rules.rules, {orc::boat::kRulesRead, orc::rig::kInventoryAreasRulesRead}));
+    }
     for (const std::string& w : result.warnings) {
       provenance.Warning(w);
       tool.Warn(w);

@@ -12,6 +12,7 @@
 #include "lib/io/stage_file.h"
 #include "lib/rig/lpp_adapter.h"
 #include "lib/rules/rules.h"
+#include "lib/rules/stand_ins.h"
 #include "tools/common/tool.h"
 
 int main(int argc, char** argv) {
@@ -59,7 +60,9 @@ int main(int argc, char** argv) {
     orc::io::ProvenanceBuilder provenance(*orc::v1::RigAnalysis::descriptor(), "riganal");
     provenance.Input("boat", boat.sha256).Input("hull", hull.sha256).Rules(rules.id);
     if (!rules.file_sha256.empty()) provenance.Input("rules", rules.file_sha256);
-    provenance.Options(options.Canonical());
+    provenance.Options(options.Canonical()).StandIns(hull.stand_ins);
+    provenance.StandIns(
+        orc::rules::StandInsIn(rules.rules, {orc::rig::kRulesRead, orc::boat::kRulesRead}));
     for (const std::string& w : result.warnings) {
       provenance.Warning(w);
       tool.Warn(w);

@@ -8,8 +8,10 @@
 #include "lib/io/provenance.h"
 #include "lib/io/stage_file.h"
 #include "lib/io/text_input.h"
+#include "lib/rating/da_nmp.h"
 #include "lib/rating/rules_check.h"
 #include "lib/rules/rules.h"
+#include "lib/rules/stand_ins.h"
 #include "lib/scoring/results_render.h"
 #include "lib/scoring/score.h"
 #include "tools/common/tool.h"
@@ -54,9 +56,11 @@ int main(int argc, char** argv) {
     std::vector<orc::scoring::RaceCertificate> certificates;
     orc::io::ProvenanceBuilder provenance(*orc::v1::Results::descriptor(), "score");
     provenance.Input("race", input.sha256()).Rules(rules.id);
+    provenance.StandIns(orc::rules::StandInsIn(rules.rules, {orc::rating::kRulesRead}));
     for (const std::string& path : certificate_paths) {
       orc::scoring::RaceCertificate c;
       provenance.Input("certificate", orc::io::ReadStageFile(path, &c.certificate));
+      provenance.StandInsOf(c.certificate);
       c.path = path;
       certificates.push_back(std::move(c));
     }

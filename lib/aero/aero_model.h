@@ -2,6 +2,7 @@
 
 #include <array>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "lib/aero/aero_constants.h"
@@ -66,6 +67,9 @@ struct AeroForces {
   // Evaluations of the sail set it took to find the centre of effort's wind.
   int wind_evaluations = 0;
 };
+
+// The parts of the rules data the aero model and ConfigurationFromRig read.
+inline constexpr std::string_view kRulesRead[] = {"aero", "rig.spinnaker"};
 
 // The aerodynamic force model of one sail configuration (chapter 5 in the
 // VPP loop, with the environment of chapter 7): built once per

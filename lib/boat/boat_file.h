@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "proto/boat.pb.h"
 #include "proto/rules.pb.h"
@@ -12,6 +13,9 @@ struct LoadedBoat {
   orc::v1::Boat boat;  // boat.defaulted lists the defaults applied
   std::string sha256;  // of the file's bytes, for the reader's Provenance
 };
+
+// The parts of the rules data ReadBoat reads: the defaults it applies.
+inline constexpr std::string_view kRulesRead[] = {"rig.mainsail.default_girths"};
 
 // Reads boat.txtpb (also .json or .pb by extension), validates it
 // (ValidateBoat) and applies the defaults that need no hull

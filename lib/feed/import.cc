@@ -4,7 +4,9 @@
 
 #include "lib/core/error.h"
 #include "lib/io/provenance.h"
+#include "lib/rating/da_nmp.h"
 #include "lib/rating/rules_check.h"
+#include "lib/rules/stand_ins.h"
 
 namespace orc::feed {
 
@@ -18,6 +20,7 @@ ImportResult RunImport(const std::vector<std::string>& paths, const rules::Loade
     FeedContents contents = ReadFeedFile(file, rules.rules.rating());
     io::ProvenanceBuilder provenance(*orc::v1::Certificate::descriptor(), "orcfeed");
     provenance.Input("feed", file.sha256).Rules(rules.id);
+    provenance.StandIns(rules::StandInsIn(rules.rules, {rating::kRulesRead}));
     for (FeedCertificate& c : contents.certificates) provenance.StampInto(&c.certificate);
     files.emplace_back(path, std::move(contents));
   }

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "lib/hydro/appendage_residuary.h"
@@ -66,6 +67,9 @@ struct HydroForces {
   double buoyancy_fraction = 1;       // of the conditions used (3.5.2)
   bool flying = false;                // the foils carry the whole weight (3.5.3)
 };
+
+// The parts of the rules data the hydro model and HydroParametersFrom read.
+inline constexpr std::string_view kRulesRead[] = {"hydro", "lpp.lengths.imsl_coefficient"};
 
 class HydroModel {
  public:

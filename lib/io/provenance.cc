@@ -2,6 +2,8 @@
 
 #include <google/protobuf/descriptor.h>
 
+#include <set>
+
 #include "lib/core/error.h"
 #include "lib/core/sha256.h"
 #include "lib/core/version.h"
@@ -39,6 +41,19 @@ ProvenanceBuilder& ProvenanceBuilder::Options(std::string_view canonical_options
 ProvenanceBuilder& ProvenanceBuilder::Warning(std::string_view warning) {
   provenance_.add_warnings(std::string(warning));
   return *this;
+}
+
+ProvenanceBuilder& ProvenanceBuilder::StandIns(const std::vector<std::string>& fields) {
+  std::set<std::string> all(provenance_.stand_ins().begin(), provenance_.stand_ins().end());
+  all.insert(fields.begin(), fields.end());
+  provenance_.clear_stand_ins();
+  for (const std::string& f : all) provenance_.add_stand_ins(f);
+  return *this;
+}
+
+ProvenanceBuilder& ProvenanceBuilder::StandInsOf(const google::protobuf::Message& input) {
+  const auto& listed = ProvenanceOf(input).stand_ins();
+  return StandIns(std::vector<std::string>(listed.begin(), listed.end()));
 }
 
 void ProvenanceBuilder::StampInto(google::protobuf::Message* message) const {

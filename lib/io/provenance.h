@@ -4,6 +4,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "proto/common.pb.h"
 
@@ -21,6 +22,10 @@ class ProvenanceBuilder {
   // The digest of a canonical rendering of the result-changing options.
   ProvenanceBuilder& Options(std::string_view canonical_options);
   ProvenanceBuilder& Warning(std::string_view warning);
+  // Adds stand-ins of the rules data by field path (kept sorted, each once).
+  ProvenanceBuilder& StandIns(const std::vector<std::string>& fields);
+  // Adds the stand-ins an input stage file's Provenance lists.
+  ProvenanceBuilder& StandInsOf(const google::protobuf::Message& input);
 
   const orc::v1::Provenance& provenance() const { return provenance_; }
   // Copies the provenance into field 1 of message (which must be of schema).

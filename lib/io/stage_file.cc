@@ -23,18 +23,18 @@ bool EndsWith(const std::string& s, std::string_view suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+std::string Version(const Provenance& p) {
+  return std::to_string(p.schema_major()) + "." + std::to_string(p.schema_minor());
+}
+
+}  // namespace
+
 const Provenance& ProvenanceOf(const pb::Message& message) {
   const pb::FieldDescriptor* field = message.GetDescriptor()->FindFieldByNumber(1);
   Check(field != nullptr && field->message_type() == Provenance::descriptor(),
         std::string(message.GetDescriptor()->full_name()) + " has no Provenance as field 1");
   return static_cast<const Provenance&>(message.GetReflection()->GetMessage(message, field));
 }
-
-std::string Version(const Provenance& p) {
-  return std::to_string(p.schema_major()) + "." + std::to_string(p.schema_minor());
-}
-
-}  // namespace
 
 Format FormatFromPath(const std::string& path) {
   if (EndsWith(path, ".pb")) return Format::kBinary;

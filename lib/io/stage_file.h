@@ -6,6 +6,8 @@
 #include <string>
 #include <string_view>
 
+#include "proto/common.pb.h"
+
 namespace orc::io {
 
 // On-disk forms of a stage file, chosen by file extension.
@@ -53,6 +55,10 @@ M ReadStage(const std::string& path) {
   ReadStageFile(path, &message);
   return message;
 }
+
+// The Provenance (field 1) of a stage message; InternalError for a message
+// that has none.
+const orc::v1::Provenance& ProvenanceOf(const google::protobuf::Message& message);
 
 // Reads any stage file, taking its type from the schema name in its
 // Provenance (every schema in proto/ is linked in).

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "lib/lpp/inputs.h"
@@ -15,6 +16,10 @@ struct LppResult {
   // What is odd but usable, also meant for the provenance (exit code 2).
   std::vector<std::string> warnings;
 };
+
+// The parts of the rules data RunLpp and InputsFromBoat read (for the
+// stand-ins an lpp.pb lists, rules::StandInsIn).
+inline constexpr std::string_view kRulesRead[] = {"lpp"};
 
 // The Lines Processing Program (chapter 4): strips the appendages, floats
 // the hull at the measured freeboards (or at the offsets' Z = 0), finds the

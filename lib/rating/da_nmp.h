@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "proto/boat.pb.h"
@@ -49,6 +50,10 @@ struct DaNmpOptions {
 
   bool IsValid(std::string* why) const;
 };
+
+// The part of the rules data the rating stages read: RunDaNmp, RunCertify,
+// RunScore and the feed's import and recomputation take rules.rating().
+inline constexpr std::string_view kRulesRead[] = {"rating"};
 
 // The rated polar (3.6.2): every speed of the solver's best polar, the beat
 // and run optima included, times (1 + RS %)(1 + NMP %), then divided by

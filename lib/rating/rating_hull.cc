@@ -5,8 +5,8 @@
 
 #include "lib/core/error.h"
 #include "lib/core/text.h"
-#include "lib/io/stage_file.h"
 #include "lib/core/sha256.h"
+#include "lib/io/stage_file.h"
 #include "proto/lpp.pb.h"
 #include "proto/rated.pb.h"
 
@@ -56,6 +56,8 @@ LoadedRatingHull ReadRatingHull(const std::string& path) {
   LoadedRatingHull loaded;
   const std::unique_ptr<google::protobuf::Message> file = io::ReadAnyStage(path);
   loaded.sha256 = Sha256Hex(ReadFileBytes(path));
+  const orc::v1::Provenance& provenance = io::ProvenanceOf(*file);
+  loaded.stand_ins.assign(provenance.stand_ins().begin(), provenance.stand_ins().end());
   if (const auto* lpp = dynamic_cast<const orc::v1::Lpp*>(file.get())) {
     loaded.hull = FromLpp(*lpp);
   } else if (const auto* in = dynamic_cast<const orc::v1::RatingHullInputs*>(file.get())) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace orc::rating {
 
@@ -20,7 +21,8 @@ struct RatingHull {
 
 struct LoadedRatingHull {
   RatingHull hull;
-  std::string sha256;  // of the file's bytes
+  std::string sha256;                  // of the file's bytes
+  std::vector<std::string> stand_ins;  // those the file's Provenance lists
 };
 
 // Reads lpp.pb (orc.v1.Lpp) or an orc.v1.RatingHullInputs file (for a

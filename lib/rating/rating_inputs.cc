@@ -2,11 +2,13 @@
 
 #include "lib/boat/boat_file.h"
 #include "lib/io/stage_file.h"
+#include "lib/rules/stand_ins.h"
 
 namespace orc::rating {
 
 void RatingInputs::RecordIn(io::ProvenanceBuilder* provenance) const {
   provenance->Input("lpp", hull_sha256).Input("rig", rig_sha256).Input("boat", boat_sha256);
+  provenance->StandIns(stand_ins);
 }
 
 RatingInputs ReadRatingInputs(const std::string& hull_path, const std::string& rig_path,
@@ -19,6 +21,11 @@ RatingInputs ReadRatingInputs(const std::string& hull_path, const std::string& r
   boat::LoadedBoat boat = boat::ReadBoat(boat_path, rules);
   in.boat = std::move(boat.boat);
   in.boat_sha256 = boat.sha256;
+  in.stand_ins = rules::StandInsIn(rules, {boat::kRulesRead});
+  const orc::v1::Provenance& rig_provenance = io::ProvenanceOf(in.rig);
+  in.stand_ins.insert(in.stand_ins.end(), hull.stand_ins.begin(), hull.stand_ins.end());
+  in.stand_ins.insert(in.stand_ins.end(), rig_provenance.stand_ins().begin(),
+                      rig_provenance.stand_ins().end());
   return in;
 }
 

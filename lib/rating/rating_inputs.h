@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "lib/io/provenance.h"
 #include "lib/rating/rating_hull.h"
@@ -18,8 +19,12 @@ struct RatingInputs {
   orc::v1::RigAnalysis rig;
   orc::v1::Boat boat;
   std::string hull_sha256, rig_sha256, boat_sha256;
+  // The stand-ins the files list in their Provenance, and those of the boat
+  // file's defaults (boat::kRulesRead).
+  std::vector<std::string> stand_ins;
 
-  // Records the three files in a Provenance (roles lpp, rig, boat).
+  // Records the three files in a Provenance (roles lpp, rig, boat), with
+  // their stand-ins.
   void RecordIn(io::ProvenanceBuilder* provenance) const;
 };
 

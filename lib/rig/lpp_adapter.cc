@@ -59,6 +59,8 @@ LoadedHullInputs ReadHullInputs(const std::string& path, double x_mizzen_m) {
   LoadedHullInputs loaded;
   loaded.sha256 = io::LoadFile(path).sha256;
   loaded.schema = message->GetDescriptor()->full_name();
+  const orc::v1::Provenance& provenance = io::ProvenanceOf(*message);
+  loaded.stand_ins.assign(provenance.stand_ins().begin(), provenance.stand_ins().end());
   if (const auto* inputs = dynamic_cast<const orc::v1::RigHullInputs*>(message.get())) {
     loaded.hull = FromRigHullInputs(*inputs);
     return loaded;

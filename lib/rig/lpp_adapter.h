@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "lib/rig/hull_inputs.h"
 
@@ -15,6 +16,7 @@ struct LoadedHullInputs {
   HullInputs hull;
   std::string sha256;  // of the file's bytes
   std::string schema;  // the schema read
+  std::vector<std::string> stand_ins;  // those the file's Provenance lists
 };
 LoadedHullInputs ReadHullInputs(const std::string& path, double x_mizzen_m = 0);
 

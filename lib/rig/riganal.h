@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "lib/rig/hull_inputs.h"
@@ -25,6 +26,9 @@ struct RiganalResult {
   orc::v1::RigAnalysis rig;           // without its Provenance
   std::vector<std::string> warnings;  // to record in the Provenance (exit 2)
 };
+
+// The parts of the rules data RunRiganal reads.
+inline constexpr std::string_view kRulesRead[] = {"rig"};
 
 // The rig analysis of chapter 5 for a validated boat (orc::boat::ReadBoat)
 // on its hull: sail areas, CE heights, coefficient sets, spinnaker and

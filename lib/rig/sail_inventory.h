@@ -1,5 +1,7 @@
 #pragma once
 
+#include <string_view>
+
 #include "proto/boat.pb.h"
 #include "proto/rules_rig.pb.h"
 
@@ -18,6 +20,10 @@ struct InventoryAreas {
   double flying_headsails_m2 = 0;  // A_tothsf
   int flying_headsails = 0;        // nhsf
 };
+// The parts of the rules data InventoryAreasOf reads (legacy flying headsails).
+inline constexpr std::string_view kInventoryAreasRulesRead[] = {
+    "rig.flying_headsail.legacy_area_factor", "rig.flying_headsail.legacy_hhb_fraction"};
+
 InventoryAreas InventoryAreasOf(const orc::v1::Boat& boat, const orc::v1::RigRules& rules);
 
 }  // namespace orc::rig

@@ -8,5 +8,5 @@ add_custom_command(
   DEPENDS ${ORC_RULES_FILE} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
   COMMENT "Embedding the default rules data")
 orc_library(orc_rules
-  SOURCES rules.cc ${ORC_RULES_CC}
+  SOURCES rules.cc stand_ins.cc ${ORC_RULES_CC}
   DEPS orc_io)

@@ -43,6 +43,14 @@ expect_rc 0 "$bin/certify" "$work/rated-lpp.pb" "$work/lpp.pb" "$work/rig-lpp.pb
   -o "$work/cert-lpp.txtpb" --text "$work/cert-lpp.txt"
 expect_in "$work/cert-lpp.txtpb" 'role: "lpp"'
 expect_in "$work/cert-lpp.txt" "IMS L"
+# The certificate lists the stand-ins of every stage behind it: lpp's,
+# riganal's and the rating's own.
+for field in lpp.trim.gear_vcg_m rig.windage.steel_density_kgm3 rating.cdl.knot_ms; do
+  expect_in "$work/cert-lpp.txtpb" "stand_ins: \"$field\""
+done
+"$bin/orcdump" --provenance "$work/lpp.pb" >"$work/lpp-provenance.txt"
+expect_in "$work/lpp-provenance.txt" 'stand_ins: "lpp.trim.gear_vcg_m"'
+grep -q 'stand_ins: "rating\.' "$work/lpp-provenance.txt" && fail "lpp.pb lists a rating stand-in"
 
 # The feed excerpt has one bad record: the rest is imported, exit 2.
 expect_rc 2 "$bin/orcfeed" import "$src/tests/data/feed/fin-excerpt.json" -o "$work/feed"
