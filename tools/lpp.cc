@@ -68,10 +68,9 @@ int main(int argc, char** argv) {
       const orc::boat::LoadedBoat boat = orc::boat::ReadBoat(boat_path, rules.rules);
       boat_sha = boat.sha256;
       // The rated sail areas are riganal's formulas (lib/rig).
-      const orc::rig::InventoryAreas a = orc::rig::InventoryAreasOf(boat.boat, rules.rules.rig());
-      const orc::lpp::SailAreas areas{a.main_m2,    a.jib_m2, a.spinnaker_m2, a.mizzen_m2,
-                                      a.flying_headsails_m2, a.flying_headsails};
-      inputs = orc::lpp::InputsFromBoat(boat.boat, areas, boat_path, rules.rules.lpp());
+      inputs = orc::lpp::InputsFromBoat(boat.boat,
+                                        orc::rig::InventoryAreasOf(boat.boat, rules.rules.rig()),
+                                        boat_path, rules.rules.lpp());
     }
     orc::lpp::LppResult result = orc::lpp::RunLpp(hull, hull_path, inputs, options, rules.rules.lpp());
 

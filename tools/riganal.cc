@@ -51,9 +51,8 @@ int main(int argc, char** argv) {
     if (!options.IsValid(&why)) throw orc::InputError("riganal: " + why);
     const orc::rules::LoadedRules rules = orc::rules::RulesFromOption(rules_path);
     const orc::boat::LoadedBoat boat = orc::boat::ReadBoat(boat_path, rules.rules);
-    const auto& boat_rig = boat.boat.rig();
-    const double x_mizzen = boat_rig.has_mizzen() ? boat_rig.mizzen().stem_to_mizzen_m() : 0.0;
-    const orc::rig::LoadedHullInputs hull = orc::rig::ReadHullInputs(hull_path, x_mizzen);
+    const orc::rig::LoadedHullInputs hull =
+        orc::rig::ReadHullInputs(hull_path, orc::rig::MizzenMastX(boat.boat));
     orc::rig::RiganalResult result =
         orc::rig::RunRiganal(options, boat.boat, hull.hull, rules.rules.rig());
 

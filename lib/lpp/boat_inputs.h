@@ -9,15 +9,15 @@
 namespace orc::lpp {
 
 // The rated sail areas of the inventory (riganal's formulas, eqs 5.2, 5.8,
-// 5.12, 5.23): the caller computes them with lib/rig (InventoryAreasOf),
-// which sits above lpp.
+// 5.12, 5.23): the caller computes them with rig::InventoryAreasOf (lib/rig
+// sits above lpp).
 struct SailAreas {
   double main_m2 = 0;
   double jib_m2 = 0;
   double spinnaker_m2 = 0;
   double mizzen_m2 = 0;
-  double flying_headsails_m2 = 0;
-  int flying_headsails = 0;
+  double flying_headsails_m2 = 0;  // A_tothsf
+  int flying_headsails = 0;        // nhsf
 };
 
 // The LPP inputs of a validated boat file (orc::boat::ReadBoat): afloat

@@ -4,6 +4,8 @@
 #include <vector>
 
 #include "lib/rig/hull_inputs.h"
+#include "proto/boat.pb.h"
+#include "proto/lpp.pb.h"
 
 namespace orc::rig {
 
@@ -19,5 +21,15 @@ struct LoadedHullInputs {
   std::vector<std::string> stand_ins;  // those the file's Provenance lists
 };
 LoadedHullInputs ReadHullInputs(const std::string& path, double x_mizzen_m = 0);
+
+// The mizzen mast's distance from the stem (boat rig.mizzen.stem_to_mizzen_m),
+// 0 without a mizzen: where HBIY is taken.
+double MizzenMastX(const orc::v1::Boat& boat);
+
+// The hull inputs of riganal from an lpp.pb already read: HBI at the mast,
+// HBIY on the sheer profile at x_mizzen_m (0: no mizzen), LOA, LSM1, BMAX,
+// the upright freeboard and side area, RM25, CARM and the default crew
+// weight, each from the lpp.pb field the ORC name says.
+HullInputs HullInputsFromLpp(const orc::v1::Lpp& lpp, double x_mizzen_m = 0);
 
 }  // namespace orc::rig

@@ -8,10 +8,10 @@
 
 namespace orc::rig {
 
-InventoryAreas InventoryAreasOf(const orc::v1::Boat& boat, const orc::v1::RigRules& rules) {
+lpp::SailAreas InventoryAreasOf(const orc::v1::Boat& boat, const orc::v1::RigRules& rules) {
   const auto& rig = boat.rig();
   const auto& sails = boat.sails();
-  InventoryAreas a;
+  lpp::SailAreas a;
   for (const auto& m : sails.mainsails()) {
     a.main_m2 = std::max(a.main_m2, MainsailGirthArea(rig.p_m(), rig.e_m(), GirthsOf(m)));
   }

@@ -24,10 +24,7 @@ std::string Sample(const std::string& boat, const std::string& file) {
 LppInputs InputsOf(const std::string& boat) {
   const auto& rules = orc::rules::DefaultRules().rules;
   const orc::boat::LoadedBoat b = orc::boat::ReadBoat(Sample(boat, "boat.txtpb"), rules);
-  const orc::rig::InventoryAreas a = orc::rig::InventoryAreasOf(b.boat, rules.rig());
-  return InputsFromBoat(b.boat, {a.main_m2, a.jib_m2, a.spinnaker_m2, a.mizzen_m2, a.flying_headsails_m2,
-                                 a.flying_headsails},
-                        boat, rules.lpp());
+  return InputsFromBoat(b.boat, orc::rig::InventoryAreasOf(b.boat, rules.rig()), boat, rules.lpp());
 }
 
 TEST(BoatInputs, CruiserRacerMeasurements) {

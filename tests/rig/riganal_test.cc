@@ -361,7 +361,7 @@ TEST(Riganal, MizzenJoinsEveryConfiguration) {
 
 TEST(SailInventory, AreasForTheSailWeights) {
   // The rc12 inventory: the largest of each kind, and every flying headsail.
-  const InventoryAreas a = InventoryAreasOf(SampleBoat("rc12"), AllRules().rig());
+  const lpp::SailAreas a = InventoryAreasOf(SampleBoat("rc12"), AllRules().rig());
   const orc::v1::RigAnalysis rig = Analyse("rc12");
   EXPECT_NEAR(a.main_m2, rig.mainsail().girth_area_m2(), 1e-12);  // no MDL excess here
   EXPECT_NEAR(a.jib_m2, rig.jib().area_m2(), 1e-12);
