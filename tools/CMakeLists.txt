@@ -1,4 +1,4 @@
-# One thin main per executable (see DESIGN.md): parse options, read, call one
+# One thin main per executable (docs/conventions.md): parse options, read, call one
 # library function, write, report.
 add_library(orc_tool STATIC common/tool.cc)
 target_include_directories(orc_tool PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/gen)

@@ -209,7 +209,10 @@ TEST(HydroModel, FoilsLiftTheHull) {
   EXPECT_EQ(flying.added_waves_n, 0);
   EXPECT_EQ(flying.transom_n, 0);
   EXPECT_GT(flying.viscous_appendages_n, 0);
-  EXPECT_NEAR(m.takeoff_speed_ms(), 13.623237629866077, 1e-9);
+  // eq 3.18 inverted with CL 0.9 (3.5.3): the foil's 1.2 m^2 canted 20 deg
+  // projects 1.2 cos 20 on the waterplane; 1e-12 m/s: the same arithmetic.
+  const double a_xfoil = 1.2 * std::cos(units::Radians(20));
+  EXPECT_NEAR(m.takeoff_speed_ms(), std::sqrt(9840 * 9.81 / (0.5 * 1025 * 0.9 * a_xfoil)), 1e-12);
   // At the flying CL the foils carry the weight exactly (eq 3.19).
   s.foil_cl = m.FlyingCl(s.speed_ms, s.heel_rad);
   EXPECT_LT(s.foil_cl, 0.9);

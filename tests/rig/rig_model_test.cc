@@ -46,10 +46,12 @@ HullInputs Hull() {
 }
 
 TEST(Windage, RiggingWireDiameter) {
-  // eq 5.32: 2 sqrt(4 x 30 kg / 13 m / 7850 / pi); halved for non-round rigging.
+  // eq 5.32: 2 sqrt(4 x 30 kg / 13 m / 7850 / pi); halved for non-round
+  // rigging. 1e-15 m: the same arithmetic.
   const auto& w = Rules().windage();
-  EXPECT_NEAR(RiggingWireDiameter(30, 13, false, w), 0.03869360356780453, 1e-12);
-  EXPECT_NEAR(RiggingWireDiameter(30, 13, true, w), 0.5 * 0.03869360356780453, 1e-12);
+  const double d = 2 * std::sqrt(4 * 30.0 / 13 / 7850 / units::kPi);
+  EXPECT_NEAR(RiggingWireDiameter(30, 13, false, w), d, 1e-15);
+  EXPECT_NEAR(RiggingWireDiameter(30, 13, true, w), 0.5 * d, 1e-15);
 }
 
 TEST(Windage, ElementsOfTable512) {
@@ -79,7 +81,8 @@ TEST(Windage, ElementsOfTable512) {
   EXPECT_NEAR(bare.zce_m() + bare.zce_rfm_m() * 0.8, 1.2 + ehm * 1.8 / 2, 1e-12);
   const auto& rigging = w.elements(3);
   EXPECT_NEAR(rigging.cd_front(), 1.2, 1e-12);  // eq 5.34 with spreaders
-  EXPECT_NEAR(rigging.area_front_m2(), 13 * 0.03869360356780453, 1e-12);
+  EXPECT_NEAR(rigging.area_front_m2(), 13 * 2 * std::sqrt(4 * 30.0 / 13 / 7850 / units::kPi),
+              1e-12);
   EXPECT_NEAR(rigging.zce_m(), 1.2 + 6.5, 1e-12);
   const auto& crew = w.elements(4);
   EXPECT_NEAR(w.crew_number(), 600.0 / 89, 1e-12);
@@ -97,15 +100,46 @@ TEST(Windage, ElementsOfTable512) {
   EXPECT_NEAR(d.edm_side(), 1.10, 1e-12);
 }
 
+// 6.8.2 as the text prints it, in feet and pounds with its own constants
+// (not the rules file's): the default mast and rigging of a rig.
+struct Rig682 {
+  bool masthead = false;
+  double yp = 0, dmw_lb = 0, dmvcg_ft = 0, lrw_lb = 0, jrw_lb = 0, drvcg_ft = 0;
+};
+Rig682 ByHand682(double ig_m, double p_m, double bas_m, double j_m, double hbi_m,
+                 double rm_at_25_nm, double carm_m, double cw_kg) {
+  const double ft = 1 / 0.3048, lb = 0.45359237;  // per metre, kg per pound
+  const double ig = ig_m * ft, p = p_m * ft, bas = bas_m * ft, j = j_m * ft, hbi = hbi_m * ft;
+  Rig682 r;
+  r.masthead = ig >= 0.95 * (p + bas);
+  const double cp = std::max(0.46 * j, 0.135 * ig);
+  // RM25 x 25 is the moment at 25 degrees, lpp's rm25_nm, in ft lb.
+  const double rm25_x_25 = rm_at_25_nm / 9.81 / lb * ft;
+  r.yp = (rm25_x_25 + carm_m * ft * cw_kg / lb * std::cos(units::Radians(25))) / (cp / 2);
+  const double tml = r.masthead ? 0 : p + bas - ig;
+  r.dmw_lb = (0.00083 * ig * (ig + hbi) + 0.000382 * ig * tml) * std::sqrt(r.yp);
+  r.dmvcg_ft = 0.415 * (ig + p + bas) / 2 - bas;
+  r.lrw_lb = 0.000155 * ig * r.yp;
+  r.jrw_lb = r.masthead ? 0 : 0.000027 * (p + bas - 0.85 * ig) * r.yp;
+  r.drvcg_ft =
+      (0.372 * ig * r.lrw_lb + 0.5 * (p + bas + 0.85 * ig) * r.jrw_lb) / (r.lrw_lb + r.jrw_lb) -
+      bas;
+  return r;
+}
+
 TEST(RigWeights, MastheadRigHandWorked) {
   // 6.8.2 in feet and pounds, worked by hand for IG 13, P 12, BAS 1.45, J
   // 3.9, HBI 1.2, RM@25 27000 N m, CARM 1.5 m, CW 600 kg.
   const orc::v1::RigWeights w = RigWeightsOf(MastheadBoat(), Hull(), Rules().weights());
+  const Rig682 r = ByHand682(13, 12, 1.45, 3.9, 1.2, 27000, 1.5, 600);
+  const double lb = 0.45359237, ft = 0.3048;
   EXPECT_TRUE(w.masthead());
-  EXPECT_NEAR(w.yp_lb(), 8769.262729855393, 1e-8);
-  EXPECT_NEAR(w.default_mast_weight_kg(), 70.05306559687428, 1e-9);
-  EXPECT_NEAR(w.default_mast_vcg_m(), 5.488375, 1e-9);
-  EXPECT_NEAR(w.default_rigging_weight_kg(), 26.295952721612114, 1e-9);
+  EXPECT_TRUE(r.masthead);
+  // 1e-9 relative: the same formulas, evaluated in another order.
+  EXPECT_NEAR(w.yp_lb(), r.yp, 1e-9 * r.yp);
+  EXPECT_NEAR(w.default_mast_weight_kg(), r.dmw_lb * lb, 1e-9 * r.dmw_lb);
+  EXPECT_NEAR(w.default_mast_vcg_m(), (r.dmvcg_ft + 1.45 / ft) * ft, 1e-9);
+  EXPECT_NEAR(w.default_rigging_weight_kg(), r.lrw_lb * lb, 1e-9 * r.lrw_lb);
   EXPECT_DOUBLE_EQ(w.jumper_rigging_weight_kg(), 0);
   EXPECT_FALSE(w.mast_measured());
   EXPECT_DOUBLE_EQ(w.mast_weight_kg(), w.default_mast_weight_kg());
@@ -127,12 +161,18 @@ TEST(RigWeights, FractionalCarbonRigWithFibreRigging) {
   hull.default_crew_weight_kg = 750;
   const orc::v1::RigWeights w = RigWeightsOf(boat, hull, Rules().weights());
   EXPECT_FALSE(w.masthead());  // 15.8 < 0.95 x 17.4
-  EXPECT_NEAR(w.yp_lb(), 11871.057463629257, 1e-8);
-  EXPECT_NEAR(w.default_mast_weight_kg(), 123.03403928049005, 1e-9);
-  EXPECT_NEAR(w.lower_rigging_weight_kg(), 43.264229159378075, 1e-9);
-  EXPECT_NEAR(w.jumper_rigging_weight_kg(), 1.893627081908426, 1e-9);
-  EXPECT_NEAR(w.default_rigging_vcg_m(), 6.277536587655849, 1e-9);
-  EXPECT_NEAR(w.mast_weight_kg(), 78.94958322421459, 1e-9);  // DMW sqrt(70000/170000)
+  const Rig682 hand = ByHand682(15.8, 16.6, 0.8, 4.45, 1.1, 45000, 1.7, 750);
+  const double lb = 0.45359237, ft = 0.3048;
+  EXPECT_FALSE(hand.masthead);
+  // 1e-9 relative: the same formulas, evaluated in another order.
+  EXPECT_NEAR(w.yp_lb(), hand.yp, 1e-9 * hand.yp);
+  EXPECT_NEAR(w.default_mast_weight_kg(), hand.dmw_lb * lb, 1e-9 * hand.dmw_lb);
+  EXPECT_NEAR(w.lower_rigging_weight_kg(), hand.lrw_lb * lb, 1e-9 * hand.lrw_lb);
+  EXPECT_NEAR(w.jumper_rigging_weight_kg(), hand.jrw_lb * lb, 1e-9 * hand.jrw_lb);
+  EXPECT_NEAR(w.default_rigging_vcg_m(), (hand.drvcg_ft + 0.8 / ft) * ft, 1e-9);
+  // 6.8.2 item 2: a carbon mast weighs DMW sqrt(70000/170000).
+  EXPECT_NEAR(w.mast_weight_kg(), hand.dmw_lb * lb * std::sqrt(70000.0 / 170000),
+              1e-9 * hand.dmw_lb);
   EXPECT_NEAR(w.rigging_weight_kg(), 0.2 * w.default_rigging_weight_kg(), 1e-12);
   // Measured mast weight and CG win.
   r->set_mwt_kg(95);

@@ -18,7 +18,7 @@ struct ToolInfo {
 };
 
 // The frame every executable shares: --help, --version, --quiet, --verbose,
-// one summary line on success, and the exit codes of DESIGN.md (0 done,
+// one summary line on success, and the exit codes of docs/conventions.md (0 done,
 // 1 bad usage or input with nothing written, 2 done with warnings recorded in
 // the output, 3 internal failure). main() is
 //   Tool tool(info); ...bind options on tool.app()...; return tool.Run(argc, argv, body);
