@@ -76,9 +76,11 @@ orc_test(scoring_test
 orc_test(certificate_test
   SOURCES certificate/certify_test.cc rating/rating_inputs_test.cc
   DEPS orc_certificate orc_feed orc_rules)
+# A test helper, kept out of bin/ beside the tools: its polar is no VPP's.
 add_executable(write_synthetic_polar rating/write_synthetic_polar.cc)
 target_compile_options(write_synthetic_polar PRIVATE ${ORC_WARNINGS})
 target_link_libraries(write_synthetic_polar PRIVATE orc_io)
+set_target_properties(write_synthetic_polar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-bin)
 add_test(NAME e2e.rating_tools
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/certificate/rating_tools_test.sh ${CMAKE_BINARY_DIR}/bin
           ${PROJECT_SOURCE_DIR})

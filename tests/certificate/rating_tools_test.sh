@@ -14,7 +14,7 @@ source "$src/tests/e2e/lib.sh"
 boat=$src/pipelines/sample-fleet/cr10/boat.txtpb
 hull=$src/tests/data/rating/cr10_rating_hull.txtpb
 expect_rc 0 "$bin/riganal" "$boat" "$src/tests/data/rig/cr10_hull.txtpb" -o "$work/rig.pb"
-expect_rc 0 "$bin/write_synthetic_polar" "$work/polar.pb"
+expect_rc 0 "$bin/../test-bin/write_synthetic_polar" "$work/polar.pb"
 
 # Two hand-written files of hull quantities (one for riganal, one for the
 # rating) are not made from one another: a mixture the user must allow.

@@ -1,6 +1,8 @@
 # End-to-end tests: the executables and the fleet Makefile.
 add_test(NAME e2e.tools
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools_test.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+add_test(NAME e2e.vpp_solve
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vpp_solve_test.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 add_test(NAME e2e.outputs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outputs_test.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 add_test(NAME e2e.partners

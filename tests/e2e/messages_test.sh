@@ -25,7 +25,7 @@ refuse() {  # refuse TEXT COMMAND...: exit 1 with TEXT in a one-line message
 expect_rc 0 "$bin/off2hull" "$fleet/cr10/boat.off" -o "$work/hull.pb"
 expect_rc 0 "$bin/lpp" "$work/hull.pb" "$boat" -o "$work/lpp.pb"
 expect_rc 0 "$bin/riganal" "$boat" "$work/lpp.pb" -o "$work/rig.pb"
-expect_rc 0 "$bin/write_synthetic_polar" "$work/polar.pb"
+expect_rc 0 "$bin/../test-bin/write_synthetic_polar" "$work/polar.pb"
 
 # Each stage given another stage's file.
 refuse "$work/lpp.pb: expected hull.pb (orc.v1.Hull), got an lpp file (orc.v1.Lpp), made by lpp" \

@@ -39,7 +39,7 @@ expect_in "$work/stderr" "is also an input"
 expect_rc 0 "$bin/lpp" "$work/hull.pb" "$boat" -o "$work/lpp.pb"
 expect_rc 0 "$bin/riganal" "$boat" "$work/lpp.pb" -o "$work/rig.pb"
 expect_rc 1 "$bin/riganal" "$boat" "$work/lpp.pb" -o "$work/rig.csv"
-expect_rc 0 "$bin/write_synthetic_polar" "$work/polar.pb"
+expect_rc 0 "$bin/../test-bin/write_synthetic_polar" "$work/polar.pb"
 expect_rc 0 "$bin/da-nmp" "$work/polar.pb" "$work/lpp.pb" "$work/rig.pb" "$boat" -o "$work/rated.pb"
 expect_rc 1 "$bin/da-nmp" "$work/polar.pb" "$work/lpp.pb" "$work/rig.pb" "$boat" -o "$work/rated.txt"
 rated=("$work/rated.pb" "$work/lpp.pb" "$work/rig.pb" "$boat")

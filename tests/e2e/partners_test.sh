@@ -18,7 +18,7 @@ for b in rc12 sb8; do
   expect_rc 0 "$bin/lpp" "$work/$b/hull.pb" "$fleet/$b/boat.txtpb" -o "$work/$b/lpp.pb"
   expect_rc 0 "$bin/riganal" "$fleet/$b/boat.txtpb" "$work/$b/lpp.pb" -o "$work/$b/rig.pb"
 done
-expect_rc 0 "$bin/write_synthetic_polar" "$work/polar.pb"
+expect_rc 0 "$bin/../test-bin/write_synthetic_polar" "$work/polar.pb"
 rc12=("$work/rc12/lpp.pb" "$work/rc12/rig.pb" "$fleet/rc12/boat.txtpb")
 sb8=("$work/sb8/lpp.pb" "$work/sb8/rig.pb" "$fleet/sb8/boat.txtpb")
 expect_rc 0 "$bin/da-nmp" "$work/polar.pb" "${rc12[@]}" -o "$work/rc12/rated.pb"
