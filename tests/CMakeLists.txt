@@ -7,6 +7,12 @@ target_compile_definitions(orc_test_support PRIVATE
   ORC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(orc_test_support PUBLIC GTest::gtest)
 
+# The sample fleet's boats through lpp and riganal in memory.
+add_library(orc_sample_stages STATIC support/sample_stages.cc)
+target_include_directories(orc_sample_stages PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(orc_sample_stages PRIVATE ORC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(orc_sample_stages PUBLIC orc_rig orc_lpp orc_offsets orc_boat orc_rules)
+
 # orc_test(name SOURCES a.cc b.cc DEPS libs...): one GoogleTest executable,
 # its cases registered with CTest one by one, named after the library they
 # test (the name up to its first _): lpp_tool_test's cases are
@@ -28,7 +34,7 @@ orc_test(core_test
   SOURCES core/interpolation_test.cc core/sha256_test.cc core/text_test.cc core/solve1d_test.cc
   DEPS orc_core)
 orc_test(io_test
-  SOURCES io/stage_file_test.cc io/text_input_test.cc
+  SOURCES io/stage_file_test.cc io/text_input_test.cc io/atomic_file_test.cc io/output_paths_test.cc io/partners_test.cc
   DEPS orc_io orc_rules)
 orc_test(rules_test
   SOURCES rules/stand_ins_test.cc
@@ -39,7 +45,7 @@ orc_test(offsets_test
   DEPS orc_offsets)
 
 orc_test(boat_test
-  SOURCES boat/boat_file_test.cc
+  SOURCES boat/boat_file_test.cc boat/plausibility_test.cc
   DEPS orc_boat)
 target_compile_definitions(boat_test PRIVATE ORC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -70,7 +76,8 @@ orc_test(lpp_tool_test
 target_compile_definitions(lpp_tool_test PRIVATE ORC_BIN_DIR="$<TARGET_FILE_DIR:lpp>")
 add_dependencies(lpp_tool_test lpp off2hull)
 orc_test(solver_test
-  SOURCES solver/equilibrium_test.cc solver/optimizer_test.cc solver/polar_solver_test.cc
+  SOURCES solver/qp_test.cc solver/equilibrium_test.cc solver/optimizer_test.cc
+          solver/polar_solver_test.cc
   DEPS orc_solver)
 orc_test(scoring_test
   SOURCES scoring/score_test.cc
@@ -78,9 +85,11 @@ orc_test(scoring_test
 orc_test(certificate_test
   SOURCES certificate/certify_test.cc
   DEPS orc_certificate orc_feed orc_rules)
+# A test helper, kept out of bin/ beside the tools: its polar is no VPP's.
 add_executable(write_synthetic_polar rating/write_synthetic_polar.cc)
 target_compile_options(write_synthetic_polar PRIVATE ${ORC_WARNINGS})
 target_link_libraries(write_synthetic_polar PRIVATE orc_io)
+set_target_properties(write_synthetic_polar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-bin)
 add_test(NAME e2e.rating_tools
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/certificate/rating_tools_test.sh ${CMAKE_BINARY_DIR}/bin
           ${PROJECT_SOURCE_DIR})
@@ -93,7 +102,7 @@ orc_test(hydro_test
 target_compile_definitions(hydro_test PRIVATE ORC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 orc_test(hydro_fleet_test
   SOURCES hydro/fleet_test.cc
-  DEPS orc_hydro orc_lpp orc_rig orc_offsets orc_boat orc_rules)
+  DEPS orc_hydro orc_sample_stages)
 target_compile_definitions(hydro_fleet_test PRIVATE ORC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 orc_test(aero_test
@@ -102,6 +111,10 @@ orc_test(aero_test
           aero/aero_model_test.cc aero/rig_adapter_test.cc aero/aero_rules_test.cc
           aero/robustness_test.cc aero/fleet_test.cc
   DEPS orc_aero orc_io)
+orc_test(vpp_test
+  SOURCES vpp/vpp_solve_test.cc vpp/yacht_model_test.cc
+  DEPS orc_vpp orc_sample_stages)
+
 # A timed run of the aero model's evaluation (not a test).
 find_package(benchmark QUIET)
 if(benchmark_FOUND)

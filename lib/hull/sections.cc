@@ -19,6 +19,7 @@ using orc::v1::Station;
 constexpr double kSameX = 1e-6;        // stations closer than this pair up (m)
 constexpr double kOverlapZ = 0.01;     // pieces overlapping by this join a body (m)
 constexpr double kMinPieceArea = 1e-8; // a stripped piece smaller than this is a line (m2)
+constexpr double kZeroBreadth = 1e-4;  // a station narrower than this is a profile line (m)
 
 struct HalfPoint {
   Point2 p;
@@ -492,15 +493,25 @@ HullGeometry BuildGeometry(const orc::v1::Hull& hull, const orc::v1::StrippingRu
   geometry.loa_m = hull.header().loa_m();
   for (const Halves& h : halves) geometry.bmax_m = std::max(geometry.bmax_m, h.Width());
 
-  // Stations ahead of the first full-width one taper to the stem.
+  // Stations ahead of the first full-width one taper to the stem. Where the
+  // last station has no breadth the hull closes there (a canoe or pointed
+  // stern, or a file ending in the stern profile), and the stations behind
+  // the last full-width one taper to it; a hull ends in a transom only
+  // where its last station has breadth.
   const double narrow = rules.narrow_station_fraction() * geometry.bmax_m;
   size_t first_wide = 0;
   while (first_wide < halves.size() && halves[first_wide].Width() < narrow) ++first_wide;
+  size_t after_last_wide = halves.size();
+  if (!halves.empty() && halves.back().Width() < kZeroBreadth) {
+    while (after_last_wide > first_wide && halves[after_last_wide - 1].Width() < narrow) {
+      --after_last_wide;
+    }
+  }
 
   geometry.bodies.push_back({BodyKind::kCanoe, "canoe body", -1, -1});
   BodyJoiner joiner;
   for (size_t i = 0; i < groups.size(); ++i) {
-    const bool is_narrow = halves[i].Width() < narrow && i >= first_wide;
+    const bool is_narrow = halves[i].Width() < narrow && i >= first_wide && i < after_last_wide;
     geometry.stations.push_back(BuildStation(groups[i], halves[i], is_narrow, rules, &joiner, warn));
   }
   NumberBodies(&joiner, &geometry);

@@ -52,8 +52,11 @@ ProvenanceBuilder& ProvenanceBuilder::StandIns(const std::vector<std::string>& f
 }
 
 ProvenanceBuilder& ProvenanceBuilder::StandInsOf(const google::protobuf::Message& input) {
-  const auto& listed = ProvenanceOf(input).stand_ins();
-  return StandIns(std::vector<std::string>(listed.begin(), listed.end()));
+  return StandInsListedIn(ProvenanceOf(input));
+}
+
+ProvenanceBuilder& ProvenanceBuilder::StandInsListedIn(const orc::v1::Provenance& input) {
+  return StandIns(std::vector<std::string>(input.stand_ins().begin(), input.stand_ins().end()));
 }
 
 void ProvenanceBuilder::StampInto(google::protobuf::Message* message) const {

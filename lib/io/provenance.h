@@ -24,8 +24,9 @@ class ProvenanceBuilder {
   ProvenanceBuilder& Warning(std::string_view warning);
   // Adds stand-ins of the rules data by field path (kept sorted, each once).
   ProvenanceBuilder& StandIns(const std::vector<std::string>& fields);
-  // Adds the stand-ins an input stage file's Provenance lists.
+  // Adds the stand-ins an input's Provenance lists.
   ProvenanceBuilder& StandInsOf(const google::protobuf::Message& input);
+  ProvenanceBuilder& StandInsListedIn(const orc::v1::Provenance& input);
 
   const orc::v1::Provenance& provenance() const { return provenance_; }
   // Copies the provenance into field 1 of message (which must be of schema).

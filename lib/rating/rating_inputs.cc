@@ -19,13 +19,16 @@ RatingInputs ReadRatingInputs(const std::string& hull_path, const std::string& r
   in.hull_sha256 = hull.sha256;
   in.rig_sha256 = io::ReadStageFile(rig_path, &in.rig);
   boat::LoadedBoat boat = boat::ReadBoat(boat_path, rules);
+  in.partners = {io::StagePartner("lpp", hull_path, hull.sha256, hull.provenance),
+                 io::StagePartner("rig", rig_path, in.rig_sha256, in.rig.provenance()),
+                 boat::BoatPartner(boat, boat_path)};
   in.boat = std::move(boat.boat);
   in.boat_sha256 = boat.sha256;
   in.stand_ins = rules::StandInsIn(rules, {boat::kRulesRead});
-  const orc::v1::Provenance& rig_provenance = io::ProvenanceOf(in.rig);
-  in.stand_ins.insert(in.stand_ins.end(), hull.stand_ins.begin(), hull.stand_ins.end());
-  in.stand_ins.insert(in.stand_ins.end(), rig_provenance.stand_ins().begin(),
-                      rig_provenance.stand_ins().end());
+  const auto& hull_listed = hull.provenance.stand_ins();
+  const auto& rig_listed = in.rig.provenance().stand_ins();
+  in.stand_ins.insert(in.stand_ins.end(), hull_listed.begin(), hull_listed.end());
+  in.stand_ins.insert(in.stand_ins.end(), rig_listed.begin(), rig_listed.end());
   return in;
 }
 

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/io/partners.h"
 #include "lib/io/provenance.h"
 #include "lib/rating/rating_hull.h"
 #include "proto/boat.pb.h"
@@ -22,6 +23,9 @@ struct RatingInputs {
   // The stand-ins the files list in their Provenance, and those of the boat
   // file's defaults (boat::kRulesRead).
   std::vector<std::string> stand_ins;
+  // The three files as partners of the stage's main input (roles lpp, rig,
+  // boat), for io::CheckPartners.
+  std::vector<io::Partner> partners;
 
   // Records the three files in a Provenance (roles lpp, rig, boat), with
   // their stand-ins.

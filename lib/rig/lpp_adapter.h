@@ -1,10 +1,10 @@
 #pragma once
 
 #include <string>
-#include <vector>
 
 #include "lib/rig/hull_inputs.h"
 #include "proto/boat.pb.h"
+#include "proto/common.pb.h"
 #include "proto/lpp.pb.h"
 
 namespace orc::rig {
@@ -18,7 +18,7 @@ struct LoadedHullInputs {
   HullInputs hull;
   std::string sha256;  // of the file's bytes
   std::string schema;  // the schema read
-  std::vector<std::string> stand_ins;  // those the file's Provenance lists
+  orc::v1::Provenance provenance;  // the file's own, for io::CheckPartners
 };
 LoadedHullInputs ReadHullInputs(const std::string& path, double x_mizzen_m = 0);
 
@@ -26,10 +26,11 @@ LoadedHullInputs ReadHullInputs(const std::string& path, double x_mizzen_m = 0);
 // 0 without a mizzen: where HBIY is taken.
 double MizzenMastX(const orc::v1::Boat& boat);
 
-// The hull inputs of riganal from an lpp.pb already read: HBI at the mast,
-// HBIY on the sheer profile at x_mizzen_m (0: no mizzen), LOA, LSM1, BMAX,
-// the upright freeboard and side area, RM25, CARM and the default crew
-// weight, each from the lpp.pb field the ORC name says.
+// The hull inputs of riganal from an lpp.pb already read (ReadHullInputs
+// calls it): HBI at the mast, HBIY on the sheer profile at x_mizzen_m (0: no
+// mizzen), LOA, LSM1, BMAX, the upright freeboard and side area of eq 5.28,
+// RM at 25 degrees, CARM of eq 4.30 and the default crew weight, each from
+// the lpp.pb field the ORC name says.
 HullInputs HullInputsFromLpp(const orc::v1::Lpp& lpp, double x_mizzen_m = 0);
 
 }  // namespace orc::rig

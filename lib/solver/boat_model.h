@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -21,9 +22,16 @@ struct ControlSpec {
   std::string name;  // e.g. "flat", "red", "crew"
   double lower = 0;
   double upper = 1;
-  double start = 1;
+  double start = 1;  // full power
   // The optimiser stops refining this control at this resolution.
   double tolerance = 1e-3;
+  // The value that heels the boat least (full de-powering), where a cold
+  // start tries when the start is overpowered; NaN: the start.
+  double depowered = std::numeric_limits<double>::quiet_NaN();
+  // Values inside the range where the model switches regime and its
+  // forces kink (RED = 1 of 5.1.3: the jib stops shrinking and the
+  // mainsail starts): the optimiser solves either side of one separately.
+  std::vector<double> breakpoints;
 };
 
 // The wind the boat sails in: true wind speed at the reference height and
@@ -53,10 +61,12 @@ class BoatModel {
   virtual Residuals Evaluate(const Wind& wind, const Motion& motion,
                              std::span<const double> controls) const = 0;
 
-  // Scales that make the residuals comparable (a force, a moment), such as
-  // the displacement weight and the righting moment at 30 degrees.
-  virtual double ForceScale() const = 0;
-  virtual double MomentScale() const = 0;
+  // Scales that make the residuals comparable at a wind (a force, a
+  // moment), such as the sails' force at the true wind speed and its
+  // moment: the tolerances are fractions of them, so that light air is
+  // solved as finely as a breeze.
+  virtual double ForceScale(const Wind& wind) const = 0;
+  virtual double MomentScale(const Wind& wind) const = 0;
   // Largest heel the equilibrium may take.
   virtual double MaxHeel() const = 0;
   // Largest speed worth searching (well above any yacht's).
@@ -67,6 +77,24 @@ class BoatModel {
   // and the drag components.
   virtual void Describe(const Wind& wind, const Motion& motion, std::span<const double> controls,
                         orc::v1::PolarPoint* point) const = 0;
+
+  // Why an equilibrium the solver found is no sailing state (a stalled
+  // keel, say), or "" when it is one.
+  virtual std::string Unsailable(const Wind&, const Motion&, std::span<const double>) const {
+    return "";
+  }
 };
+
+// The residuals with the heel continued below zero, as if the boat could
+// heel to windward: a heel of -x evaluates the model upright, adds x /
+// kUprightHeelScale moment scales of righting moment and takes as many
+// force scales off the drive. An upright boat with righting moment to
+// spare (3.1) is then a smooth root of the moment equation at a negative
+// heel, and the optimiser always sees a gradient towards a real heel (the
+// crew moving in or to leeward). Such a root is reported upright at the
+// speed where the drive vanishes at zero heel (UprightSpeed).
+inline constexpr double kUprightHeelScale = 0.1;  // rad
+Residuals ExtendedResiduals(const BoatModel& model, const Wind& wind, const Motion& motion,
+                            std::span<const double> controls);
 
 }  // namespace orc::solver

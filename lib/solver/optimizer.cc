@@ -2,92 +2,346 @@
 
 #include <algorithm>
 #include <cmath>
-
-#include "lib/core/solve1d.h"
+#include <optional>
 
 namespace orc::solver {
 namespace {
 
-// The optimiser's objective: the speed of a balanced boat; below zero for an
-// overpowered one, by how much its heeling moment exceeds the righting
-// moment, so that depowering is always an improvement.
-double Score(const BoatModel& model, const Equilibrium& e) {
-  if (e.ok()) return e.motion.speed_ms;
-  if (e.status == EquilibriumStatus::kOverpowered) {
-    return -1.0 - std::fabs(e.residuals.moment_nm) / model.MomentScale();
+// Typical magnitudes of the variables, which scale them to order one for
+// the SQP (its quasi-Newton start and its tolerances).
+constexpr double kSpeedScale = 4.0;  // m/s
+constexpr double kHeelScale = 0.3;   // rad
+constexpr double kAngleScale = 0.5;  // rad
+
+// How the moment equation is met (3.1): by a heel of zero or more, or
+// upright, the boat's righting moment to spare taken up by a slack (when
+// the crew cannot balance it at zero heel, e.g. a keel canted to windward
+// in light air), the heel fixed at zero.
+enum class Mode { kHeeled, kUpright };
+
+// The variables of the problem: speed, heel (or the upright slack, as the
+// heel that would balance to windward), the controls and, for the VMG
+// objectives, the true wind angle, with their bounds and scales.
+struct Layout {
+  Mode mode = Mode::kHeeled;
+  size_t controls = 0;
+  bool angle = false;
+  Eigen::VectorXd scale, lower, upper;  // physical units
+  long n() const { return scale.size(); }
+  long angle_index() const { return n() - 1; }
+};
+
+Layout MakeLayout(const BoatModel& model, const Request& request,
+                  std::span<const ControlSpec> bounds, const OptimizerOptions& options, Mode mode) {
+  Layout l;
+  l.mode = mode;
+  l.controls = bounds.size();
+  l.angle = request.objective != Objective::kSpeed;
+  const long n = 2 + long(l.controls) + (l.angle ? 1 : 0);
+  l.scale.resize(n);
+  l.lower.resize(n);
+  l.upper.resize(n);
+  l.scale(0) = kSpeedScale;
+  l.lower(0) = options.equilibrium.min_speed_ms;
+  l.upper(0) = model.MaxSpeed();
+  l.scale(1) = kHeelScale;
+  l.lower(1) = 0.0;
+  l.upper(1) = mode == Mode::kHeeled ? model.MaxHeel() : 10 * kUprightHeelScale;
+  for (size_t i = 0; i < l.controls; ++i) {
+    const long k = 2 + long(i);
+    l.lower(k) = bounds[i].lower;
+    l.upper(k) = std::max(bounds[i].upper, bounds[i].lower);
+    l.scale(k) = l.upper(k) > l.lower(k) ? l.upper(k) - l.lower(k) : 1.0;
   }
-  return e.status == EquilibriumStatus::kNoDrive ? 0.0 : -1e3;
+  if (l.angle) {
+    l.scale(n - 1) = kAngleScale;
+    l.lower(n - 1) = request.twa_min_rad;
+    l.upper(n - 1) = request.twa_max_rad;
+  }
+  return l;
+}
+
+class Problem {
+ public:
+  Problem(const BoatModel& model, const Request& request, const Layout& layout)
+      : model_(model), request_(request), layout_(layout), controls_(layout.controls) {}
+
+  Wind WindAt(const Eigen::VectorXd& phys) const {
+    return {request_.wind.tws_ms, layout_.angle ? phys(layout_.angle_index()) : request_.wind.twa_rad};
+  }
+  std::span<const double> ControlsAt(const Eigen::VectorXd& phys) {
+    for (size_t i = 0; i < controls_.size(); ++i) controls_[i] = phys(2 + long(i));
+    return controls_;
+  }
+
+  SqpProblem Sqp() {
+    SqpProblem p;
+    p.lower = layout_.lower.cwiseQuotient(layout_.scale);
+    p.upper = layout_.upper.cwiseQuotient(layout_.scale);
+    p.constraints = 2;
+    p.evaluate = [this](const Eigen::VectorXd& x, Eigen::VectorXd* c) {
+      const Eigen::VectorXd phys = x.cwiseProduct(layout_.scale);
+      const Wind wind = WindAt(phys);
+      Residuals r;
+      if (layout_.mode == Mode::kHeeled) {
+        r = model_.Evaluate(wind, {phys(0), phys(1)}, ControlsAt(phys));
+      } else {
+        r = model_.Evaluate(wind, {phys(0), 0.0}, ControlsAt(phys));
+        r.moment_nm += phys(1) / kUprightHeelScale * model_.MomentScale(wind);  // the slack
+      }
+      (*c)(0) = r.drive_n / model_.ForceScale(wind);
+      (*c)(1) = r.moment_nm / model_.MomentScale(wind);
+      return std::isfinite((*c)(0)) && std::isfinite((*c)(1));
+    };
+    p.objective = [this](const Eigen::VectorXd& x, Eigen::VectorXd* g) {
+      g->setZero(x.size());
+      if (request_.objective == Objective::kSpeed) {
+        (*g)(0) = -1;
+        return -x(0);
+      }
+      // Maximise +/- V cos(twa): upwind positive, downwind negative.
+      const double sign = request_.objective == Objective::kBeatVmg ? 1.0 : -1.0;
+      const long a = layout_.angle_index();
+      const double twa = x(a) * layout_.scale(a);
+      (*g)(0) = -sign * std::cos(twa);
+      (*g)(a) = sign * x(0) * std::sin(twa) * layout_.scale(a);
+      return -sign * x(0) * std::cos(twa);
+    };
+    return p;
+  }
+
+ private:
+  const BoatModel& model_;
+  const Request& request_;
+  const Layout& layout_;
+  std::vector<double> controls_;
+};
+
+// The optimum an SQP run reached, re-evaluated and classified.
+Optimum Finish(const BoatModel& model, const Request& request, const Layout& layout,
+               const SqpResult& r, const OptimizerOptions& options) {
+  Optimum o;
+  o.evaluations = r.evaluations;
+  const Eigen::VectorXd phys = r.x.cwiseProduct(layout.scale);
+  o.controls.resize(layout.controls);
+  for (size_t i = 0; i < layout.controls; ++i) o.controls[i] = phys(2 + long(i));
+  o.twa_rad = layout.angle ? phys(layout.angle_index()) : request.wind.twa_rad;
+  const Wind wind{request.wind.tws_ms, o.twa_rad};
+  const bool upright = layout.mode == Mode::kUpright;
+  const Motion motion{phys(0), upright ? 0.0 : phys(1)};
+  o.upright = upright;
+  Equilibrium& e = o.equilibrium;
+  e.motion = motion;
+  ++o.evaluations;
+  e.residuals = model.Evaluate(wind, e.motion, o.controls);
+  e.status = Classify(model, wind, e.motion, e.residuals, options.equilibrium);
+  if (!e.ok() && r.status != SqpStatus::kInfeasible && !upright) {
+    // Near the optimum but short of the tolerance: balance at these controls.
+    const Equilibrium polished = SolveEquilibrium(model, wind, o.controls, motion, options.equilibrium);
+    o.evaluations += polished.evaluations;
+    if (polished.ok()) e = polished;
+  }
+  o.optimal = r.status == SqpStatus::kConverged && e.ok();
+  // The false root: drive rising with speed (induced drag of a boat barely
+  // moving), not a state a boat can sail in.
+  if (e.ok() && r.jacobian.rows() == 2 && !(r.jacobian(0, 0) < 0)) {
+    e.status = EquilibriumStatus::kFailed;
+    o.optimal = false;
+  }
+  if (e.ok()) {
+    o.unsailable = model.Unsailable(wind, e.motion, o.controls);
+    if (!o.unsailable.empty()) {
+      e.status = EquilibriumStatus::kFailed;
+      o.optimal = false;
+    }
+  }
+  o.warm = {r.x, r.hessian, r.multipliers};
+  return o;
 }
 
 }  // namespace
 
 bool OptimizerOptions::IsValid(std::string* why) const {
   std::string problem;
-  if (max_sweeps < 1) problem = "max_sweeps must be >= 1";
-  else if (!(speed_tolerance > 0)) problem = "speed_tolerance must be > 0";
-  else equilibrium.IsValid(&problem);
+  if (!sqp.IsValid(&problem)) problem = "sqp: " + problem;
+  else if (!equilibrium.IsValid(&problem)) problem = "equilibrium: " + problem;
   if (why) *why = problem;
   return problem.empty();
+}
+
+namespace {
+
+double ObjectiveOf(const Request& request, const Optimum& o) {
+  const double v = o.equilibrium.motion.speed_ms;
+  switch (request.objective) {
+    case Objective::kSpeed: return v;
+    case Objective::kBeatVmg: return v * std::cos(o.twa_rad);
+    case Objective::kRunVmg: return -v * std::cos(o.twa_rad);
+  }
+  return v;
+}
+
+// How definite an answer is: balanced, then a verdict (no drive,
+// overpowered at full de-powering), then a failure.
+int Rank(const Optimum& o) {
+  if (o.ok()) return 2;
+  const EquilibriumStatus s = o.equilibrium.status;
+  return s == EquilibriumStatus::kNoDrive || s == EquilibriumStatus::kOverpowered ? 1 : 0;
+}
+
+// The better of two answers: the more definite, then by objective.
+const Optimum& Better(const Request& request, const Optimum& a, const Optimum& b) {
+  if (Rank(a) != Rank(b)) return Rank(a) > Rank(b) ? a : b;
+  if (a.optimal != b.optimal && std::fabs(ObjectiveOf(request, a) - ObjectiveOf(request, b)) <
+                                    1e-6 * std::fabs(ObjectiveOf(request, a))) {
+    return a.optimal ? a : b;
+  }
+  return ObjectiveOf(request, a) >= ObjectiveOf(request, b) ? a : b;
+}
+
+// Infeasible at zero heel with righting moment to spare: the boat is upright.
+bool LooksUpright(const SqpResult& r) {
+  return r.status == SqpStatus::kInfeasible && r.x.size() > 1 && r.x(1) <= 1e-6 && r.c.size() == 2 &&
+         r.c(1) < 0;
+}
+
+Optimum OptimizeOnce(const BoatModel& model, const Request& request,
+                     std::span<const ControlSpec> bounds, const Optimum* start,
+                     const OptimizerOptions& options, Mode mode, bool* upright_hint) {
+  const Layout layout = MakeLayout(model, request, bounds, options, mode);
+  Problem problem(model, request, layout);
+  const SqpProblem sqp = problem.Sqp();
+  const long n = layout.n();
+  auto scaled = [&](double speed, double heel, std::span<const double> controls, double twa) {
+    Eigen::VectorXd phys(n);
+    phys(0) = speed;
+    phys(1) = heel;
+    for (size_t i = 0; i < layout.controls; ++i) phys(2 + long(i)) = controls[i];
+    if (layout.angle) phys(layout.angle_index()) = twa;
+    return Eigen::VectorXd(phys.cwiseMax(layout.lower).cwiseMin(layout.upper).cwiseQuotient(layout.scale));
+  };
+  const double twa0 = layout.angle ? std::clamp(request.wind.twa_rad, request.twa_min_rad, request.twa_max_rad)
+                                   : request.wind.twa_rad;
+  int spent = 0;
+  std::optional<Optimum> best;
+  int runs = 0;
+  auto consider = [&](Optimum o) {
+    spent += o.evaluations;
+    runs += std::max(o.sqp_runs, 1);
+    best = best ? Better(request, *best, o) : o;
+  };
+
+  if (start && start->ok() && start->controls.size() == layout.controls) {
+    SqpStart warm = start->warm;
+    const double twa = layout.angle ? start->twa_rad : twa0;
+    warm.x = scaled(start->equilibrium.motion.speed_ms, start->equilibrium.motion.heel_rad,
+                    start->controls, twa);
+    if (warm.hessian.rows() != n || start->upright != (mode == Mode::kUpright)) warm = {warm.x, {}, {}};
+    const SqpResult r = SolveSqp(sqp, warm, options.sqp);
+    if (mode == Mode::kHeeled && LooksUpright(r)) {
+      // No cold start: the upright problem is the one to solve.
+      *upright_hint = true;
+      Optimum o = Finish(model, request, layout, r, options);
+      o.sqp_runs = 1;
+      return o;
+    }
+    consider(Finish(model, request, layout, r, options));
+  }
+  if (!best || !best->optimal) {
+    // Cold start: the equilibrium at the controls' starts (full power), on
+    // the stable branch; overpowered there, at trims towards full
+    // de-powering.
+    const Motion guess = start && start->ok() ? start->equilibrium.motion : Motion{1.0, 0.1};
+    bool depowerable = false;
+    for (const ControlSpec& c : bounds) depowerable |= !std::isnan(c.depowered) && c.depowered != c.start;
+    std::optional<Optimum> first;
+    for (double t : {0.0, 0.5, 1.0}) {
+      if (t > 0 && !depowerable) break;
+      std::vector<double> controls(layout.controls);
+      for (size_t i = 0; i < layout.controls; ++i) {
+        const ControlSpec& c = bounds[i];
+        const double target = std::isnan(c.depowered) ? c.start : c.depowered;
+        controls[i] = std::clamp(c.start + t * (target - c.start), c.lower, c.upper);
+      }
+      const Equilibrium e = SolveEquilibrium(model, {request.wind.tws_ms, twa0}, controls, guess,
+                                             options.equilibrium);
+      spent += e.evaluations;
+      if (!first) {
+        first = Optimum();
+        first->equilibrium = e;
+        first->controls = controls;
+        first->twa_rad = twa0;
+      }
+      if (e.status == EquilibriumStatus::kUpright && mode == Mode::kHeeled) *upright_hint = true;
+      if (e.ok() || (t == 0 && e.status == EquilibriumStatus::kOverpowered && !depowerable)) {
+        // From a balanced start, or, with nothing to de-power, from the
+        // overpowered state itself (the SQP's restoration takes it on).
+        const double heel = mode == Mode::kUpright ? 0.0 : e.motion.heel_rad;
+        const SqpStart cold{scaled(e.motion.speed_ms, heel, controls, twa0), {}, {}};
+        const SqpResult r = SolveSqp(sqp, cold, options.sqp);
+        if (mode == Mode::kHeeled && LooksUpright(r)) *upright_hint = true;
+        consider(Finish(model, request, layout, r, options));
+        if (best->ok()) break;
+      }
+    }
+    // Nowhere balanced: the full-power state says why (no drive ends the
+    // configuration's range).
+    if (!best || !best->ok()) best = first;
+  }
+  // Stopped short at a control's breakpoint, where the forces kink: the
+  // optimum of each side, each a smooth problem, and the better of them.
+  if (best->ok() && !best->optimal) {
+    for (size_t i = 0; i < layout.controls; ++i) {
+      const ControlSpec& c = bounds[i];
+      for (double bp : c.breakpoints) {
+        const double range = c.upper - c.lower;
+        if (!(bp > c.lower && bp < c.upper) || std::fabs(best->controls[i] - bp) > 1e-3 * range) continue;
+        const Optimum here = *best;
+        for (int side = 0; side < 2; ++side) {
+          std::vector<ControlSpec> narrow(bounds.begin(), bounds.end());
+          (side == 0 ? narrow[i].upper : narrow[i].lower) = bp;
+          Optimum from = here;
+          from.warm.hessian.resize(0, 0);  // the variable's scale changes
+          bool hint = false;
+          consider(OptimizeOnce(model, request, narrow, &from, options, mode, &hint));
+        }
+        break;
+      }
+    }
+  }
+  best->evaluations = spent;
+  best->sqp_runs = runs;
+  return *best;
+}
+
+}  // namespace
+
+Optimum Optimize(const BoatModel& model, const Request& request,
+                 std::span<const ControlSpec> bounds, const Optimum* start,
+                 const OptimizerOptions& options) {
+  // A neighbour sailed upright starts upright; an upright answer whose slack
+  // vanished, or a heeled one that met no moment balance at zero heel, is
+  // tried the other way too.
+  const Mode first = start && start->ok() && start->upright ? Mode::kUpright : Mode::kHeeled;
+  bool hint = false;
+  Optimum o = OptimizeOnce(model, request, bounds, start, options, first, &hint);
+  const bool slack_left = o.upright && o.warm.x.size() > 1 && o.warm.x(1) > 1e-9;
+  if (o.optimal && (first == Mode::kHeeled || slack_left)) return o;
+  if (first == Mode::kHeeled && !hint && o.ok()) return o;
+  const Mode other = first == Mode::kHeeled ? Mode::kUpright : Mode::kHeeled;
+  bool unused = false;
+  const Optimum p = OptimizeOnce(model, request, bounds, start, options, other, &unused);
+  // Met no moment balance heeled: the upright problem's answer is the one.
+  Optimum out = hint && other == Mode::kUpright && p.ok() ? p : Better(request, o, p);
+  out.evaluations = o.evaluations + p.evaluations;
+  out.sqp_runs = o.sqp_runs + p.sqp_runs;
+  return out;
 }
 
 Optimum MaximizeSpeed(const BoatModel& model, const Wind& wind,
                       std::span<const ControlSpec> bounds, const Optimum* start,
                       const OptimizerOptions& options) {
-  Optimum best;
-  best.controls.resize(bounds.size());
-  Motion guess{1.0, 0.1};
-  for (size_t i = 0; i < bounds.size(); ++i) {
-    const double from = start && start->controls.size() == bounds.size() ? start->controls[i]
-                                                                          : bounds[i].start;
-    best.controls[i] = std::clamp(from, bounds[i].lower, bounds[i].upper);
-  }
-  if (start && start->ok()) guess = start->equilibrium.motion;
-
-  auto solve = [&](const std::vector<double>& controls) {
-    Equilibrium e = SolveEquilibrium(model, wind, controls, guess, options.equilibrium);
-    ++best.equilibria;
-    best.evaluations += e.evaluations;
-    if (e.ok()) guess = e.motion;  // warm start the next trim
-    return e;
-  };
-  best.equilibrium = solve(best.controls);
-  double score = Score(model, best.equilibrium);
-
-  for (int sweep = 0; sweep < options.max_sweeps; ++sweep) {
-    const double before = score;
-    for (size_t i = 0; i < bounds.size(); ++i) {
-      if (bounds[i].upper - bounds[i].lower <= bounds[i].tolerance) continue;
-      std::vector<double> trial = best.controls;
-      Equilibrium found = best.equilibrium;
-      double found_score = score;
-      auto objective = [&](double x) {
-        trial[i] = x;
-        const Equilibrium e = solve(trial);
-        const double s = Score(model, e);
-        if (s > found_score) {
-          found = e;
-          found_score = s;
-        }
-        return s;
-      };
-      // The first sweep searches the whole range, later ones a window around
-      // the current value (the optimum moves little between sweeps).
-      double lo = bounds[i].lower, hi = bounds[i].upper;
-      if (sweep > 0) {
-        const double w = 0.25 * (hi - lo);
-        lo = std::max(lo, best.controls[i] - w);
-        hi = std::min(hi, best.controls[i] + w);
-      }
-      const Max1D m = MaximizeGolden(objective, lo, hi, bounds[i].tolerance);
-      if (found_score > score) {
-        best.controls[i] = m.x;
-        best.equilibrium = found;
-        score = found_score;
-      }
-    }
-    if (score - before < options.speed_tolerance) break;
-  }
-  return best;
+  return Optimize(model, {wind, Objective::kSpeed, 0, 0}, bounds, start, options);
 }
 
 Optimum MaximizeSpeed(const BoatModel& model, const Wind& wind, const Optimum* start,

@@ -21,7 +21,13 @@ for tool in "${tools[@]}"; do
   expect_in "$work/stdout" "--quiet"
   expect_in "$work/stdout" "--verbose"
   expect_rc 0 "$bin/$tool" --version
-  grep -qE "^$tool [0-9]+\.[0-9]+\.[0-9]+$" "$work/stdout" || fail "$tool --version printed '$(cat "$work/stdout")'"
+  # The version, the commit and the rules identity, one line each.
+  head -n 1 "$work/stdout" | grep -qE "^$tool [0-9]+\.[0-9]+\.[0-9]+$" || fail "$tool --version printed '$(cat "$work/stdout")'"
+  grep -qE "^commit ([0-9a-f]{12}|unknown)" "$work/stdout" || fail "$tool --version names no commit"
+  grep -qE "^rules .+ sha256:[0-9a-f]{16}" "$work/stdout" || fail "$tool --version names no rules identity"
+  # Help without internals: enum options list words, flags no {false}.
+  expect_rc 0 "$bin/$tool" --help
+  if grep -nE -- '->[0-9]|\{false\}|\{true\}|when .* lands' "$work/stdout"; then fail "$tool --help shows internals"; fi
   expect_rc 1 "$bin/$tool" --no-such-option
 done
 
@@ -39,7 +45,7 @@ expect_in "$work/stderr" "$work/junk.off:"
 expect_rc 1 "$bin/off2hull" "$work/missing.off" -o "$work/x.pb"
 expect_in "$work/stderr" "cannot open"
 expect_rc 1 "$bin/off2hull" "$src/tests/data/small_metric.off" -o "$work/hull.xml"
-expect_in "$work/stderr" "unknown file extension"
+expect_in "$work/stderr" "the file name must end in .pb, .txtpb or .json"
 # Warnings are recorded in the output and give exit code 2.
 expect_rc 2 "$bin/off2hull" "$src/tests/data/small_us.off" -o "$work/us.txtpb"
 expect_in "$work/us.txtpb" "warnings: "

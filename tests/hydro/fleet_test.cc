@@ -6,48 +6,22 @@
 #include <algorithm>
 #include <cmath>
 
-#include "lib/boat/boat_file.h"
-#include "lib/core/text.h"
 #include "lib/core/units.h"
 #include "lib/hydro/adapter.h"
 #include "lib/hydro/hydro_model.h"
-#include "lib/lpp/boat_inputs.h"
-#include "lib/lpp/lpp.h"
-#include "lib/offsets/off_parser.h"
-#include "lib/rig/lpp_adapter.h"
-#include "lib/rig/riganal.h"
-#include "lib/rig/sail_inventory.h"
 #include "lib/rules/rules.h"
+#include "tests/support/sample_stages.h"
 
 namespace orc::hydro {
 namespace {
 
-struct Stages {
-  orc::v1::Boat boat;
-  orc::v1::Lpp lpp;
-  orc::v1::RigAnalysis rig;
-};
-
-Stages RunStages(const std::string& name) {
-  const auto& rules = rules::DefaultRules().rules;
-  const std::string dir = std::string(ORC_SOURCE_DIR) + "/pipelines/sample-fleet/" + name + "/";
-  Stages s;
-  s.boat = boat::ReadBoat(dir + "boat.txtpb", rules).boat;
-  std::vector<std::string> warnings;
-  const orc::v1::Hull hull =
-      offsets::ParseOffsetFile(ReadFileBytes(dir + "boat.off"), dir + "boat.off", &warnings);
-  const lpp::LppInputs in =
-      lpp::InputsFromBoat(s.boat, rig::InventoryAreasOf(s.boat, rules.rig()), name, rules.lpp());
-  s.lpp = lpp::RunLpp(hull, dir + "boat.off", in, lpp::LppOptions{}, rules.lpp()).lpp;
-  const rig::HullInputs h = rig::HullInputsFromLpp(s.lpp, rig::MizzenMastX(s.boat));
-  s.rig = rig::RunRiganal({}, s.boat, h, rules.rig()).rig;
-  return s;
-}
+using Stages = orc::testing::SampleStages;
+const Stages& RunStages(const std::string& name) { return orc::testing::SampleBoatStages(name); }
 
 class Fleet : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(Fleet, ModelOfEveryRunIsSound) {
-  const Stages s = RunStages(GetParam());
+  const Stages& s = RunStages(GetParam());
   const auto& rules = rules::DefaultRules().rules;
   std::vector<HydroRun> runs = {{false, false}};
   if (s.boat.movable_ballast().has_canting_keel()) runs.push_back({true, false});
@@ -55,7 +29,7 @@ TEST_P(Fleet, ModelOfEveryRunIsSound) {
     if (b.retractable()) runs.push_back({s.boat.movable_ballast().has_canting_keel(), true});
   }
   for (const HydroRun& run : runs) {
-    const HydroParameters p = HydroParametersFrom(s.lpp, s.boat, s.rig, run, rules.hydro());
+    const HydroParameters p = HydroParametersFrom(s.lpp, s.boat, s.rig, run);
     const HydroModel m(p, rules);
     const HullCondition& up = p.conditions.front();
     const double weight = rules.hydro().viscous().water_density_kgm3() * units::kGravity * up.canoe_volume_m3;

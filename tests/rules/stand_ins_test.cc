@@ -21,6 +21,7 @@
 #include "lib/rig/riganal.h"
 #include "lib/rig/sail_inventory.h"
 #include "lib/rules/rules.h"
+#include "lib/vpp/vpp_solve.h"
 #include "proto/hull.pb.h"
 
 namespace orc::rules {
@@ -113,7 +114,7 @@ TEST(StandIns, EveryEntryIsInAPartAStageReads) {
   const std::vector<std::string> read =
       StandInsIn(Data(), {lpp::kRulesRead, boat::kRulesRead, rig::kRulesRead,
                           rig::kInventoryAreasRulesRead, rating::kRulesRead, hydro::kRulesRead,
-                          aero::kRulesRead});
+                          aero::kRulesRead, vpp::kRulesRead});
   for (const orc::v1::StandIn& s : Data().stand_ins()) {
     EXPECT_NE(std::find(read.begin(), read.end(), s.field()), read.end()) << s.field();
   }
