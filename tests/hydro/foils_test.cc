@@ -46,9 +46,12 @@ TEST(Foils, FlyingClOfEq319) {
 }
 
 TEST(Foils, TakeoffSpeedOfEq318) {
-  // W = 9840 x 9.81 N on 1.2 cos 20 deg = 1.12763 m^2 at CL 0.9.
+  // W = 9840 x 9.81 N on 1.2 cos 20 deg = 1.12763 m^2 at CL 0.9; 1e-12 m/s:
+  // the same arithmetic.
   const auto foils = testing::SysserLikeWithFoil().foils;
-  EXPECT_NEAR(TakeoffSpeed(foils, 9840 * 9.81, 1025, FoilRules()), 13.623237629866077, 1e-10);
+  const double a_xfoil = 1.2 * std::cos(units::Radians(20));
+  EXPECT_NEAR(TakeoffSpeed(foils, 9840 * 9.81, 1025, FoilRules()),
+              std::sqrt(9840 * 9.81 / (0.5 * 1025 * 0.9 * a_xfoil)), 1e-12);
   EXPECT_EQ(TakeoffSpeed({}, 9840 * 9.81, 1025, FoilRules()), std::numeric_limits<double>::infinity());
 }
 

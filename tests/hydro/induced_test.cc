@@ -31,7 +31,8 @@ TEST(Induced, RudderAreaRisesSinusoidallyToTwiceAt30Degrees) {
 
 TEST(Induced, HelmboldLiftSlope) {
   const InducedModel m = Model();
-  EXPECT_NEAR(m.LiftSlope(4), 3.8832220774509327, 3.88 * kInducedRel);  // 2 pi 4 / (2 + sqrt 20)
+  // Helmbold: 2 pi AR / (2 + sqrt(AR^2 + 4)).
+  EXPECT_NEAR(m.LiftSlope(4), 2 * units::kPi * 4 / (2 + std::sqrt(20.0)), 3.88 * kInducedRel);
   EXPECT_EQ(m.LiftSlope(0), 0);
   // Slender-body limit pi AR / 2 and the 2-D slope 2 pi at large AR.
   EXPECT_NEAR(m.LiftSlope(0.01) / (units::kPi * 0.01 / 2), 1, 0.01);

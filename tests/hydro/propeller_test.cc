@@ -26,7 +26,9 @@ PropellerData Shaft() { return testing::SysserLike().propeller; }
 // IPA = 0.0452361 x [0.025 (0.60 - 0.10 - 0.15) + 0.05 (0.10 + 0.15)]
 //     + 0.03 x 0.25 x (0.20 - 0.025) = 0.0452361 x 0.02125 + 0.0013125
 //     = 0.00227377.
-constexpr double kIpa = 0.0022737678315667;
+const double kIpa = (0.04 + std::pow(std::sin(units::Radians(10)), 3)) *
+                        (0.025 * (0.60 - 0.10 - 0.15) + 0.05 * (0.10 + 0.15)) +
+                    0.03 * 0.25 * (0.20 - 0.025);
 
 TEST(Pipa, ShaftFoldingTwoBlades) {
   // Eq 6.18: IPA + 0.65 (0.9 x 0.08)^2 = IPA + 0.0033696 (PHD below 3.5 PSD).

@@ -86,7 +86,9 @@ TEST(Mainsail, DefaultGirthsGiveTheDocumentedCentreOfEffort) {
 
 TEST(Mainsail, MdlLimit) {
   // eq 5.31 with IG 13 m and RM@25 3000 kg m: 0.036 (13 3000 / 25)^0.25.
-  EXPECT_NEAR(MdlMax(13, 3000, Rules().mainsail()), 0.22624742776411147, 1e-12);
+  // 1e-12 m: the same arithmetic.
+  EXPECT_NEAR(MdlMax(13, 3000, Rules().mainsail()), 0.036 * std::pow(13 * 3000 / 25.0, 0.25),
+              1e-12);
 }
 
 TEST(Headsail, JibAreaAndItsPlanform) {
@@ -119,7 +121,7 @@ TEST(Headsail, LegacyCodeZeroKeepsItsRatioAndTheTransitionArea) {
   const auto& fr = Rules().flying_headsail();
   const HeadsailGirths g = LegacyCodeZeroGirths(18, 17, 9, 5, fr);
   // eq 5.24: 0.5 (18 + 17)(9 + 20)/6 = 84.5833; 0.94 of it.
-  EXPECT_NEAR(FlyingHeadsailArea(g), 0.94 * 84.58333333333333, 1e-4);
+  EXPECT_NEAR(FlyingHeadsailArea(g), 0.94 * 0.5 * (18 + 17) * (9 + 20) / 6, 1e-4);
   EXPECT_NEAR(g.hlp, 8.237072338430297, 1e-5);  // HLP = Area / [0.1125 HLU (2.544444 + 4 MFR)]
   EXPECT_NEAR(g.hhw / g.hlp, 5.0 / 9, 1e-12);
   EXPECT_NEAR(g.hhb, 0.05 * g.hlp, 1e-12);

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "lib/core/units.h"
 #include "lib/rules/rules.h"
 
@@ -31,10 +33,13 @@ TEST(Spinnaker, DefaultSymmetric) {
   // eqs 5.13-5.15: SL 0.95 sqrt(13.4^2 + 3.9^2), SFL 1.8 max(SPL, J), SHW 0.75 SFL.
   const SpinnakerDimensions d =
       DefaultSpinnaker(orc::v1::SPINNAKER_KIND_SYMMETRIC, RigOf(13.4, 3.9, 3.9, 0), KiteRules());
-  EXPECT_NEAR(d.sl, 13.258202178274399, 1e-12);
+  // 1e-12 m: the same arithmetic; the area of eq 5.12, SL (SFL + 4 SHW) / 6,
+  // to 1e-10 m^2.
+  const double sl = 0.95 * std::hypot(13.4, 3.9);
+  EXPECT_NEAR(d.sl, sl, 1e-12);
   EXPECT_NEAR(d.sfl, 7.02, 1e-12);
   EXPECT_NEAR(d.shw, 5.265, 1e-12);
-  EXPECT_NEAR(SpinnakerArea(d.sl, d.sfl, d.shw), 62.04838619432419, 1e-10);
+  EXPECT_NEAR(SpinnakerArea(d.sl, d.sfl, d.shw), sl * (7.02 + 4 * 5.265) / 6, 1e-10);
   // A pole longer than J sets the foot.
   EXPECT_NEAR(
       DefaultSpinnaker(orc::v1::SPINNAKER_KIND_SYMMETRIC, RigOf(13.4, 3.9, 4.5, 0), KiteRules()).sfl,
@@ -45,9 +50,11 @@ TEST(Spinnaker, DefaultAsymmetricTakesTheLongestTack) {
   // eq 5.17: max(1.8 SPL, 1.8 J, 1.6 TPS); here 1.6 x 5.4 = 8.64 > 1.8 x 4.45.
   const SpinnakerDimensions d =
       DefaultSpinnaker(orc::v1::SPINNAKER_KIND_ASYMMETRIC, RigOf(17.2, 4.45, 0, 5.4), KiteRules());
-  EXPECT_NEAR(d.sl, 16.87801399009966, 1e-12);
+  // SL as eq 5.13 (ISP and J), SHW 0.75 SFL; tolerances as above.
+  const double sl = 0.95 * std::hypot(17.2, 4.45);
+  EXPECT_NEAR(d.sl, sl, 1e-12);
   EXPECT_NEAR(d.sfl, 8.64, 1e-12);
-  EXPECT_NEAR(SpinnakerArea(d.sl, d.sfl, d.shw), 97.21736058297405, 1e-10);
+  EXPECT_NEAR(SpinnakerArea(d.sl, d.sfl, d.shw), sl * (8.64 + 4 * 0.75 * 8.64) / 6, 1e-10);
 }
 
 TEST(Spinnaker, FunctionInputsOnPoleAndSprit) {
