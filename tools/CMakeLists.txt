@@ -14,9 +14,13 @@ target_link_libraries(orc_tool PUBLIC orc_rules orc_core CLI11::CLI11)
 
 # Every executable made with orc_tool is listed in the global property
 # ORC_TOOLS, which the end-to-end test checks one by one.
+# A main only parses options and calls the libraries, so it is compiled at
+# -O1: optimising CLI11's inline code at -O3 took a third of each main's
+# compile (tools/score.cc: 15 s of CPU at -O3, 10 s at -O1) for code that
+# runs once per process.
 function(orc_tool name)
   add_executable(${name} ${name}.cc)
-  target_compile_options(${name} PRIVATE ${ORC_WARNINGS})
+  target_compile_options(${name} PRIVATE ${ORC_WARNINGS} $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
   target_link_libraries(${name} PRIVATE orc_tool ${ARGN})
   set_property(GLOBAL APPEND PROPERTY ORC_TOOLS ${name})
 endfunction()
