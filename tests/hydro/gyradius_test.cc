@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "lib/rules/rules.h"
 #include "tests/hydro/sysser_boat.h"
 
@@ -21,12 +23,13 @@ constexpr double kGyradiusExact = 1e-12;
 // unmeasured rig has 2 spreader sets: + 0.002 x (6 - 2) (item 3).
 TEST(Gyradius, BaseAndRigCount) {
   const GyradiusTerms t = Of(testing::SysserLike().gyradius);
-  EXPECT_NEAR(t.lsmh_m, 9.24663, kGyradiusExact);
-  EXPECT_NEAR(t.kyy_m, 2.14192593, kGyradiusExact);
-  EXPECT_NEAR(t.base, 0.23164395352685252, kGyradiusExact);
+  const double lsmh = 0.3194 * (2 * 9.45 + 10.05), kyy = 0.222 * (10.05 + lsmh) / 2;
+  EXPECT_NEAR(t.lsmh_m, lsmh, kGyradiusExact);
+  EXPECT_NEAR(t.kyy_m, kyy, kGyradiusExact);
+  EXPECT_NEAR(t.base, kyy / lsmh, kGyradiusExact);
   EXPECT_EQ(t.mast, 0.0);  // the default rig: no adjustment
   EXPECT_NEAR(t.rig_count, 0.008, kGyradiusExact);
-  EXPECT_NEAR(t.gyr, 0.23964395352685253, kGyradiusExact);
+  EXPECT_NEAR(t.gyr, kyy / lsmh + 0.008, kGyradiusExact);
 }
 
 // Items 1-2: a measured 220 kg rig at 7.0 m above the sheer against the
@@ -39,7 +42,9 @@ TEST(Gyradius, MeasuredMast) {
   in.mast_rigging_kg = 220;
   in.mast_rigging_vcg_m = 7.0;
   const GyradiusTerms t = Of(in);
-  EXPECT_NEAR(t.mast, 0.005170472748450505, kGyradiusExact);
+  const double lsmh = 0.3194 * (2 * 9.45 + 10.05), kyy = 0.222 * (10.05 + lsmh) / 2;
+  const double kyy_measured = std::sqrt(kyy * kyy + (220 * 8.2 * 8.2 - 180 * 7.7 * 7.7) / 9840);
+  EXPECT_NEAR(t.mast, 0.5 * (kyy_measured - kyy) / lsmh, kGyradiusExact);
   EXPECT_EQ(t.rig_count, 0.0);
   // A lighter (carbon) rig lowers the gyradius.
   in.mast_rigging_kg = 120;
@@ -71,7 +76,10 @@ TEST(Gyradius, AccommodationFadesWithSailAreaVolume) {
   in.sail_area_m2 = 70;  // SA/VOL 15.50: full 0.004 + 0.006
   EXPECT_NEAR(Of(in).accommodation, 0.01, kGyradiusExact);
   in.sail_area_m2 = 110;  // 24.35: (25.946 - 24.353) / 4.785 = 0.333
-  EXPECT_NEAR(Of(in).accommodation, 0.003330127979623958, kGyradiusExact);
+  const double lsmh = 0.3194 * (2 * 9.45 + 10.05);
+  const double sa_vol = 110 / std::pow(9840 / 1025.0, 2.0 / 3);
+  EXPECT_NEAR(Of(in).accommodation,
+              0.01 * (0.6763 * lsmh + 19.6926 - sa_vol) / (0.2263 * lsmh + 2.6926), kGyradiusExact);
   in.sail_area_m2 = 140;  // 30.99: none
   EXPECT_EQ(Of(in).accommodation, 0.0);
 }

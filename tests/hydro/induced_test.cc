@@ -42,7 +42,8 @@ TEST(Induced, HelmboldLiftSlope) {
 TEST(Induced, WaveEnergyOfEq647) {
   const InducedModel m = Model();
   // 8 kt: 8 (1 - 0.8375 x 1.174^(-0.00248 x 8^3.5)) = 8 (1 - 0.8375 x 0.56208).
-  EXPECT_NEAR(m.WaveEnergy(8), 4.234114134761848, 4.23 * kInducedRel);
+  EXPECT_NEAR(m.WaveEnergy(8), 8 * (1 - 0.8375 * std::pow(1.174, -0.00248 * std::pow(8, 3.5))),
+              4.23 * kInducedRel);
   EXPECT_NEAR(m.WaveEnergy(20), 19.999988970362953, 20 * kInducedRel);  // the linear law
   EXPECT_EQ(m.WaveEnergy(0), 0);
 }
@@ -79,10 +80,17 @@ TEST(Induced, KeelRootFreeSurfaceFactorByHand) {
   in.fn = 0.3;
   in.tws_kt = 8;
   in.keel_root_depth_m = 0.3;
-  EXPECT_NEAR(Model().KeelRootFactor(in), 0.9208571679170434, kInducedRel);
+  const double h_dyn = -0.087641 * 9.45 * 0.5625 * std::exp(-0.417 * 4.5);
+  const double energy = 8 * (1 - 0.8375 * std::pow(1.174, -0.00248 * std::pow(8, 3.5)));
+  const double h_w = 0.25 * 8 * std::sqrt(2 * energy / (1025 * 9.81));
+  auto beff = [&](double wave) {
+    return 0.5 + 0.5 * std::sin(units::kPi * 2 * (0.3 + h_dyn + wave) / (0.15 * 9.45));
+  };
+  const double factor = 0.5 * (beff(h_w / 2) + beff(-h_w / 2));
+  EXPECT_NEAR(Model().KeelRootFactor(in), factor, kInducedRel);
   // A single canard halves the loss, twin daggerboards remove it.
   EXPECT_NEAR(Model(InducedConfiguration::kCantingKeelCanard).KeelRootFactor(in),
-              0.9604285839585217, kInducedRel);
+              1 - (1 - factor) / 2, kInducedRel);
   EXPECT_EQ(Model(InducedConfiguration::kCantingKeelTwinDaggerboards).KeelRootFactor(in), 1.0);
   // A deep root is clear of the waves: full span.
   in.keel_root_depth_m = 2;
