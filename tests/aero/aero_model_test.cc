@@ -39,15 +39,19 @@ TEST(AeroModel, HandWorkedBeamReach) {
   EXPECT_NEAR(s.wind_height_m, 6, 1e-9);
   EXPECT_NEAR(s.zce_m, 5, 1e-12);
   EXPECT_NEAR(s.awa_rad, kPi / 2, 1e-12);
-  EXPECT_NEAR(s.aws_ms, 7.4623526598479568, 1e-9);
+  const double aws = 8 * std::log(1200.0) / std::log(2000.0);
+  const double efficiency = 0.01 + 20 / (kPi * 9.8832 * 9.8832);
+  const double cd = 0.05 + efficiency * 1.2 * 1.2 * 1.06;
+  const double q_a = 0.5 * 1.225 * aws * aws * 20;  // rho: the aero.air_density_kgm3 stand-in
+  EXPECT_NEAR(s.aws_ms, aws, 1e-9);
   EXPECT_NEAR(s.heff_m, 9.8832, 1e-12);
-  EXPECT_NEAR(s.efficiency, 0.075175587551895143, 1e-12);
+  EXPECT_NEAR(s.efficiency, efficiency, 1e-12);
   EXPECT_DOUBLE_EQ(s.fcdmult, 1.06);
   EXPECT_NEAR(s.cl, 1.2, 1e-15);
-  EXPECT_NEAR(s.cd, 0.16474801683921275, 1e-12);
-  EXPECT_NEAR(f.thrust_n, 818.59459613311628, 818.6 * 1e-9);
-  EXPECT_NEAR(f.heeling_force_n, 112.38486359018934, 112.4 * 1e-9);
-  EXPECT_NEAR(f.heeling_moment_nm, 674.30918154113601, 674.3 * 1e-9);
+  EXPECT_NEAR(s.cd, cd, 1e-12);
+  EXPECT_NEAR(f.thrust_n, 1.2 * q_a, 818.6 * 1e-9);
+  EXPECT_NEAR(f.heeling_force_n, cd * q_a, 112.4 * 1e-9);
+  EXPECT_NEAR(f.heeling_moment_nm, 6 * cd * q_a, 674.3 * 1e-9);
 }
 
 // Close reach, V_T 8 at 60 degrees, V_s 3, heeled 20: the CE (still 6 m
