@@ -83,7 +83,7 @@ struct AtSpeed {
   Residuals residuals;
 };
 
-AtSpeed HeelFor(Problem& p, double speed) {
+AtSpeed HeelFor(Problem& p, double speed, double tolerance = 1e-12) {
   const Residuals upright = p.At(speed, 0.0);
   if (!(upright.moment_nm > 0)) return {0.0, upright};
   const double max_heel = p.model.MaxHeel();
@@ -94,22 +94,25 @@ AtSpeed HeelFor(Problem& p, double speed) {
     last = {heel, p.At(speed, heel)};
     return last.residuals.moment_nm;
   };
-  const Root1D root = FindRoot(moment, 0.0, upright.moment_nm, max_heel, over.moment_nm, 1e-12);
+  const Root1D root = FindRoot(moment, 0.0, upright.moment_nm, max_heel, over.moment_nm, tolerance);
   if (last.heel != root.x) last = {root.x, p.At(speed, root.x)};
   return last;
 }
 
 // The largest speed at which the drive (at the balancing heel) vanishes,
-// bracketed by stepping down from MaxSpeed.
+// bracketed by stepping down from MaxSpeed. The scan needs only the sign of
+// the drive, so its heels are found to 1e-6 rad; the root between the
+// bracket's ends to full precision.
 Motion Bracketed(Problem& p) {
+  constexpr double kScanHeelTolerance = 1e-6;
   double hi = p.model.MaxSpeed();
-  AtSpeed at_hi = HeelFor(p, hi);
+  AtSpeed at_hi = HeelFor(p, hi, kScanHeelTolerance);
   if (!(at_hi.residuals.drive_n < 0)) return {hi, at_hi.heel};  // faster than MaxSpeed
   double lo = hi;
   AtSpeed at_lo = at_hi;
   while (lo > p.options.min_speed_ms) {
     lo = std::max(lo * kScanFactor, p.options.min_speed_ms);
-    at_lo = HeelFor(p, lo);
+    at_lo = HeelFor(p, lo, kScanHeelTolerance);
     if (at_lo.residuals.drive_n > 0) break;
     hi = lo;
     at_hi = at_lo;
@@ -124,6 +127,52 @@ Motion Bracketed(Problem& p) {
       FindRoot(drive, lo, at_lo.residuals.drive_n, hi, at_hi.residuals.drive_n, 1e-12 * hi);
   if (last.residuals.drive_n != root.f) last = HeelFor(p, root.x);
   return {root.x, last.heel};
+}
+
+// Where drag dips with speed (the RR blending zone of 6.3.2 may), thrust
+// meets drag more than once close together, and a root found by Newton or
+// inside a bracket need not be the largest. Probes the drive at the
+// balancing heel every 2 % up to 10 % above the root; where it drives
+// again, the root beyond (and again from there) is the sailing speed.
+Motion LargestNearby(Problem& p, Motion m) {
+  constexpr double kProbeStep = 0.02, kProbeReach = 0.1;
+  constexpr double kScanHeelTolerance = 1e-6;
+  const double top = std::min(p.model.MaxSpeed(), (1 + kProbeReach) * m.speed_ms);
+  double v = m.speed_ms;
+  for (int guard = 0; guard < 100; ++guard) {
+    double driving = 0;
+    AtSpeed at_driving;
+    for (double s = v * (1 + kProbeStep); s <= top; s += kProbeStep * v) {
+      const AtSpeed a = HeelFor(p, s, kScanHeelTolerance);
+      if (a.residuals.drive_n > 0) {
+        driving = s;
+        at_driving = a;
+        break;
+      }
+    }
+    if (!(driving > 0)) return m;
+    // Drive again at `driving`: the next speed where it stops, by doubling
+    // the step, then Brent's method.
+    double hi = driving, step = kProbeStep * v;
+    AtSpeed at_hi = at_driving;
+    while (at_hi.residuals.drive_n > 0 && hi < p.model.MaxSpeed()) {
+      hi = std::min(hi + step, p.model.MaxSpeed());
+      step *= 2;
+      at_hi = HeelFor(p, hi, kScanHeelTolerance);
+    }
+    if (at_hi.residuals.drive_n > 0) return {hi, at_hi.heel};  // faster than MaxSpeed
+    AtSpeed last;
+    auto drive = [&](double speed) {
+      last = HeelFor(p, speed);
+      return last.residuals.drive_n;
+    };
+    const Root1D root = FindRoot(drive, driving, at_driving.residuals.drive_n, hi,
+                                 at_hi.residuals.drive_n, 1e-12 * hi);
+    if (last.residuals.drive_n != root.f) last = HeelFor(p, root.x);
+    m = {root.x, last.heel};
+    v = root.x;
+  }
+  return m;
 }
 
 }  // namespace
@@ -212,6 +261,13 @@ Equilibrium SolveEquilibrium(const BoatModel& model, const Wind& wind,
     m = Bracketed(p);
     Motion polished;
     if (Newton(p, m, &polished)) m = polished;
+  }
+  if (m.heel_rad >= 0 && m.speed_ms > options.min_speed_ms) {
+    const Motion larger = LargestNearby(p, m);
+    if (larger.speed_ms > m.speed_ms) {
+      Motion polished;
+      m = Newton(p, larger, &polished) && polished.speed_ms >= larger.speed_ms * (1 - 1e-6) ? polished : larger;
+    }
   }
   Equilibrium e;
   if (m.heel_rad < 0) m = {UprightSpeed(model, wind, controls, m.speed_ms, options, &p.evaluations), 0.0};

@@ -46,7 +46,10 @@ Layout MakeLayout(const BoatModel& model, const Request& request,
   l.upper(0) = model.MaxSpeed();
   l.scale(1) = kHeelScale;
   l.lower(1) = 0.0;
-  l.upper(1) = mode == Mode::kHeeled ? model.MaxHeel() : 10 * kUprightHeelScale;
+  // The upright slack may have to take up many moment scales: a keel canted
+  // to windward in a zephyr rights the boat with a moment far above the
+  // sails' heeling moment (ForceScale follows the wind).
+  l.upper(1) = mode == Mode::kHeeled ? model.MaxHeel() : 1e4 * kUprightHeelScale;
   for (size_t i = 0; i < l.controls; ++i) {
     const long k = 2 + long(i);
     l.lower(k) = bounds[i].lower;
@@ -136,7 +139,9 @@ Optimum Finish(const BoatModel& model, const Request& request, const Layout& lay
   e.residuals = model.Evaluate(wind, e.motion, o.controls);
   e.status = Classify(model, wind, e.motion, e.residuals, options.equilibrium);
   if (!e.ok() && r.status != SqpStatus::kInfeasible && !upright) {
-    // Near the optimum but short of the tolerance: balance at these controls.
+    // Stopped short of the tolerance (stalled, or out of iterations), near
+    // a neighbour's optimum: the equilibrium at these controls, which are
+    // often worth more than a cold start's.
     const Equilibrium polished = SolveEquilibrium(model, wind, o.controls, motion, options.equilibrium);
     o.evaluations += polished.evaluations;
     if (polished.ok()) e = polished;
@@ -279,8 +284,14 @@ Optimum OptimizeOnce(const BoatModel& model, const Request& request,
         const double heel = mode == Mode::kUpright ? 0.0 : e.motion.heel_rad;
         const SqpStart cold{scaled(e.motion.speed_ms, heel, controls, twa0), {}, {}};
         const SqpResult r = SolveSqp(sqp, cold, options.sqp);
-        if (mode == Mode::kHeeled && LooksUpright(r)) *upright_hint = true;
         consider(Finish(model, request, layout, r, options));
+        if (mode == Mode::kHeeled && LooksUpright(r)) {
+          // Righting moment to spare at zero heel, whatever the crew does:
+          // the upright problem is the one to solve, and de-powering would
+          // only add to the surplus.
+          *upright_hint = true;
+          break;
+        }
         if (best->ok()) break;
       }
     }
@@ -328,6 +339,12 @@ Optimum Optimize(const BoatModel& model, const Request& request,
   const bool slack_left = o.upright && o.warm.x.size() > 1 && o.warm.x(1) > 1e-9;
   if (o.optimal && (first == Mode::kHeeled || slack_left)) return o;
   if (first == Mode::kHeeled && !hint && o.ok()) return o;
+  // A verdict of the cold start's equilibrium (which searches every heel
+  // from upright to MaxHeel) holds for the upright problem too.
+  const EquilibriumStatus s = o.equilibrium.status;
+  if (first == Mode::kHeeled && !hint && (s == EquilibriumStatus::kNoDrive || s == EquilibriumStatus::kOverpowered)) {
+    return o;
+  }
   const Mode other = first == Mode::kHeeled ? Mode::kUpright : Mode::kHeeled;
   bool unused = false;
   const Optimum p = OptimizeOnce(model, request, bounds, start, options, other, &unused);

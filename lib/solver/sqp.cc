@@ -101,6 +101,8 @@ SqpResult SolveSqp(const SqpProblem& problem, const SqpStart& start, const SqpOp
   Eigen::MatrixXd B = start.hessian.rows() == n ? start.hessian : Eigen::MatrixXd::Identity(n, n);
   Eigen::VectorXd lambda = start.multipliers.size() == m ? start.multipliers : Eigen::VectorXd::Zero(m);
   double mu = 0;
+  double last_violation = HUGE_VAL;
+  int slow_restorations = 0;
   out.status = SqpStatus::kMaxIterations;
 
   for (out.iterations = 0; out.iterations < options.max_iterations; ++out.iterations) {
@@ -138,6 +140,18 @@ SqpResult SolveSqp(const SqpProblem& problem, const SqpStart& start, const SqpOp
       out.status = SqpStatus::kInfeasible;
       break;
     }
+    // Restoration that no longer reduces the violation (by 1 % an
+    // iteration, twice running) is at the least violation the bounds allow:
+    // the problem is infeasible there (a sail that cannot drive at this
+    // angle), and crawling on costs evaluations for nothing.
+    if (restoration) {
+      slow_restorations = violation > 0.99 * last_violation ? slow_restorations + 1 : 0;
+      if (slow_restorations >= 2) {
+        out.status = SqpStatus::kInfeasible;
+        break;
+      }
+    }
+    last_violation = violation;
     if (!restoration) mu = std::max(mu, 1.1 * step.y.lpNorm<Eigen::Infinity>() + 1e-8);
     auto merit = [&](const Point& p) {
       return restoration ? 0.5 * p.c.squaredNorm() : p.f + mu * p.c.lpNorm<1>();

@@ -98,6 +98,37 @@ TEST(Equilibrium, ADragStepAcrossTheRootIsNotBalanced) {
   EXPECT_GT(std::fabs(e.residuals.drive_n), 1e-7 * boat.ForceScale({6, 0.8}));
 }
 
+// Drag that dips with speed (non-monotonic, as the RR blending zone may
+// be): thrust meets drag up to three times. The boat sails at the largest
+// root on the stable branch, from any start; the roots are found here by a
+// scan of the closed form (the heel does not depend on the speed).
+TEST(Equilibrium, ADragDipGivesTheLargestStableRoot) {
+  ToyBoat boat;
+  const double tws = 6, twa = 0.8;
+  const double v0 = boat.ExactSpeed(tws, twa, 1.0, 1.0);
+  boat.dip_depth = 0.08;
+  boat.dip_speed = 1.04 * v0;
+  boat.dip_width = 0.02 * v0;
+  const double heel = boat.ExactHeel(tws, 1.0, 1.0);
+  const std::vector<double> u{1.0, 1.0};
+  auto drive = [&](double v) { return boat.Evaluate({tws, twa}, {v, heel}, u).drive_n; };
+  std::vector<double> roots;
+  for (double v = 0.5 * v0; v < 1.5 * v0; v += 1e-4 * v0) {
+    if ((drive(v) > 0) != (drive(v + 1e-4 * v0) > 0)) {
+      double lo = v, hi = v + 1e-4 * v0;
+      for (int i = 0; i < 100; ++i) ((drive(0.5 * (lo + hi)) > 0) == (drive(lo) > 0) ? lo : hi) = 0.5 * (lo + hi);
+      roots.push_back(0.5 * (lo + hi));
+    }
+  }
+  ASSERT_EQ(roots.size(), 3u) << "the dip must make three roots";
+  for (Motion guess : {Motion{1, 0.1}, Motion{roots[0], heel}, Motion{roots[1], heel}, Motion{20, 0.5}}) {
+    const Equilibrium e = SolveEquilibrium(boat, {tws, twa}, u, guess);
+    ASSERT_TRUE(e.ok()) << StatusName(e.status) << " from " << guess.speed_ms;
+    EXPECT_NEAR(e.motion.speed_ms, roots[2], kTol) << "from " << guess.speed_ms;
+    ExpectBalancedAtReportedState(boat, {tws, twa}, u, e);
+  }
+}
+
 // NaN residuals near the root (a model defect) are never balanced.
 TEST(Equilibrium, NaNNearTheRootIsNotBalanced) {
   ToyBoat boat;

@@ -138,5 +138,30 @@ TEST(Sqp, ConvergesOnACurvedConstraint) {
   EXPECT_LT(r.iterations, 40);
 }
 
+// A sail that cannot drive: the constraint x^2 + y^2 + 1 = 0 has no root,
+// and its least violation within the bounds is at the origin. The SQP says
+// infeasible and stops there, in a few iterations rather than its limit.
+TEST(Sqp, AnInfeasibleProblemEndsAtItsLeastViolation) {
+  SqpProblem p;
+  p.lower = Eigen::Vector2d(-1, -1);
+  p.upper = Eigen::Vector2d(1, 1);
+  p.constraints = 1;
+  p.objective = [](const Eigen::VectorXd& x, Eigen::VectorXd* g) {
+    *g = Eigen::Vector2d(-1, 0);
+    return -x(0);
+  };
+  p.evaluate = [](const Eigen::VectorXd& x, Eigen::VectorXd* c) {
+    (*c)(0) = x.squaredNorm() + 1;
+    return true;
+  };
+  SqpOptions options;
+  const SqpResult r = SolveSqp(p, {Eigen::Vector2d(0.7, -0.4), {}, {}}, options);
+  EXPECT_EQ(r.status, SqpStatus::kInfeasible) << SqpStatusName(r.status);
+  // Near the least violation (1, at the origin): it stops once an
+  // iteration gains less than 1 %.
+  EXPECT_NEAR(r.c(0), 1.0, 1e-2);
+  EXPECT_LT(r.iterations, options.max_iterations / 2);
+}
+
 }  // namespace
 }  // namespace orc::solver

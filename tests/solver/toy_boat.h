@@ -19,10 +19,13 @@ class ToyBoat : public BoatModel {
   // Optional defects of a real model, each off by default: an induced drag
   // i (heeling force)^2 / v^2 that makes a false low-speed root; a drag
   // step by step_factor above step_speed; NaN residuals between nan_from
-  // and nan_to m/s.
+  // and nan_to m/s; a dip of the drag (below).
   double induced = 0;
   double step_speed = 1e9, step_factor = 1;
   double nan_from = 1e9, nan_to = 1e9;
+  // A dip of the drag (the hydro model's RR blending zone may dip 2 %): the
+  // drag times 1 - dip_depth exp(-((v - dip_speed) / dip_width)^2).
+  double dip_depth = 0, dip_speed = 0, dip_width = 1;
 
   double Drive(double twa) const { return std::max(0.0, std::sin(twa - twa0)) + lift; }
 
@@ -36,7 +39,8 @@ class ToyBoat : public BoatModel {
     const double v = m.speed_ms;
     if (v >= nan_from && v <= nan_to) return {std::nan(""), std::nan("")};
     const double side = c * q * cos2 * u[0] / 10;
-    const double drag = b * v * v * (v > step_speed ? step_factor : 1.0) +
+    const double dip = 1 - dip_depth * std::exp(-std::pow((v - dip_speed) / dip_width, 2));
+    const double drag = b * v * v * (v > step_speed ? step_factor : 1.0) * dip +
                         induced * side * side / std::max(v * v, 1e-4);
     return {a * q * cos2 * u[0] * Drive(wind.twa_rad) - drag,
             c * q * cos2 * u[0] - (k * std::sin(m.heel_rad) + u[1] * r * std::cos(m.heel_rad))};
