@@ -78,6 +78,15 @@ class BoatModel {
   virtual void Describe(const Wind& wind, const Motion& motion, std::span<const double> controls,
                         orc::v1::PolarPoint* point) const = 0;
 
+  // The residuals' partial derivatives in one control where the model has
+  // them in closed form (a control that enters one term linearly, such as
+  // the crew position in the righting moment), so that the solver need not
+  // evaluate the whole model to difference it; false where it has not.
+  virtual bool ControlDerivative(const Wind&, const Motion&, std::span<const double>, size_t,
+                                 Residuals*) const {
+    return false;
+  }
+
   // Why an equilibrium the solver found is no sailing state (a stalled
   // keel, say), or "" when it is one.
   virtual std::string Unsailable(const Wind&, const Motion&, std::span<const double>) const {

@@ -96,6 +96,17 @@ class Problem {
       (*c)(1) = r.moment_nm / model_.MomentScale(wind);
       return std::isfinite((*c)(0)) && std::isfinite((*c)(1));
     };
+    p.column = [this](const Eigen::VectorXd& x, long i, Eigen::VectorXd* dc) {
+      if (i < 2 || i >= 2 + long(layout_.controls)) return false;
+      const Eigen::VectorXd phys = x.cwiseProduct(layout_.scale);
+      const Wind wind = WindAt(phys);
+      const Motion motion{phys(0), layout_.mode == Mode::kHeeled ? phys(1) : 0.0};
+      Residuals d;
+      if (!model_.ControlDerivative(wind, motion, ControlsAt(phys), size_t(i - 2), &d)) return false;
+      (*dc)(0) = d.drive_n / model_.ForceScale(wind) * layout_.scale(i);
+      (*dc)(1) = d.moment_nm / model_.MomentScale(wind) * layout_.scale(i);
+      return true;
+    };
     p.objective = [this](const Eigen::VectorXd& x, Eigen::VectorXd* g) {
       g->setZero(x.size());
       if (request_.objective == Objective::kSpeed) {

@@ -132,17 +132,56 @@ class WindSolver {
       return SolvePoint(c, r, angles[i], start ? start : Nearest(c, r, angles[i]));
     };
     const Optimum at_home = at(home, first_start);
+    // The start of each step: the last optimum, moved along the line
+    // through the two before it (a secant predictor; the corrector is the
+    // SQP, which then needs an iteration or two fewer).
+    std::optional<Optimum> before;
     Optimum last = at_home;
+    auto start_for = [&](double twa, Optimum* predicted) -> const Optimum* {
+      if (!last.ok()) return nullptr;
+      if (!before) return &last;
+      *predicted = Extrapolated(*before, last, twa);
+      return predicted;
+    };
+    Optimum predicted;
     for (size_t i = home + 1; i < angles.size(); ++i) {
-      const Optimum o = at(i, last.ok() ? &last : nullptr);
-      if (o.ok()) last = o;
+      const Optimum o = at(i, start_for(angles[i], &predicted));
+      if (o.ok()) {
+        if (last.ok()) before = last;
+        last = o;
+      }
     }
+    before.reset();
     last = at_home;
     for (size_t i = home; i-- > 0;) {
-      const Optimum o = at(i, last.ok() ? &last : nullptr);
+      const Optimum o = at(i, start_for(angles[i], &predicted));
       if (NotSailed(o)) break;
-      if (o.ok()) last = o;
+      if (o.ok()) {
+        if (last.ok()) before = last;
+        last = o;
+      }
     }
+  }
+
+  // The optimum at `twa` predicted from two solved ones on a line through
+  // them, no further than one and a half of their spacing; `last` itself
+  // where they were solved in different ways.
+  static Optimum Extrapolated(const Optimum& before, const Optimum& last, double twa) {
+    Optimum out = last;
+    const double spacing = last.twa_rad - before.twa_rad;
+    if (before.upright != last.upright || before.controls.size() != last.controls.size() ||
+        !(std::fabs(spacing) > 1e-9)) {
+      return out;
+    }
+    const double t = std::clamp((twa - last.twa_rad) / spacing, -1.5, 1.5);
+    Motion& m = out.equilibrium.motion;
+    const Motion& a = before.equilibrium.motion;
+    m.speed_ms = std::max(m.speed_ms + t * (m.speed_ms - a.speed_ms), 0.5 * m.speed_ms);
+    m.heel_rad = std::max(m.heel_rad + t * (m.heel_rad - a.heel_rad), 0.0);
+    for (size_t k = 0; k < out.controls.size(); ++k) {
+      out.controls[k] += t * (last.controls[k] - before.controls[k]);
+    }
+    return out;
   }
 
   void Survey(size_t c, size_t r) {

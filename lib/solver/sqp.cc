@@ -76,6 +76,10 @@ SqpResult SolveSqp(const SqpProblem& problem, const SqpStart& start, const SqpOp
     J->resize(m, n);
     Eigen::VectorXd c(m);
     for (long i = 0; i < n; ++i) {
+      if (problem.column && problem.column(p.x, i, &c) && c.allFinite()) {
+        J->col(i) = c;
+        continue;
+      }
       for (double h : {options.difference_step, -options.difference_step}) {
         if (p.x(i) + h > problem.upper(i) || p.x(i) + h < problem.lower(i)) continue;
         Eigen::VectorXd x = p.x;

@@ -21,6 +21,9 @@ struct SqpProblem {
   // Fills c(x); false where the model cannot be evaluated (a state outside
   // its range, a non-finite result), which the line search steps back from.
   std::function<bool(const Eigen::VectorXd& x, Eigen::VectorXd* c)> evaluate;
+  // Optional: fills dc/dx_i in closed form and returns true, or returns
+  // false and the column is differenced.
+  std::function<bool(const Eigen::VectorXd& x, long i, Eigen::VectorXd* dc)> column;
 };
 
 struct SqpOptions {

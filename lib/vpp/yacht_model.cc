@@ -100,6 +100,15 @@ solver::Residuals YachtModel::Evaluate(const solver::Wind& wind, const solver::M
   return Compute(wind, motion, controls).residuals;
 }
 
+bool YachtModel::ControlDerivative(const solver::Wind&, const solver::Motion& motion,
+                                   std::span<const double> u, size_t control,
+                                   solver::Residuals* d) const {
+  if (control != kCrew || u.size() > kFoilCl) return false;
+  const double heel = std::clamp(motion.heel_rad, 0.0, max_heel_rad_);
+  *d = {0.0, -parts_.righting->Crew(heel, 1.0)};
+  return true;
+}
+
 std::string YachtModel::Unsailable(const solver::Wind& wind, const solver::Motion& motion,
                                    std::span<const double> controls) const {
   const State s = Compute(wind, motion, controls);

@@ -57,6 +57,11 @@ class YachtModel : public solver::BoatModel {
   void Describe(const solver::Wind& wind, const solver::Motion& motion,
                 std::span<const double> controls, orc::v1::PolarPoint* point) const override;
   // A state past the stall of the keel (leeway beyond max_leeway_deg).
+  // The crew position enters only the crew's righting moment (eq 4.30),
+  // linearly, on a boat that cannot fly.
+  bool ControlDerivative(const solver::Wind& wind, const solver::Motion& motion,
+                         std::span<const double> controls, size_t control,
+                         solver::Residuals* d) const override;
   std::string Unsailable(const solver::Wind& wind, const solver::Motion& motion,
                          std::span<const double> controls) const override;
 

@@ -93,6 +93,32 @@ TEST(YachtModel, SpinnakerHeelLimitIsSoftAndQuadratic) {
 
 // 3.4: one run for a conventional boat; the canting keel with daggerboards
 // and tanks sails keel on the centreline (boards up, tanks empty) and keel
+// The crew position's closed-form derivative is the residuals' own: the
+// crew enters the moment linearly and not the drive, so a central
+// difference of step 1e-3 agrees to rounding (1e-6 of the moment).
+TEST(YachtModel, CrewDerivativeIsTheResidualsDifference) {
+  const auto& s = SampleBoatStages("rc12");
+  const VppModels models({&s.lpp, &s.rig, &s.boat}, rules::DefaultRules().rules, {});
+  const YachtModel& m = models.model(0, 0);
+  const solver::Wind wind{KnotsToMs(14), Radians(45)};
+  for (double heel : {0.0, 12.0, 25.0}) {
+    const solver::Motion motion{3.5, Radians(heel)};
+    std::vector<double> u = {0.9, 1.8, 0.3};
+    solver::Residuals d;
+    ASSERT_TRUE(m.ControlDerivative(wind, motion, u, YachtModel::kCrew, &d));
+    EXPECT_FALSE(m.ControlDerivative(wind, motion, u, YachtModel::kFlat, &d));
+    ASSERT_TRUE(m.ControlDerivative(wind, motion, u, YachtModel::kCrew, &d));
+    u[YachtModel::kCrew] = 0.3 + 1e-3;
+    const solver::Residuals hi = m.Evaluate(wind, motion, u);
+    u[YachtModel::kCrew] = 0.3 - 1e-3;
+    const solver::Residuals lo = m.Evaluate(wind, motion, u);
+    EXPECT_EQ(hi.drive_n, lo.drive_n);
+    EXPECT_EQ(d.drive_n, 0.0);
+    EXPECT_NEAR(d.moment_nm, (hi.moment_nm - lo.moment_nm) / 2e-3, 1e-6 * std::fabs(d.moment_nm)) << heel;
+    EXPECT_LT(d.moment_nm, 0);  // to windward rights the boat
+  }
+}
+
 // canted (boards down, windward tank full, on the ballasted curve).
 TEST(Runs, OfTheSampleBoats) {
   EXPECT_EQ(RunsOf(SampleBoatStages("rc12").boat, SampleBoatStages("rc12").lpp, "lpp.pb").size(), 1u);
