@@ -17,6 +17,11 @@ function(orc_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# The sample fleet through lpp and riganal in process (tests/support/sample_fleet.h).
+add_library(orc_sample_fleet STATIC support/sample_fleet.cc)
+target_compile_definitions(orc_sample_fleet PRIVATE ORC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(orc_sample_fleet PUBLIC orc_test_support orc_lpp orc_rig orc_offsets orc_boat orc_rules)
+
 add_subdirectory(e2e)
 
 orc_test(core_test
@@ -67,8 +72,8 @@ orc_test(scoring_test
   SOURCES scoring/score_test.cc
   DEPS orc_scoring orc_rules)
 orc_test(certificate_test
-  SOURCES certificate/certify_test.cc rating/rating_inputs_test.cc
-  DEPS orc_certificate orc_feed orc_rules)
+  SOURCES certificate/certify_test.cc certificate/fleet_certificate_test.cc rating/rating_inputs_test.cc
+  DEPS orc_certificate orc_feed orc_rules orc_sample_fleet)
 add_executable(write_synthetic_polar rating/write_synthetic_polar.cc)
 target_compile_options(write_synthetic_polar PRIVATE ${ORC_WARNINGS})
 target_link_libraries(write_synthetic_polar PRIVATE orc_io)
@@ -84,7 +89,7 @@ orc_test(hydro_test
 target_compile_definitions(hydro_test PRIVATE ORC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 orc_test(hydro_fleet_test
   SOURCES hydro/fleet_test.cc
-  DEPS orc_hydro orc_lpp orc_rig orc_offsets orc_boat orc_rules)
+  DEPS orc_hydro orc_sample_fleet)
 target_compile_definitions(hydro_fleet_test PRIVATE ORC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 orc_test(aero_test

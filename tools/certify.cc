@@ -33,7 +33,9 @@ int main(int argc, char** argv) {
   app.add_option("--text", text, "Also write the certificate as plain text");
   app.add_option("--ref-no", options.ref_no,
                  "The certificate's RefNo (default: the sail number without blanks)");
-  app.add_option("--issue-date", options.issue_date, "Issue date to print (default: none)");
+  app.add_option("--issue-date", options.issue_date, "Issue date, YYYY-MM-DD (default: none)");
+  app.add_option("--valid-until", options.valid_until,
+                 "Last day of validity, YYYY-MM-DD (default: 31 December of the rating year)");
   app.add_option("--rules", rules_path, "Rules data file (default: the compiled-in ORC VPP 2026)");
 
   return tool.Run(argc, argv, [&]() {
@@ -45,13 +47,14 @@ int main(int argc, char** argv) {
         orc::rating::ReadRatingInputs(hull_path, rig_path, boat_path, rules.rules);
 
     orc::v1::Certificate certificate = orc::certificate::RunCertify(
-        options, orc::certificate::CertifyInputOf(in.boat, in.rig, in.hull), rated,
+        options, orc::certificate::CertifyInputOf(in.boat, in.rig, in.hull, in.lpp.get()), rated,
         rules.rules.rating(), rated_path);
     orc::io::ProvenanceBuilder provenance(*orc::v1::Certificate::descriptor(), "certify");
     provenance.Input("rated", rated_sha);
     in.RecordIn(&provenance);
     provenance.Rules(rules.id)
-        .Options("ref_no=" + options.ref_no + "\nissue_date=" + options.issue_date);
+        .Options("ref_no=" + options.ref_no + "\nissue_date=" + options.issue_date +
+                 (options.valid_until.empty() ? "" : "\nvalid_until=" + options.valid_until));
     provenance.StampInto(&certificate);
     orc::io::WriteStage(output, certificate);
     if (!html.empty()) {
@@ -60,6 +63,7 @@ int main(int argc, char** argv) {
     if (!text.empty()) {
       orc::io::WriteFileAtomic(text, orc::certificate::CertificateText(certificate, rules.rules.rating()));
     }
+    for (const std::string& note : certificate.notes()) tool.Detail("note: " + note);
     const auto& s = certificate.scoring();
     tool.Summary("wrote " + output + " (RefNo " + certificate.identity().ref_no() + "): GPH " +
                  orc::FormatNumber(s.gph_s_per_nm()) + " s/NM, APHD " +

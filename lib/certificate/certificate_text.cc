@@ -1,6 +1,7 @@
 #include "lib/certificate/certificate_text.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "lib/certificate/certificate_view.h"
@@ -32,6 +33,48 @@ std::string List(const std::string& title, const std::vector<LabelledValue>& ite
   return s;
 }
 
+// Long lines (notes) wrapped at 78 columns, continued under their indent.
+std::string Wrapped(const std::string& text, const std::string& first, const std::string& rest) {
+  std::string out, line = first;
+  size_t start = 0;
+  while (start < text.size()) {
+    size_t end = text.find(' ', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string word = text.substr(start, end - start);
+    if (Width(line) + Width(word) > 78 && line.size() > rest.size()) {
+      line.pop_back();  // the blank after the last word
+      out += line + "\n";
+      line = rest;
+    }
+    line += word + " ";
+    start = end + 1;
+  }
+  return out + line.substr(0, line.size() - 1) + "\n";
+}
+
+std::string BlockText(const Block& b) {
+  std::string s = List(b.title, b.items);
+  if (!b.note.empty()) s += Wrapped(b.note, "  ", "  ");
+  return s;
+}
+
+// GZ every 10 degrees of the curve's grid, five to a line.
+std::string RightingText(const RightingCurve& c) {
+  std::string s;
+  int on_line = 0;
+  for (size_t i = 0; i < c.heel_deg.size() && i < c.gz_m.size(); ++i) {
+    const double heel = c.heel_deg[i];
+    if (std::abs(heel - 10 * std::round(heel / 10)) > 1e-6) continue;
+    s += on_line == 0 ? "  GZ " : "   ";
+    s += Pad(Decimals(heel, 0) + "\u00b0", 4, false) + " " + Pad(Decimals(c.gz_m[i], 3), 6, false) + " m";
+    if (++on_line == 5) {
+      s += "\n";
+      on_line = 0;
+    }
+  }
+  return on_line ? s + "\n" : s;
+}
+
 std::string TableText(const Table& t) {
   std::vector<size_t> w(t.header.size(), 0);
   for (size_t i = 0; i < t.header.size(); ++i) w[i] = Width(t.header[i]);
@@ -42,7 +85,7 @@ std::string TableText(const Table& t) {
     std::string s = " ";
     for (size_t i = 0; i < cells.size(); ++i) {
       s += i ? "   " : " ";
-      s += Pad(cells[i], w[i], i == 0);
+      s += Pad(cells[i], w[i], i < t.text_columns);
     }
     return s + "\n";
   };
@@ -57,6 +100,7 @@ std::string TableText(const Table& t) {
     }
     s += line(t.rows[r]);
   }
+  if (!t.note.empty()) s += Wrapped(t.note, "  ", "  ");
   return s;
 }
 
@@ -65,11 +109,24 @@ std::string TableText(const Table& t) {
 std::string CertificateText(const orc::v1::Certificate& certificate,
                             const orc::v1::RatingRules& rules) {
   const CertificateView v = ViewOf(certificate, rules);
-  std::string s = v.title + "\n\n" + v.yacht + "\n" + v.subtitle + "\n";
-  s += List("Yacht", v.identity) + List("Measurement data", v.data) + List("Ratings", v.ratings);
-  s += TableText(v.single_numbers) + TableText(v.triple_numbers) + TableText(v.velocities) +
-       TableText(v.allowances);
-  s += "\n" + v.source + ".\nTime allowances in s/NM, TA = 3600 / v (8.1.2); ToT = 600 / ToD (8.2.2).\n";
+  std::string s = v.title + "  \u00b7  " + v.family + "\n\n" + v.yacht + "\n" + v.subtitle + "\n";
+  s += List("Certificate", v.validity);
+  if (!v.notes.empty()) {
+    s += Heading("Read before use");
+    for (const std::string& n : v.notes) s += Wrapped(n, "  * ", "    ");
+  }
+  if (!v.about.empty()) {
+    s += "\n";
+    s += Wrapped(v.about, "", "");
+  }
+  s += BlockText(v.identity) + BlockText(v.hull) + BlockText(v.stability) + RightingText(v.righting);
+  s += BlockText(v.rig) + BlockText(v.propeller) + TableText(v.sails) + BlockText(v.ratings);
+  s += TableText(v.velocities);
+  if (!v.national.rows.empty()) s += TableText(v.national);
+  s += TableText(v.single_numbers) + TableText(v.triple_numbers) + TableText(v.allowances);
+  s += "\n";
+  s += Wrapped(v.source + ".", "", "");
+  s += "Time allowances in s/NM, TA = 3600 / v (8.1.2); ToT = 600 / ToD (8.2.2).\n";
   return s;
 }
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "lib/certificate/dates.h"
+#include "lib/certificate/view_blocks.h"
 #include "lib/core/units.h"
 #include "lib/rating/continuous_polar.h"
 #include "lib/rating/published_polar.h"
@@ -16,9 +18,6 @@ using orc::v1::TimeAllowances;
 
 std::string Kt(double v) { return Decimals(v, 2); }
 std::string Deg(double v) { return Decimals(v, 1) + "\u00b0"; }
-std::string WithUnit(double v, int decimals, const char* unit) {
-  return v > 0 ? Decimals(v, decimals) + " " + unit : "-";
-}
 
 std::vector<std::string> WindHeader(const TimeAllowances& t) {
   std::vector<std::string> h = {"Wind velocity"};
@@ -33,23 +32,42 @@ std::vector<std::string> RowOf(const std::string& label, const Row& row, const F
   return cells;
 }
 
-Table Velocities(const TimeAllowances& t) {
-  Table table{"Rated boat velocities in knots", WindHeader(t), {}, {}};
+// Whether a certificate's own velocities (certify) match its table's shape.
+bool HasVelocities(const orc::v1::RatedVelocities& v, const TimeAllowances& t) {
+  if (v.wind_speed_kt_size() != t.wind_speed_kt_size() || v.fixed_angles_size() != t.fixed_angles_size()) {
+    return false;
+  }
+  const int n = t.wind_speed_kt_size();
+  bool ok = v.beat_vmg_kt_size() == n && v.run_vmg_kt_size() == n;
+  for (const auto& row : v.fixed_angles()) ok = ok && row.speed_kt_size() == n;
+  return ok;
+}
+
+// Table 8.1: the certificate's rated velocities, or for one from the feed
+// 3600 / its published allowances.
+Table Velocities(const Certificate& c) {
+  const TimeAllowances& t = c.allowances();
+  Table table{"Rated boat velocities in knots", WindHeader(t), {}, {}, ""};
   auto speed = [](double s_per_nm) { return Kt(3600 / s_per_nm); };
   table.rows.push_back(RowOf("Beat angles", t.beat_angle_deg(), Deg));
-  table.rows.push_back(RowOf("Beat VMG", t.beat_s_per_nm(), speed));
+  const bool own = HasVelocities(c.velocities(), t);
+  const orc::v1::RatedVelocities& v = c.velocities();
+  table.rows.push_back(own ? RowOf("Beat VMG", v.beat_vmg_kt(), Kt) : RowOf("Beat VMG", t.beat_s_per_nm(), speed));
   table.sections.push_back({table.rows.size(), ""});
-  for (const auto& row : t.fixed_angles()) {
-    table.rows.push_back(RowOf(Decimals(row.twa_deg(), 0) + "\u00b0", row.s_per_nm(), speed));
+  for (int i = 0; i < t.fixed_angles_size(); ++i) {
+    const std::string label = Decimals(t.fixed_angles(i).twa_deg(), 0) + "\u00b0";
+    table.rows.push_back(own ? RowOf(label, v.fixed_angles(i).speed_kt(), Kt)
+                             : RowOf(label, t.fixed_angles(i).s_per_nm(), speed));
   }
   table.sections.push_back({table.rows.size(), ""});
-  table.rows.push_back(RowOf("Run VMG", t.run_s_per_nm(), speed));
+  table.rows.push_back(own ? RowOf("Run VMG", v.run_vmg_kt(), Kt) : RowOf("Run VMG", t.run_s_per_nm(), speed));
   table.rows.push_back(RowOf("Gybe angles", t.gybe_angle_deg(), Deg));
+  if (!own) table.note = "Speeds are 3600 / the published time allowances.";
   return table;
 }
 
 Table Allowances(const TimeAllowances& t) {
-  Table table{"Time allowances in secs/NM", WindHeader(t), {}, {}};
+  Table table{"Time allowances in secs/NM", WindHeader(t), {}, {}, ""};
   auto s = [](double v) { return Decimals(v, 1); };
   table.rows.push_back(RowOf("Beat VMG", t.beat_s_per_nm(), s));
   for (const auto& row : t.fixed_angles()) {
@@ -70,7 +88,7 @@ Table Allowances(const TimeAllowances& t) {
 }
 
 Table SingleNumbers(const orc::v1::Scoring& s) {
-  Table table{"Single number scoring options", {"Course", "Time on Distance", "Time on Time"}, {}, {}};
+  Table table{"Single number scoring options", {"Course", "Time on Distance", "Time on Time"}, {}, {}, ""};
   auto add = [&](const char* name, const orc::v1::SingleNumber& n) {
     table.rows.push_back({name, Decimals(n.tod_s_per_nm(), 1), Decimals(n.tot(), 4)});
   };
@@ -84,7 +102,7 @@ Table SingleNumbers(const orc::v1::Scoring& s) {
 
 Table TripleNumbers(const orc::v1::Scoring& s, const orc::v1::ScoringRules& ranges) {
   Table table{"Triple number",
-              {"Wind range", "Offshore ToD", "Offshore ToT", "Inshore ToD", "Inshore ToT"}, {}, {}};
+              {"Wind range", "Offshore ToD", "Offshore ToT", "Inshore ToD", "Inshore ToT"}, {}, {}, ""};
   auto add = [&](const std::string& name, const orc::v1::SingleNumber& offshore,
                  const orc::v1::SingleNumber& inshore) {
     table.rows.push_back({name, Decimals(offshore.tod_s_per_nm(), 1), Decimals(offshore.tot(), 4),
@@ -148,62 +166,64 @@ CertificateView ViewOf(const Certificate& c, const orc::v1::RatingRules& rules) 
   const auto& id = c.identity();
   const auto& d = c.data();
   const auto& s = c.scoring();
+  const bool feed = c.source() == orc::v1::CERTIFICATE_SOURCE_ORC_FEED;
   CertificateView v;
   const std::string kind = id.cert_type() == "CLUB" ? "ORC Club" : "ORC International";
   v.title = kind + " Certificate " + std::to_string(id.vpp_year() ? id.vpp_year() : rules.rating_year());
+  v.family = id.family() == "DH"   ? "Double handed"
+             : id.family() == "NS" ? "Non-spinnaker"
+             : id.family() == "ORC" || id.family().empty() ? "Full crew"
+                                                           : id.family();
   v.yacht = id.yacht_name();
   v.subtitle = id.sail_no() + (id.class_name().empty() ? "" : "  \u00b7  " + id.class_name());
-  v.source = c.source() == orc::v1::CERTIFICATE_SOURCE_ORC_FEED
-                 ? "Published values of ORC's rating-data feed"
-                 : "Computed with the open ORC VPP 2026 implementation (certify) from the rated polar";
-  if (!c.provenance().rules_id().empty()) v.source += "; rules data " + c.provenance().rules_id();
+
   auto add = [](std::vector<LabelledValue>* to, const std::string& label, const std::string& value) {
     if (!value.empty()) to->push_back({label, value});
   };
-  add(&v.identity, "Reference", id.ref_no());
-  add(&v.identity, "Certificate no.", id.cert_no());
-  add(&v.identity, "National authority", id.nat_auth());
-  add(&v.identity, "Sail number", id.sail_no());
-  add(&v.identity, "Class", id.class_name());
-  add(&v.identity, "Designer", id.designer());
-  add(&v.identity, "Builder", id.builder());
-  add(&v.identity, "Owner", id.owner());
-  add(&v.identity, "Club", id.club());
-  add(&v.identity, "Age date", id.age_year() ? std::to_string(id.age_year()) : "");
-  const std::string division = id.division() == "C"   ? "Cruiser/Racer"
-                               : id.division() == "R" ? "Racer"
-                               : id.division() == "S" ? "Sportboat"
-                                                      : id.division();
-  add(&v.identity, "Division", division);
-  add(&v.identity, "Issued", id.issue_date());
+  add(&v.validity, "Reference", id.ref_no());
+  add(&v.validity, "Certificate no.", id.cert_no());
+  add(&v.validity, "Issued", id.issue_date().empty() ? "-" : PrintedDate(id.issue_date()));
+  add(&v.validity, "Valid until",
+      !id.valid_until().empty() ? PrintedDate(id.valid_until()) : feed ? "not in ORC's feed" : "-");
 
-  add(&v.data, "LOA", WithUnit(d.loa_m(), 3, "m"));
-  add(&v.data, "IMS L", WithUnit(d.imsl_m(), 3, "m"));
-  add(&v.data, "Draft", WithUnit(d.draft_m(), 3, "m"));
-  add(&v.data, "Max. beam", WithUnit(d.max_beam_m(), 3, "m"));
-  add(&v.data, "Displacement", WithUnit(d.displacement_kg(), 0, "kg"));
-  add(&v.data, "Sailing displacement", WithUnit(d.sailing_displacement_kg(), 0, "kg"));
-  add(&v.data, "Crew weight", WithUnit(d.crew_weight_kg(), 0, "kg"));
-  add(&v.data, "Wetted surface", WithUnit(d.wetted_surface_m2(), 2, "m\u00b2"));
-  if (d.stability_index() > 0) add(&v.data, "Stability index", Decimals(d.stability_index(), 1));
-  add(&v.data, "Mainsail", WithUnit(d.area_main_m2(), 2, "m\u00b2"));
-  add(&v.data, "Jib / genoa", WithUnit(d.area_jib_m2(), 2, "m\u00b2"));
-  if (d.area_symmetric_m2() > 0) add(&v.data, "Symmetric spinnaker", WithUnit(d.area_symmetric_m2(), 2, "m\u00b2"));
-  if (d.area_asymmetric_m2() > 0) add(&v.data, "Asymmetric spinnaker", WithUnit(d.area_asymmetric_m2(), 2, "m\u00b2"));
+  v.notes.assign(c.notes().begin(), c.notes().end());
+  if (feed) {
+    v.about =
+        "Published values of ORC's rating-data feed. The feed publishes the ratings, the time "
+        "allowances and the main data; the rig, the sail inventory, the propeller, the stability "
+        "curve and the expiry date are not in it and are not shown.";
+  }
 
-  add(&v.ratings, "GPH", Decimals(s.gph_s_per_nm(), 1) + " s/NM");
-  add(&v.ratings, "CDL", Decimals(s.cdl_m(), 3) + " m");
-  add(&v.ratings, "Dynamic allowance", Decimals(d.dynamic_allowance_percent(), 2) + " %");
-  if (c.source() == orc::v1::CERTIFICATE_SOURCE_CERTIFY) {
-    add(&v.ratings, "Non-manual power", Decimals(d.non_manual_power_percent(), 2) + " %");
-    add(&v.ratings, "RS assessment", Decimals(d.rs_percent(), 2) + " %");
+  v.identity = IdentityBlock(c);
+  v.hull = HullBlock(c);
+  v.stability = StabilityBlock(c, &v.righting);
+  v.rig = RigBlock(c);
+  v.propeller = PropellerBlock(c);
+  v.sails = SailsTable(c);
+
+  v.ratings.title = "Ratings";
+  add(&v.ratings.items, "GPH", Decimals(s.gph_s_per_nm(), 1) + " s/NM");
+  add(&v.ratings.items, "CDL", Decimals(s.cdl_m(), 3) + " m");
+  add(&v.ratings.items, "Dynamic allowance", Decimals(d.dynamic_allowance_percent(), 2) + " %");
+  if (!feed) {
+    add(&v.ratings.items, "Non-manual power", Decimals(d.non_manual_power_percent(), 2) + " %");
+    add(&v.ratings.items, "RS assessment", Decimals(d.rs_percent(), 2) + " %");
   }
 
   v.single_numbers = SingleNumbers(s);
   v.triple_numbers = TripleNumbers(s, rules.scoring());
-  v.velocities = Velocities(c.allowances());
+  v.velocities = Velocities(c);
   v.allowances = Allowances(c.allowances());
+  v.national = NationalTable(c);
   v.polar = Curves(c, rules, &v.polar_note);
+
+  if (feed) {
+    v.source = "Published values of ORC's rating-data feed";
+  } else {
+    v.source = "Computed with the open ORC VPP 2026 implementation (certify) from the rated polar";
+    if (!c.polar_tool().empty()) v.source += " of a velocity prediction by " + c.polar_tool();
+  }
+  if (!c.provenance().rules_id().empty()) v.source += "; rules data " + c.provenance().rules_id();
   return v;
 }
 

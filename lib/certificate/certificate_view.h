@@ -15,6 +15,14 @@ struct LabelledValue {
   std::string value;
 };
 
+// A titled list of values, with a line under it: where values came from,
+// or what the certificate's source does not publish.
+struct Block {
+  std::string title;
+  std::vector<LabelledValue> items;
+  std::string note;
+};
+
 // A group of rows starting at a row, under a sub-heading ("" for a rule only).
 struct TableSection {
   size_t row = 0;
@@ -26,6 +34,8 @@ struct Table {
   std::vector<std::string> header;            // first cell is the row label's column
   std::vector<std::vector<std::string>> rows; // first cell is the row label
   std::vector<TableSection> sections;
+  std::string note;                           // under the table; "" for none
+  size_t text_columns = 1;                    // leading columns of text, aligned left
 };
 
 // One curve of a polar plot: speed (kt) against true wind angle (deg), and
@@ -37,25 +47,42 @@ struct PlotCurve {
   double gybe_twa_deg = 0, gybe_speed_kt = 0;
 };
 
-struct CertificateView {
-  std::string title;      // "ORC Club Certificate 2026"
-  std::string yacht;      // yacht name
-  std::string subtitle;   // sail number, class
-  std::string source;     // who computed it
-  std::vector<LabelledValue> identity;
-  std::vector<LabelledValue> data;
-  std::vector<LabelledValue> ratings;  // GPH, CDL, DA, NMP, RS
-  Table single_numbers;   // Table 8.3
-  Table triple_numbers;
-  Table velocities;       // Table 8.1
-  Table allowances;       // Table 8.2 with the selected courses
-  std::vector<PlotCurve> polar;
-  std::string polar_note; // where the plotted curves come from
+// The righting arm curve of the stability block (empty when not known).
+struct RightingCurve {
+  std::vector<double> heel_deg, gz_m;
+  double lps_deg = 0;
 };
 
-// Lays out a certificate. A certificate from certify carries its polar
-// curves; for one from the feed they are drawn on the continuous polar
-// through its published points (lib/rating), which the note says.
+// The two pages of the certificate. Page 1: the boat and its measurements
+// with the rated velocities; page 2: the ratings, the time allowances and
+// the polar curves.
+struct CertificateView {
+  std::string title;      // "ORC Club Certificate 2026"
+  std::string family;     // "Full crew", "Double handed", ...
+  std::string yacht;      // yacht name
+  std::string subtitle;   // sail number, class
+  std::vector<LabelledValue> validity;  // reference, certificate no., issued, valid until
+  // Printed before anything else: a prediction not from vpp-solve, hull
+  // data not from lpp, input warnings.
+  std::vector<std::string> notes;
+  std::string about;      // an imported certificate: what the feed publishes and lacks
+  Block identity, hull, stability, rig, propeller, ratings;
+  RightingCurve righting;
+  Table sails;
+  Table velocities;       // Table 8.1
+  Table single_numbers;   // Table 8.3
+  Table triple_numbers;
+  Table allowances;       // Table 8.2 with the selected courses
+  Table national;         // the national authority's scoring options (feed); no rows when none
+  std::vector<PlotCurve> polar;
+  std::string polar_note; // where the plotted curves come from
+  std::string source;     // who computed it
+};
+
+// Lays out a certificate. A certificate from certify carries its
+// measurements, velocities and polar curves; one from the feed shows what
+// the feed publishes, says what it does not, and draws its curves on the
+// continuous polar through its published points (lib/rating).
 CertificateView ViewOf(const orc::v1::Certificate& certificate, const orc::v1::RatingRules& rules);
 
 // Numbers as a certificate prints them: fixed decimals, "-" for none.

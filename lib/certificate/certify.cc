@@ -3,6 +3,8 @@
 #include <cctype>
 #include <cmath>
 
+#include "lib/certificate/certificate_notes.h"
+#include "lib/certificate/dates.h"
 #include "lib/core/error.h"
 #include "lib/core/text.h"
 #include "lib/core/units.h"
@@ -67,6 +69,28 @@ const orc::v1::RatedWind& WindAt(const orc::v1::Rated& rated, double tws_kt) {
   throw InternalError("unchecked rated polar: no " + FormatNumber(tws_kt) + " kt");
 }
 
+// Table 8.1 from the unrounded allowances: knots = 3600 / (s/NM).
+orc::v1::RatedVelocities VelocitiesOf(const orc::v1::TimeAllowances& t, double increment) {
+  orc::v1::RatedVelocities v;
+  auto knots = [&](double s_per_nm) { return Round(3600 / s_per_nm, increment); };
+  for (double w : t.wind_speed_kt()) v.add_wind_speed_kt(w);
+  for (double s : t.beat_s_per_nm()) v.add_beat_vmg_kt(knots(s));
+  for (const auto& row : t.fixed_angles()) {
+    orc::v1::VelocityRow* out = v.add_fixed_angles();
+    out->set_twa_deg(row.twa_deg());
+    for (double s : row.s_per_nm()) out->add_speed_kt(knots(s));
+  }
+  for (double s : t.run_s_per_nm()) v.add_run_vmg_kt(knots(s));
+  return v;
+}
+
+bool DateOption(const std::string& value, const char* name, std::string* why) {
+  Date date;
+  if (value.empty() || ParseIsoDate(value, &date)) return true;
+  if (why) *why = std::string(name) + " " + Quote(value) + ": expected a date YYYY-MM-DD";
+  return false;
+}
+
 void Require(bool ok, const char* field, const char* expected, std::string* p) {
   if (p->empty() && !ok) *p = std::string(field) + ": " + expected;
 }
@@ -80,6 +104,7 @@ std::string CertifyInput::Problem() const {
   Require(loa_m > 0, "loa_m", "not positive — expected LOA in metres", &p);
   Require(imsl_m > 0, "imsl_m", "not positive — expected IMS L in metres", &p);
   for (double v : {draft_m, max_beam_m, displacement_kg, sailing_displacement_kg, crew_weight_kg,
+                   default_crew_weight_kg,
                    wetted_surface_m2, stability_index, area_main_m2, area_jib_m2,
                    area_symmetric_m2, area_asymmetric_m2}) {
     Require(v >= 0 && std::isfinite(v), "data", "a negative or infinite measure — expected >= 0", &p);
@@ -88,6 +113,13 @@ std::string CertifyInput::Problem() const {
 }
 
 bool CertifyOptions::IsValid(std::string* why) const {
+  if (!DateOption(issue_date, "issue_date", why) || !DateOption(valid_until, "valid_until", why)) {
+    return false;
+  }
+  if (!issue_date.empty() && !valid_until.empty() && valid_until < issue_date) {
+    if (why) *why = "valid_until " + valid_until + " is before issue_date " + issue_date;
+    return false;
+  }
   if (!(plot_step_deg > 0 && plot_step_deg <= 10)) {
     if (why) *why = "plot_step_deg must be in (0, 10] degrees";
     return false;
@@ -130,6 +162,7 @@ orc::v1::Certificate RunCertify(const CertifyOptions& options, const CertifyInpu
   orc::v1::Scoring scoring = rating::ScoringFromAllowances(rules, table, input.imsl_m);
   scoring.set_gph_s_per_nm(rating::GphOfRated(rules, rated));
   const PublicationRounding& r = rules.rounding();
+  *c.mutable_velocities() = VelocitiesOf(table, r.speed_kt());
   RoundTable(r, &table);
   RoundScoring(r, &scoring);
   *c.mutable_allowances() = table;
@@ -155,8 +188,23 @@ orc::v1::Certificate RunCertify(const CertifyOptions& options, const CertifyInpu
   id->set_builder(input.builder);
   id->set_designer(input.designer);
   id->set_owner(input.owner);
+  id->set_club(input.club);
   id->set_age_year(input.age_year);
+  id->mutable_age_date()->set_year(input.age_year);
+  if (input.age_month > 0) id->mutable_age_date()->set_month(input.age_month);
+  if (input.series_date.has_year()) *id->mutable_series_date() = input.series_date;
+  if (input.measurement_date.has_year()) *id->mutable_measurement_date() = input.measurement_date;
+  id->set_offset_file(input.offset_file);
+  id->set_measurer(input.measurer);
   id->set_issue_date(options.issue_date);
+  std::string valid_until = options.valid_until;
+  if (valid_until.empty()) valid_until = IsoDate({rules.rating_year(), 12, 31});
+  if (!options.issue_date.empty() && valid_until < options.issue_date) {
+    throw InputError("certify options: issue_date " + options.issue_date +
+                     " is after the default valid_until " + valid_until +
+                     " (31 December of the rating year) — expected valid_until");
+  }
+  id->set_valid_until(valid_until);
   id->set_cert_type(input.cert_type);
   id->set_family("ORC");
   id->set_division(input.division);
@@ -170,6 +218,9 @@ orc::v1::Certificate RunCertify(const CertifyOptions& options, const CertifyInpu
   d->set_displacement_kg(input.displacement_kg);
   d->set_sailing_displacement_kg(input.sailing_displacement_kg);
   d->set_crew_weight_kg(input.crew_weight_kg);
+  d->set_crew_weight_source(input.crew_weight_declared ? orc::v1::CREW_WEIGHT_SOURCE_DECLARED
+                                                       : orc::v1::CREW_WEIGHT_SOURCE_DEFAULT);
+  d->set_default_crew_weight_kg(input.default_crew_weight_kg);
   d->set_wetted_surface_m2(input.wetted_surface_m2);
   d->set_stability_index(input.stability_index);
   d->set_area_main_m2(input.area_main_m2);
@@ -179,6 +230,10 @@ orc::v1::Certificate RunCertify(const CertifyOptions& options, const CertifyInpu
   d->set_dynamic_allowance_percent(Round(rated.da().displayed_percent(), r.percent()));
   d->set_non_manual_power_percent(Round(rated.nmp().penalty_percent(), r.percent()));
   d->set_rs_percent(Round(rated.rs().percent(), r.percent()));
+
+  *c.mutable_measurements() = input.measurements;
+  c.set_polar_tool(rated.polar_tool());
+  for (const std::string& note : CertificateNotes(input, rated)) c.add_notes(note);
   return c;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "proto/certificate.pb.h"
 #include "proto/rated.pb.h"
@@ -21,9 +22,13 @@ struct CertifyInput {
   std::string designer;
   std::string builder;
   std::string owner;
+  std::string club;
   std::string cert_type;    // "INTL" or "CLUB"
   std::string division;     // "C" (Cruiser/Racer), "R" (Racer), "S" (sportboat)
   int age_year = 0;
+  int age_month = 0;        // 0 when not known
+  orc::v1::YearMonth series_date, measurement_date;
+  std::string offset_file, measurer;
   // The data block, SI: LOA and draft (lpp, hull), IMS L, displacements and
   // wetted surface (lpp: measurement and sailing trim), maximum beam (lpp),
   // crew weight (boat or its default), stability index (lpp; 0 when not
@@ -41,6 +46,16 @@ struct CertifyInput {
   double area_jib_m2 = 0;
   double area_symmetric_m2 = 0;
   double area_asymmetric_m2 = 0;
+  bool crew_weight_declared = false;  // else crew_weight_kg is the default of eq 4.1
+  double default_crew_weight_kg = 0;
+
+  // The measurements behind the rating as printed (hull and stability only
+  // when the hull quantities came from lpp.pb).
+  orc::v1::CertificateMeasurements measurements;
+  bool hull_from_lpp = true;
+  // Warnings recorded in the input files, each after its file's role
+  // ("lpp.pb: ..."); printed on the certificate's face.
+  std::vector<std::string> input_warnings;
 
   // "" when usable; else "field: what — expected".
   std::string Problem() const;
@@ -50,9 +65,12 @@ struct CertifyOptions {
   // The certificate's reference, which race files name (RefNo). Default:
   // the sail number without blanks, else the yacht name's letters and digits.
   std::string ref_no;
-  // The issue date printed, as given (no clock is read: the same inputs
-  // give the same certificate). Default: none.
+  // The issue date, YYYY-MM-DD (no clock is read: the same inputs give the
+  // same certificate). Default: none.
   std::string issue_date;
+  // The last day of validity, YYYY-MM-DD, not before the issue date.
+  // Default: 31 December of the rating year.
+  std::string valid_until;
   // Step, degrees, of the polar curves kept for the plots.
   double plot_step_deg = 1;
 
@@ -64,10 +82,12 @@ struct CertifyOptions {
 // the fixed angles as best VMC, the straight-line angles, CR as the average
 // over course angles), WL and OC, the single and triple numbers, GPH (with
 // the winds of the polar beyond the table), CDL, and the polar curves for
-// the plots. Every value is computed from unrounded internals and then
-// rounded as ORC publishes (rules.rounding; ToT from the unrounded ToD).
-// The rated polar is checked first (CheckRated; InputError naming
-// rated_path).
+// the plots, the rated velocities, the measurements of the input, and the
+// notes for the certificate's face (a prediction not written by vpp-solve,
+// hull data not from lpp, every warning of the inputs). Every value is
+// computed from unrounded internals and then rounded as ORC publishes
+// (rules.rounding; ToT from the unrounded ToD). The rated polar is checked
+// first (CheckRated; InputError naming rated_path).
 orc::v1::Certificate RunCertify(const CertifyOptions& options, const CertifyInput& input,
                                 const orc::v1::Rated& rated, const orc::v1::RatingRules& rules,
                                 const std::string& rated_path);

@@ -1,5 +1,7 @@
 #include "lib/certificate/certify_input.h"
 
+#include "lib/certificate/measurements.h"
+
 namespace orc::certificate {
 namespace {
 
@@ -20,7 +22,7 @@ std::string CertificateType(orc::v1::CertificateType t) {
 }  // namespace
 
 CertifyInput CertifyInputOf(const orc::v1::Boat& boat, const orc::v1::RigAnalysis& rig,
-                            const rating::RatingHull& hull) {
+                            const rating::RatingHull& hull, const orc::v1::Lpp* lpp) {
   CertifyInput in;
   const auto& id = boat.identity();
   in.yacht_name = id.name();
@@ -30,17 +32,24 @@ CertifyInput CertifyInputOf(const orc::v1::Boat& boat, const orc::v1::RigAnalysi
   in.designer = id.designer();
   in.builder = id.builder();
   in.owner = id.owner();
+  in.club = id.club();
   in.cert_type = CertificateType(id.certificate_type());
   in.division = Division(id.division());
   in.age_year = id.age_date().year();
+  in.age_month = id.age_date().month();
+  in.series_date = id.series_date();
+  in.measurement_date = id.measurement_date();
+  in.offset_file = id.offset_file();
+  in.measurer = id.measurer();
   in.loa_m = hull.loa_m;
   in.imsl_m = hull.imsl_m;
   in.draft_m = hull.draft_m;
   in.max_beam_m = hull.max_beam_m;
   in.displacement_kg = hull.displacement_kg;
   in.sailing_displacement_kg = hull.sailing_displacement_kg;
-  in.crew_weight_kg =
-      boat.crew().has_crew_weight_kg() ? boat.crew().crew_weight_kg() : hull.default_crew_weight_kg;
+  in.crew_weight_declared = boat.crew().has_crew_weight_kg();
+  in.default_crew_weight_kg = hull.default_crew_weight_kg;
+  in.crew_weight_kg = in.crew_weight_declared ? boat.crew().crew_weight_kg() : hull.default_crew_weight_kg;
   in.wetted_surface_m2 = hull.wetted_surface_m2;
   in.stability_index = hull.stability_index;
   const auto& areas = rig.rated_areas();
@@ -48,6 +57,12 @@ CertifyInput CertifyInputOf(const orc::v1::Boat& boat, const orc::v1::RigAnalysi
   in.area_jib_m2 = areas.jib_m2();
   in.area_symmetric_m2 = areas.symmetric_m2();
   in.area_asymmetric_m2 = areas.asymmetric_m2();
+  in.measurements = MeasurementsOf(boat, rig, lpp);
+  in.hull_from_lpp = lpp != nullptr;
+  if (lpp != nullptr) {
+    for (const std::string& w : lpp->provenance().warnings()) in.input_warnings.push_back("lpp.pb: " + w);
+  }
+  for (const std::string& w : rig.provenance().warnings()) in.input_warnings.push_back("rig.pb: " + w);
   return in;
 }
 

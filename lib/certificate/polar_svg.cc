@@ -4,25 +4,14 @@
 #include <cmath>
 #include <cstdio>
 
+#include "lib/certificate/svg_parts.h"
 #include "lib/core/units.h"
 
 namespace orc::certificate {
 namespace {
 
-// Coordinates to 0.1 px: compact and the same bytes every run.
-std::string N(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.1f", std::abs(v) < 0.05 ? 0.0 : v);
-  return buf;
-}
-
-// Appends "x,y" to an SVG points list.
-void Point(std::string* points, double x, double y) {
-  if (!points->empty()) *points += ' ';
-  *points += N(x);
-  *points += ',';
-  *points += N(y);
-}
+const auto N = SvgNumber;
+const auto Point = SvgPoint;
 
 double MaxSpeed(const std::vector<PlotCurve>& curves) {
   double top = 1;
@@ -45,16 +34,6 @@ std::string Legend(const std::vector<PlotCurve>& curves, double x, double y) {
   return s;
 }
 
-std::string Open(int width, int height, const char* title) {
-  return "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " + std::to_string(width) + " " +
-         std::to_string(height) + "\" width=\"" + std::to_string(width) + "\" height=\"" +
-         std::to_string(height) + "\" role=\"img\" aria-label=\"" + title +
-         "\">\n<style>.axis{font:12px 'DejaVu Sans',Arial,sans-serif;fill:#333}"
-         ".tick{font:11px 'DejaVu Sans',Arial,sans-serif;fill:#555}"
-         ".grid{stroke:#d5dbe3;stroke-width:1;fill:none}"
-         ".curve{fill:none;stroke-width:2;stroke-linejoin:round}</style>\n";
-}
-
 }  // namespace
 
 std::string WindColour(size_t i, size_t n) {
@@ -74,7 +53,7 @@ std::string PolarDiagramSvg(const std::vector<PlotCurve>& curves, int width, int
   auto y = [&](double twa_deg, double kt) {
     return cy - radius * kt / top * std::cos(units::Radians(twa_deg));
   };
-  std::string s = Open(width, height, "Polar diagram: boat speed against true wind angle");
+  std::string s = SvgOpen(width, height, "Polar diagram: boat speed against true wind angle");
   const int ring_step = top > 10 ? 2 : 1;
   for (int k = ring_step; k <= int(top); k += ring_step) {
     const double r = radius * k / top;
@@ -115,7 +94,7 @@ std::string SpeedAngleSvg(const std::vector<PlotCurve>& curves, int width, int h
   const double left = 50, right = width - 130.0, upper = 20, lower = height - 40.0;
   auto x = [&](double twa) { return left + (right - left) * twa / 180; };
   auto y = [&](double kt) { return lower - (lower - upper) * kt / top; };
-  std::string s = Open(width, height, "Boat speed against true wind angle");
+  std::string s = SvgOpen(width, height, "Boat speed against true wind angle");
   for (int k = 0; k <= int(top); ++k) {
     s += "<line class=\"grid\" x1=\"" + N(left) + "\" y1=\"" + N(y(k)) + "\" x2=\"" + N(right) +
          "\" y2=\"" + N(y(k)) + "\"/>";

@@ -149,6 +149,8 @@ orc::v1::Rated RunDaNmp(const DaNmpOptions& options, const DaNmpInput& input,
   }
   rs->set_sum_percent(sum);
   rs->set_percent(input.rs_percent);
+  rated.set_polar_tool(polar.provenance().tool());
+  for (const std::string& w : polar.provenance().warnings()) rated.add_polar_warnings(w);
   return rated;
 }
 

@@ -58,7 +58,8 @@ struct DaNmpOptions {
 // is 100 (GPH credited / GPH uncredited - 1), both GPH of the polar after RS
 // and NMP. The polar is checked first (CheckPolar; InputError naming
 // polar_path); warnings (unconverged solver points) are returned through
-// warnings.
+// warnings. The polar's producing tool and its own warnings are kept in the
+// result (polar_tool, polar_warnings) for the certificate.
 orc::v1::Rated RunDaNmp(const DaNmpOptions& options, const DaNmpInput& input,
                         const orc::v1::Polar& polar, const orc::v1::RatingRules& rules,
                         const std::string& polar_path, std::vector<std::string>* warnings);

@@ -7,7 +7,6 @@
 #include "lib/core/text.h"
 #include "lib/io/stage_file.h"
 #include "lib/core/sha256.h"
-#include "proto/lpp.pb.h"
 #include "proto/rated.pb.h"
 
 namespace orc::rating {
@@ -54,10 +53,11 @@ RatingHull FromLpp(const orc::v1::Lpp& lpp) {
 
 LoadedRatingHull ReadRatingHull(const std::string& path) {
   LoadedRatingHull loaded;
-  const std::unique_ptr<google::protobuf::Message> file = io::ReadAnyStage(path);
+  std::unique_ptr<google::protobuf::Message> file = io::ReadAnyStage(path);
   loaded.sha256 = Sha256Hex(ReadFileBytes(path));
-  if (const auto* lpp = dynamic_cast<const orc::v1::Lpp*>(file.get())) {
-    loaded.hull = FromLpp(*lpp);
+  if (dynamic_cast<const orc::v1::Lpp*>(file.get()) != nullptr) {
+    loaded.lpp.reset(static_cast<const orc::v1::Lpp*>(file.release()));
+    loaded.hull = FromLpp(*loaded.lpp);
   } else if (const auto* in = dynamic_cast<const orc::v1::RatingHullInputs*>(file.get())) {
     loaded.hull = FromInputs(*in);
   } else {

@@ -1,6 +1,9 @@
 #pragma once
 
+#include <memory>
 #include <string>
+
+#include "proto/lpp.pb.h"
 
 namespace orc::rating {
 
@@ -21,6 +24,9 @@ struct RatingHull {
 struct LoadedRatingHull {
   RatingHull hull;
   std::string sha256;  // of the file's bytes
+  // The whole file when it is lpp.pb (the certificate prints more of it);
+  // null for a RatingHullInputs file.
+  std::shared_ptr<const orc::v1::Lpp> lpp;
 };
 
 // Reads lpp.pb (orc.v1.Lpp) or an orc.v1.RatingHullInputs file (for a

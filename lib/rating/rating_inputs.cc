@@ -14,6 +14,7 @@ RatingInputs ReadRatingInputs(const std::string& hull_path, const std::string& r
   RatingInputs in;
   LoadedRatingHull hull = ReadRatingHull(hull_path);
   in.hull = hull.hull;
+  in.lpp = std::move(hull.lpp);
   in.hull_sha256 = hull.sha256;
   in.rig_sha256 = io::ReadStageFile(rig_path, &in.rig);
   boat::LoadedBoat boat = boat::ReadBoat(boat_path, rules);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "lib/io/provenance.h"
@@ -15,6 +16,7 @@ namespace orc::rating {
 // validated (the boat file with its defaults applied) and digested.
 struct RatingInputs {
   RatingHull hull;
+  std::shared_ptr<const orc::v1::Lpp> lpp;  // null when the hull file is not lpp.pb
   orc::v1::RigAnalysis rig;
   orc::v1::Boat boat;
   std::string hull_sha256, rig_sha256, boat_sha256;

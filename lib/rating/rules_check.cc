@@ -193,6 +193,7 @@ void CheckRatingRules(const RatingRules& rules) {
   Positive(r.cdl_m(), "rounding.cdl_m");
   Positive(r.angle_deg(), "rounding.angle_deg");
   Positive(r.percent(), "rounding.percent");
+  Positive(r.speed_kt(), "rounding.speed_kt");
 
   CheckDa(rules.da());
 

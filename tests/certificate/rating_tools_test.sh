@@ -26,7 +26,10 @@ expect_in "$work/stderr" "RefNo GER1010"
 expect_in "$work/cert.html" "Cirrus"
 expect_in "$work/cert.html" "<svg"
 expect_in "$work/cert.txt" "Time allowances in secs/NM"
-expect_in "$work/cert.txt" "2026-09-01"
+expect_in "$work/cert.txt" "1 Sep 2026"
+# The synthetic polar is not vpp-solve's: the certificate says so on its face.
+expect_in "$work/cert.html" "written by write_synthetic_polar, not by vpp-solve"
+expect_in "$work/cert.txt" "Read before use"
 "$bin/orcdump" "$work/cert.pb" >"$work/cert.txtpb" || fail "orcdump of cert.pb"
 expect_in "$work/cert.txtpb" 'tool: "certify"'
 # Same inputs, same bytes.
@@ -43,12 +46,15 @@ expect_rc 0 "$bin/certify" "$work/rated-lpp.pb" "$work/lpp.pb" "$work/rig-lpp.pb
   -o "$work/cert-lpp.txtpb" --text "$work/cert-lpp.txt"
 expect_in "$work/cert-lpp.txtpb" 'role: "lpp"'
 expect_in "$work/cert-lpp.txt" "IMS L"
+expect_in "$work/cert-lpp.txt" "LSM0"
+expect_in "$work/cert-lpp.txt" "Stability and crew"
 
 # The feed excerpt has one bad record: the rest is imported, exit 2.
-expect_rc 2 "$bin/orcfeed" import "$src/tests/data/feed/fin-excerpt.json" -o "$work/feed"
+expect_rc 2 "$bin/orcfeed" import "$src/tests/data/feed/fin-excerpt.json" -o "$work/feed" --html
 expect_in "$work/stderr" "fin-excerpt.json:4: record RefNo BADIMSL01: field IMSL: null"
 [ -f "$work/feed/04140004VE8.pb" ] || fail "orcfeed import wrote no 04140004VE8.pb"
 expect_in "$work/feed/left-out.txt" "BADIMSL01"
+expect_in "$work/feed/04140004VE8.html" "Not in ORC&#39;s feed: the rig measurements"
 expect_rc 2 "$bin/orcfeed" recompute "$src/tests/data/feed/fin-excerpt.json" -o "$work/r.jsonl"
 expect_in "$work/r.jsonl" '{"RefNo":"04140004VE8","values":{"WL":{"published":[1460.9,'
 
@@ -79,4 +85,8 @@ expect_rc 1 "$bin/da-nmp" "$work/rig.pb" "$hull" "$work/rig.pb" "$boat" -o "$wor
 expect_in "$work/stderr" "is a orc.v1.RigAnalysis file"
 expect_rc 1 "$bin/certify" "$work/polar.pb" "$hull" "$work/rig.pb" "$boat" -o "$work/bad-cert.pb"
 [ ! -e "$work/bad-cert.pb" ] || fail "certify wrote output for a bad input"
+expect_rc 1 "$bin/certify" "$work/rated.pb" "$hull" "$work/rig.pb" "$boat" -o "$work/bad-cert.pb" \
+  --issue-date 1.9.2026
+expect_in "$work/stderr" "issue_date \"1.9.2026\": expected a date YYYY-MM-DD"
+[ ! -e "$work/bad-cert.pb" ] || fail "certify wrote output for a bad issue date"
 echo "rating tools: ok"

@@ -136,6 +136,20 @@ TEST(DaNmp, RatedSpeedsAreTheCorrectedPolar) {
   EXPECT_LT(da.displayed_percent(), field.Beating(6) + field.Running(6) + CreditOf(credits, "L/vol"));
 }
 
+// The certificate says on its face which tool predicted the speeds and
+// what that tool warned about: da-nmp carries both on.
+TEST(DaNmp, KeepsThePredictionsToolAndWarnings) {
+  orc::v1::Polar polar = orc::testing::SyntheticPolar();
+  polar.mutable_provenance()->set_tool("vpp-solve");
+  polar.mutable_provenance()->add_warnings("10 kt: upwind sails reefed to the limit");
+  std::vector<std::string> warnings;
+  const orc::v1::Rated rated = RunDaNmp({}, CruiserRacer(), polar, Rules(), "polar.pb", &warnings);
+  EXPECT_EQ(rated.polar_tool(), "vpp-solve");
+  ASSERT_EQ(rated.polar_warnings_size(), 1);
+  EXPECT_EQ(rated.polar_warnings(0), "10 kt: upwind sails reefed to the limit");
+  EXPECT_TRUE(warnings.empty());  // the prediction's own warnings are not da-nmp's
+}
+
 TEST(DaNmp, RatedCurveContinuesPastTheRunOptimumToDeadDownwind) {
   const orc::v1::Polar polar = orc::testing::SyntheticPolar();
   std::vector<std::string> warnings;

@@ -32,6 +32,7 @@ TEST(RatingHull, ReadsRatingHullInputsAndLpp) {
   const std::string dir = orc::testing::TempDir("hull");
   io::WriteStage(dir + "/hull.txtpb", Inputs());
   EXPECT_EQ(ReadRatingHull(dir + "/hull.txtpb").hull.imsl_m, 8.6);
+  EXPECT_EQ(ReadRatingHull(dir + "/hull.txtpb").lpp, nullptr);
 
   orc::v1::Lpp lpp;
   lpp.mutable_provenance()->set_schema("orc.v1.Lpp");
@@ -48,7 +49,10 @@ TEST(RatingHull, ReadsRatingHullInputsAndLpp) {
   s->mutable_lengths()->set_imsl_m(9.05);
   lpp.mutable_sailing_trim_weights()->set_crew_default_kg(601);
   io::WriteStage(dir + "/lpp.pb", lpp);
-  const RatingHull h = ReadRatingHull(dir + "/lpp.pb").hull;
+  const LoadedRatingHull loaded = ReadRatingHull(dir + "/lpp.pb");
+  ASSERT_NE(loaded.lpp, nullptr);  // kept whole for the certificate
+  EXPECT_EQ(loaded.lpp->sailing_trim_weights().crew_default_kg(), 601);
+  const RatingHull& h = loaded.hull;
   EXPECT_EQ(h.imsl_m, 9.05);
   EXPECT_EQ(h.sailing_volume_m3, 5.27);
   EXPECT_NEAR(h.wetted_surface_m2, 24.2, 1e-12);  // hull and appendages
@@ -122,14 +126,14 @@ TEST(RatingInputs, AdaptersTakeTheFieldsTheyDocument) {
   ASSERT_EQ(da.rs_items.size(), 1u);
   EXPECT_EQ(da.rs_items[0].id(), "backstay_adjustable");
 
-  const certificate::CertifyInput c = certificate::CertifyInputOf(boat, rig, hull);
+  const certificate::CertifyInput c = certificate::CertifyInputOf(boat, rig, hull, nullptr);
   EXPECT_EQ(c.yacht_name, "Cirrus");
   EXPECT_EQ(c.cert_type, "CLUB");
   EXPECT_EQ(c.division, "C");
   EXPECT_EQ(c.crew_weight_kg, 601);  // no declared crew weight: the default
   EXPECT_EQ(c.area_main_m2, 29.07);  // the measured area (rig.pb footnote 6)
   boat.mutable_crew()->set_crew_weight_kg(520);
-  EXPECT_EQ(certificate::CertifyInputOf(boat, rig, hull).crew_weight_kg, 520);
+  EXPECT_EQ(certificate::CertifyInputOf(boat, rig, hull, nullptr).crew_weight_kg, 520);
 }
 
 }  // namespace
