@@ -24,7 +24,7 @@ std::string RightingArmSvg(const RightingCurve& curve, int width, int height) {
   }
   top = std::ceil(top / step - 1e-9) * step;
   bottom = std::floor(bottom / step + 1e-9) * step;
-  const double left = 40, right = width - 10.0, upper = 10, lower = height - 28.0;
+  const double left = 40, right = width - 16.0, upper = 10, lower = height - 28.0;
   auto x = [&](double heel) { return left + (right - left) * heel / 180; };
   auto y = [&](double gz) { return lower - (lower - upper) * (gz - bottom) / (top - bottom); };
   std::string s = SvgOpen(width, height, "Righting arm curve: GZ against heel");

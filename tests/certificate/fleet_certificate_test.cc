@@ -40,7 +40,7 @@ TEST_P(CertificateFleet, PrintsTheMeasurementsBehindTheRating) {
   io::ProvenanceBuilder(*orc::v1::Lpp::descriptor(), "lpp").StampInto(&s.lpp);
   io::WriteStage(dir + "/lpp.pb", s.lpp);
   const rating::LoadedRatingHull hull = rating::ReadRatingHull(dir + "/lpp.pb");
-  ASSERT_NE(hull.lpp, nullptr);  // lpp.pb is kept whole for the certificate
+  ASSERT_TRUE(hull.lpp != nullptr);  // lpp.pb is kept whole for the certificate
   std::vector<std::string> warnings;
   const orc::v1::Rated rated =
       rating::RunDaNmp({}, rating::DaNmpInputOf(s.boat, s.rig, hull.hull), orc::testing::SyntheticPolar(),

@@ -32,7 +32,7 @@ TEST(RatingHull, ReadsRatingHullInputsAndLpp) {
   const std::string dir = orc::testing::TempDir("hull");
   io::WriteStage(dir + "/hull.txtpb", Inputs());
   EXPECT_EQ(ReadRatingHull(dir + "/hull.txtpb").hull.imsl_m, 8.6);
-  EXPECT_EQ(ReadRatingHull(dir + "/hull.txtpb").lpp, nullptr);
+  EXPECT_TRUE(ReadRatingHull(dir + "/hull.txtpb").lpp == nullptr);
 
   orc::v1::Lpp lpp;
   lpp.mutable_provenance()->set_schema("orc.v1.Lpp");
@@ -50,7 +50,7 @@ TEST(RatingHull, ReadsRatingHullInputsAndLpp) {
   lpp.mutable_sailing_trim_weights()->set_crew_default_kg(601);
   io::WriteStage(dir + "/lpp.pb", lpp);
   const LoadedRatingHull loaded = ReadRatingHull(dir + "/lpp.pb");
-  ASSERT_NE(loaded.lpp, nullptr);  // kept whole for the certificate
+  ASSERT_TRUE(loaded.lpp != nullptr);  // kept whole for the certificate
   EXPECT_EQ(loaded.lpp->sailing_trim_weights().crew_default_kg(), 601);
   const RatingHull& h = loaded.hull;
   EXPECT_EQ(h.imsl_m, 9.05);
@@ -90,6 +90,9 @@ TEST(RatingInputs, AdaptersTakeTheFieldsTheyDocument) {
   id->set_division(orc::v1::DIVISION_CRUISER_RACER);
   id->set_cruiser_racer_appendix1(true);
   id->mutable_age_date()->set_year(2019);
+  id->mutable_age_date()->set_month(4);
+  id->set_owner("C. Owner");
+  id->set_club("Kieler Yacht-Club");
   id->set_certificate_type(orc::v1::CERTIFICATE_TYPE_CLUB);
   orc::v1::RigAnalysis rig;
   rig.mutable_non_manual_power()->set_sheets(true);
@@ -128,12 +131,19 @@ TEST(RatingInputs, AdaptersTakeTheFieldsTheyDocument) {
 
   const certificate::CertifyInput c = certificate::CertifyInputOf(boat, rig, hull, nullptr);
   EXPECT_EQ(c.yacht_name, "Cirrus");
+  EXPECT_EQ(c.owner, "C. Owner");
+  EXPECT_EQ(c.club, "Kieler Yacht-Club");
+  EXPECT_EQ(c.age_month, 4);
+  EXPECT_FALSE(c.crew_weight_declared);
+  EXPECT_EQ(c.default_crew_weight_kg, 601);
+  EXPECT_FALSE(c.hull_from_lpp);
   EXPECT_EQ(c.cert_type, "CLUB");
   EXPECT_EQ(c.division, "C");
   EXPECT_EQ(c.crew_weight_kg, 601);  // no declared crew weight: the default
   EXPECT_EQ(c.area_main_m2, 29.07);  // the measured area (rig.pb footnote 6)
   boat.mutable_crew()->set_crew_weight_kg(520);
   EXPECT_EQ(certificate::CertifyInputOf(boat, rig, hull, nullptr).crew_weight_kg, 520);
+  EXPECT_TRUE(certificate::CertifyInputOf(boat, rig, hull, nullptr).crew_weight_declared);
 }
 
 }  // namespace
