@@ -89,6 +89,32 @@ std::string SailTypeName(const orc::v1::CertificateSail& s) {
   }
 }
 
+// "On board: 1 mainsail, 2 jibs, 3 spinnakers." (the inventory ORC counts).
+std::string InventoryCount(const google::protobuf::RepeatedPtrField<orc::v1::CertificateSail>& sails) {
+  int mains = 0, jibs = 0, spinnakers = 0, flying = 0, mizzen = 0;
+  for (const auto& s : sails) {
+    switch (s.type()) {
+      case orc::v1::CERTIFICATE_SAIL_TYPE_MAINSAIL: ++mains; break;
+      case orc::v1::CERTIFICATE_SAIL_TYPE_HEADSAIL: ++jibs; break;
+      case orc::v1::CERTIFICATE_SAIL_TYPE_SYMMETRIC_SPINNAKER:
+      case orc::v1::CERTIFICATE_SAIL_TYPE_ASYMMETRIC_SPINNAKER: ++spinnakers; break;
+      case orc::v1::CERTIFICATE_SAIL_TYPE_HEADSAIL_SET_FLYING: ++flying; break;
+      default: ++mizzen;
+    }
+  }
+  std::string s;
+  auto add = [&](int n, const char* one, const char* many) {
+    if (n == 0) return;
+    s += (s.empty() ? "" : ", ") + std::to_string(n) + " " + (n == 1 ? one : many);
+  };
+  add(mains, "mainsail", "mainsails");
+  add(jibs, "jib", "jibs");
+  add(spinnakers, "spinnaker", "spinnakers");
+  add(flying, "headsail set flying", "headsails set flying");
+  add(mizzen, "mizzen sail", "mizzen sails");
+  return "On board: " + s + ".";
+}
+
 std::string Division(const std::string& d) {
   return d == "C" ? "Cruiser/Racer" : d == "R" ? "Racer" : d == "S" ? "Sportboat" : d;
 }
@@ -122,6 +148,7 @@ Block IdentityBlock(const Certificate& c) {
   if (FromFeed(c)) {
     std::vector<std::string> missing;
     if (id.owner().empty()) missing.push_back("the owner");
+    if (id.club().empty()) missing.push_back("the club");
     missing.push_back("the age month and series date");
     missing.push_back("the offset file and measurer");
     b.note = NotInFeed(missing);
@@ -267,7 +294,8 @@ Table SailsTable(const Certificate& c) {
     }
     t.rows.push_back({s.name(), SailTypeName(s), WithUnit(s.measured_area_m2(), 2, "m\u00b2"), rated});
   }
-  t.note = "Rated: the area the VPP runs the sail with; smaller sails of a type are not run.";
+  t.note = InventoryCount(c.measurements().sails()) +
+           " Rated: the area the VPP runs the sail with; smaller sails of a type are not run.";
   if (any_default) t.note += " * At its default area, larger than the measured one.";
   if (any_flying) t.note += " \u2020 SHW/SFL below 0.85: run as a headsail set flying.";
   return t;
