@@ -186,7 +186,15 @@ CertificateView ViewOf(const Certificate& c, const orc::v1::RatingRules& rules) 
   add(&v.validity, "Valid until",
       !id.valid_until().empty() ? PrintedDate(id.valid_until()) : feed ? "not in ORC's feed" : "-");
 
-  v.notes.assign(c.notes().begin(), c.notes().end());
+  // A handful of notes keep the first page a page; cert.pb holds them all.
+  constexpr int kShownNotes = 6;
+  for (int i = 0; i < c.notes_size() && i < kShownNotes - 1; ++i) v.notes.push_back(c.notes(i));
+  if (c.notes_size() == kShownNotes) v.notes.push_back(c.notes(kShownNotes - 1));
+  if (c.notes_size() > kShownNotes) {
+    v.notes.push_back("And " + std::to_string(c.notes_size() - kShownNotes + 1) +
+                      " more warnings of the input files, all kept in the certificate file (orcdump "
+                      "cert.pb shows them under notes).");
+  }
   if (feed) {
     v.about =
         "Published values of ORC's rating-data feed. The feed publishes the ratings, the time "

@@ -210,6 +210,14 @@ TEST(Certify, TheFaceSaysWhatThePredictionAndInputsAre) {
   c = RunCertify({}, Boat(), rated, Rules(), "rated.pb");
   ASSERT_EQ(c.notes_size(), 1);
   EXPECT_NE(c.notes(0).find("does not record which tool"), std::string::npos);
+  // Many warnings: the page shows five and counts the rest; the file has all.
+  in = Boat();
+  for (int i = 0; i < 9; ++i) in.input_warnings.push_back("rig.pb: warning " + std::to_string(i));
+  c = RunCertify({}, in, rated, Rules(), "rated.pb");
+  EXPECT_EQ(c.notes_size(), 10);  // the unknown prediction and nine warnings
+  const CertificateView many = ViewOf(c, Rules());
+  ASSERT_EQ(many.notes.size(), 6u);
+  EXPECT_EQ(many.notes[5].substr(0, 20), "And 5 more warnings ");
   in = Boat();
   in.hull_from_lpp = false;
   rated.set_polar_tool("vpp-solve");
