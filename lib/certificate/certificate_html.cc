@@ -36,7 +36,7 @@ header .gph b { font-size: 20px; color: #123b63; }
 .about { border: 1px solid #9fb0c2; background: #f1f5f9; border-radius: 3px; padding: 6px 10px;
          margin-bottom: 12px; font-size: 12.5px; }
 .grid3 { display: grid; grid-template-columns: 1fr 1fr 1fr; gap: 14px; margin-bottom: 12px; }
-.grid3.wide { grid-template-columns: 1fr 0.9fr 1.4fr; }
+.grid3.wide { grid-template-columns: 1fr 1fr 1.35fr; }
 .stack > * + * { margin-top: 12px; }
 .box { border: 1px solid #c9d2dc; border-radius: 3px; break-inside: avoid; }
 .box h2, section h2 { font-size: 12px; letter-spacing: .08em; text-transform: uppercase;

@@ -259,7 +259,7 @@ Block PropellerBlock(const Certificate& c) {
   if (p.installation() != orc::v1::PROPELLER_INSTALLATION_NONE) {
     Add(&b, "Type", PropellerType(p.type()) +
                         (p.blades() > 0 ? ", " + std::to_string(p.blades()) + " blades" : ""));
-    Add(&b, "PRD (diameter)", Metres(p.prd_m()));
+    Add(&b, "Diameter, PRD", Metres(p.prd_m()));
   }
   return b;
 }

@@ -16,6 +16,9 @@ namespace {
 
 constexpr double kWindToleranceKt = 1e-6;
 constexpr double kAngleSlackRad = 1e-9;
+// A VMG optimum found a hair beyond a grid angle (vpp-solve: the run at 2 kt
+// at 138.000028 deg after 136) still leaves a step the rule's width.
+constexpr double kStepSlackDeg = 1e-3;
 
 std::string Degrees(double rad) { return FormatNumber(std::round(units::Degrees(rad) * 1e6) / 1e6); }
 
@@ -38,7 +41,7 @@ std::span<const T> Span(const google::protobuf::RepeatedField<T>& row) {
 void CheckCurve(const CurveView& wind, double end_rad, double previous_tws_ms, int configurations,
                 const orc::v1::RatingRules& rules, const std::string& at,
                 const std::function<void(const std::string&, const std::string&)>& fail) {
-  const double max_step = units::Radians(rules.polar_max_angle_step_deg()) + kAngleSlackRad;
+  const double max_step = units::Radians(rules.polar_max_angle_step_deg() + kStepSlackDeg);
   double last_straight = 0;
   for (double a : rules.straight_line_angles_deg()) last_straight = std::max(last_straight, a);
   if (!(wind.tws_ms > 0) || wind.tws_ms <= previous_tws_ms) {

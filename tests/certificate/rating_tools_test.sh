@@ -49,6 +49,21 @@ expect_in "$work/cert-lpp.txt" "IMS L"
 expect_in "$work/cert-lpp.txt" "LSM0"
 expect_in "$work/cert-lpp.txt" "Stability and crew"
 
+# The whole chain with vpp-solve's prediction: a rating, so no stand-in
+# note; warnings the solver records (exit 2) would be on the face instead.
+expect_ok() {  # expect_ok COMMAND...: exit 0 or 2 (done, warnings recorded)
+  "$@" >"$work/stdout" 2>"$work/stderr"
+  local rc=$?
+  [ "$rc" -eq 0 ] || [ "$rc" -eq 2 ] || { cat "$work/stderr" >&2; fail "'$*' exited $rc"; }
+}
+expect_ok "$bin/vpp-solve" "$work/lpp.pb" "$work/rig-lpp.pb" "$boat" -o "$work/vpp.pb"
+expect_ok "$bin/da-nmp" "$work/vpp.pb" "$work/lpp.pb" "$work/rig-lpp.pb" "$boat" -o "$work/rated-vpp.pb"
+expect_rc 0 "$bin/certify" "$work/rated-vpp.pb" "$work/lpp.pb" "$work/rig-lpp.pb" "$boat" \
+  -o "$work/cert-vpp.pb" --text "$work/cert-vpp.txt"
+"$bin/orcdump" "$work/cert-vpp.pb" >"$work/cert-vpp.txtpb" || fail "orcdump of cert-vpp.pb"
+expect_in "$work/cert-vpp.txtpb" 'polar_tool: "vpp-solve"'
+! grep -q "Not a rating of this boat" "$work/cert-vpp.txt" || fail "vpp-solve's certificate says it is no rating"
+
 # The feed excerpt has one bad record: the rest is imported, exit 2.
 expect_rc 2 "$bin/orcfeed" import "$src/tests/data/feed/fin-excerpt.json" -o "$work/feed" --html
 expect_in "$work/stderr" "fin-excerpt.json:4: record RefNo BADIMSL01: field IMSL: null"

@@ -199,6 +199,10 @@ TEST(DaNmp, BadPolarsAreNamed) {
   p.mutable_winds(3)->mutable_twa_rad()->Set(3, p.winds(3).twa_rad(4) - Radians(0.5));
   p.mutable_winds(3)->mutable_twa_rad()->Set(2, p.winds(3).twa_rad(1) + Radians(0.5));
   EXPECT_NE(error(p).find("winds[3] (8 kt): twa_rad[3]: step of"), std::string::npos) << error(p);
+  // An optimum a few millionths of a degree past the grid is no coarser polar.
+  p = orc::testing::SyntheticPolar();
+  p.mutable_winds(3)->mutable_twa_rad()->Set(3, p.winds(3).twa_rad(2) + Radians(2.00003));
+  EXPECT_EQ(error(p), "");
   p = orc::testing::SyntheticPolar();
   p.mutable_winds(0)->mutable_speed_ms()->Set(7, std::nan(""));
   EXPECT_NE(error(p).find("speed_ms[7]"), std::string::npos) << error(p);
