@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "proto/common.pb.h"
 #include "proto/lpp.pb.h"
 
 namespace orc::rating {
@@ -24,6 +25,7 @@ struct RatingHull {
 struct LoadedRatingHull {
   RatingHull hull;
   std::string sha256;  // of the file's bytes
+  orc::v1::Provenance provenance;  // the file's own, for io::CheckPartners
   // The whole file when it is lpp.pb (the certificate prints more of it);
   // null for a RatingHullInputs file.
   std::shared_ptr<const orc::v1::Lpp> lpp;
