@@ -19,7 +19,7 @@
 #include "lib/rating/rating_hull.h"
 #include "lib/rules/rules.h"
 #include "tests/rating/synthetic_polar.h"
-#include "tests/support/sample_fleet.h"
+#include "tests/support/sample_stages.h"
 #include "tests/support/test_data.h"
 
 namespace orc::certificate {
@@ -35,7 +35,7 @@ int InventorySize(const orc::v1::SailInventory& s) {
 }
 
 TEST_P(CertificateFleet, PrintsTheMeasurementsBehindTheRating) {
-  orc::testing::SampleStages s = orc::testing::RunSampleStages(GetParam());
+  orc::testing::SampleStages s = orc::testing::SampleBoatStages(GetParam());
   const std::string dir = orc::testing::TempDir("fleet");
   io::ProvenanceBuilder(*orc::v1::Lpp::descriptor(), "lpp").StampInto(&s.lpp);
   io::WriteStage(dir + "/lpp.pb", s.lpp);
@@ -107,7 +107,7 @@ TEST_P(CertificateFleet, PrintsTheMeasurementsBehindTheRating) {
   std::ofstream(dir + "/cert.txt") << text;
 }
 
-INSTANTIATE_TEST_SUITE_P(SampleFleet, CertificateFleet, ::testing::Values(ORC_SAMPLE_FLEET));
+INSTANTIATE_TEST_SUITE_P(SampleFleet, CertificateFleet, ::testing::ValuesIn(orc::testing::kSampleBoats));
 
 }  // namespace
 }  // namespace orc::certificate

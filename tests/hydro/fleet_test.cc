@@ -10,15 +10,18 @@
 #include "lib/hydro/adapter.h"
 #include "lib/hydro/hydro_model.h"
 #include "lib/rules/rules.h"
-#include "tests/support/sample_fleet.h"
+#include "tests/support/sample_stages.h"
 
 namespace orc::hydro {
 namespace {
 
+using Stages = orc::testing::SampleStages;
+const Stages& RunStages(const std::string& name) { return orc::testing::SampleBoatStages(name); }
+
 class Fleet : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(Fleet, ModelOfEveryRunIsSound) {
-  const orc::testing::SampleStages s = orc::testing::RunSampleStages(GetParam());
+  const Stages& s = RunStages(GetParam());
   const auto& rules = rules::DefaultRules().rules;
   std::vector<HydroRun> runs = {{false, false}};
   if (s.boat.movable_ballast().has_canting_keel()) runs.push_back({true, false});
@@ -89,7 +92,7 @@ TEST_P(Fleet, ModelOfEveryRunIsSound) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SampleFleet, Fleet,
-                         ::testing::Values(ORC_SAMPLE_FLEET));
+                         ::testing::Values("cb11", "ck15", "cr10", "maxi20", "rc12", "sb8"));
 
 }  // namespace
 }  // namespace orc::hydro
