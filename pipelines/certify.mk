@@ -2,6 +2,10 @@
 # rated.pb to cert.pb with the certificate page (cert.html) and text
 # (cert.txt), made together; a failed run leaves none of them.
 CERTIFY ?= $(BIN)/certify
+# The issue date printed on every certificate (YYYY-MM-DD); none by default,
+# so that reruns give the same files. A changed date remakes nothing by
+# itself: clean the certificates first (rm $(OUT)/*/cert.pb).
+ISSUE_DATE ?=
 STAGE_FILES += cert.pb
 
 $(OUT)/%/cert.pb $(OUT)/%/cert.html $(OUT)/%/cert.txt: $(OUT)/%/rated.pb $(OUT)/%/lpp.pb $(OUT)/%/rig.pb \
@@ -10,4 +14,4 @@ $(OUT)/%/cert.pb $(OUT)/%/cert.html $(OUT)/%/cert.txt: $(OUT)/%/rated.pb $(OUT)/
 	@rm -f $(OUT)/$*/cert.html $(OUT)/$*/cert.txt
 	@$(STAGE) $(OUT)/$*/cert.pb $(RUN) $(CERTIFY) $(OUT)/$*/rated.pb $(OUT)/$*/lpp.pb $(OUT)/$*/rig.pb \
 	  $(FLEET)/$*/boat.txtpb --rules $(RULES) -o $(OUT)/$*/cert.pb --html $(OUT)/$*/cert.html \
-	  --text $(OUT)/$*/cert.txt || { rm -f $(OUT)/$*/cert.html $(OUT)/$*/cert.txt; exit 1; }
+	  --text $(OUT)/$*/cert.txt $(if $(ISSUE_DATE),--issue-date $(ISSUE_DATE)) || { rm -f $(OUT)/$*/cert.html $(OUT)/$*/cert.txt; exit 1; }

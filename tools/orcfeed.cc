@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "lib/certificate/certificate_html.h"
+#include "lib/certificate/certificate_text.h"
 #include "lib/core/error.h"
 #include "lib/feed/import.h"
 #include "lib/feed/recompute.h"
@@ -68,6 +69,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   bool html = false;
   import->add_flag("--html", html, "Also write each certificate as <RefNo>.html, as certify does");
+  bool text = false;
+  import->add_flag("--text", text, "Also write each certificate as plain text, <RefNo>.txt, as certify does");
 
   std::vector<std::string> recompute_feeds;
   std::string jsonl;
@@ -93,6 +96,10 @@ int main(int argc, char** argv) {
           if (html) {
             out.Add(base + ".html",
                     orc::certificate::CertificateHtml(c.certificate, rules.rules.rating()));
+          }
+          if (text) {
+            out.Add(base + ".txt",
+                    orc::certificate::CertificateText(c.certificate, rules.rules.rating()));
           }
         }
         // The list of this run, never an earlier run's.

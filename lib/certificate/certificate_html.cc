@@ -202,9 +202,7 @@ std::string CertificateHtml(const orc::v1::Certificate& certificate,
   s += "<section><h2>Polar curves</h2><div class=\"plots\"><div class=\"polar\">" +
        PolarDiagramSvg(v.polar, 540, 560) + "</div><div class=\"speed\">" + SpeedAngleSvg(v.polar, 540, 380) +
        "</div></div><p class=\"polar-note\">" + HtmlEscape(v.polar_note) + "</p></section>\n";
-  s += "<footer>" + HtmlEscape(v.source) +
-       ". Time allowances are seconds per nautical mile, TA = 3600 / v (8.1.2); Time on Time = "
-       "600 / Time on Distance (8.2.2). Fixed angles are the best VMC on the continuous polar.</footer>\n";
+  s += "<footer>" + HtmlEscape(v.source + ". " + v.units) + "</footer>\n";
   return s + "</div>\n</body></html>\n";
 }
 

@@ -124,9 +124,10 @@ std::string CertificateText(const orc::v1::Certificate& certificate,
   s += TableText(v.velocities);
   if (!v.national.rows.empty()) s += TableText(v.national);
   s += TableText(v.single_numbers) + TableText(v.triple_numbers) + TableText(v.allowances);
+  // The plots need the HTML page; their source and markers are said here too.
+  s += Heading("Polar curves") + Wrapped("Drawn on the HTML page. " + v.polar_note, "  ", "  ");
   s += "\n";
-  s += Wrapped(v.source + ".", "", "");
-  s += "Time allowances in s/NM, TA = 3600 / v (8.1.2); ToT = 600 / ToD (8.2.2).\n";
+  s += Wrapped(v.source + ". " + v.units, "", "");
   return s;
 }
 

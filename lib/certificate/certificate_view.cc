@@ -232,6 +232,9 @@ CertificateView ViewOf(const Certificate& c, const orc::v1::RatingRules& rules) 
     if (!c.polar_tool().empty()) v.source += " of a velocity prediction by " + c.polar_tool();
   }
   if (!c.provenance().rules_id().empty()) v.source += "; rules data " + c.provenance().rules_id();
+  v.units =
+      "Time allowances are seconds per nautical mile, TA = 3600 / v (8.1.2); Time on Time = 600 / "
+      "Time on Distance (8.2.2). Fixed angles are the best VMC on the continuous polar.";
   return v;
 }
 

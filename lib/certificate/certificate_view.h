@@ -77,6 +77,7 @@ struct CertificateView {
   std::vector<PlotCurve> polar;
   std::string polar_note; // where the plotted curves come from
   std::string source;     // who computed it
+  std::string units;      // how allowances, ToT and the fixed angles are computed
 };
 
 // Lays out a certificate. A certificate from certify carries its

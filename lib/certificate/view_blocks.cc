@@ -257,9 +257,9 @@ Block PropellerBlock(const Certificate& c) {
   const auto& p = c.measurements().propeller();
   Add(&b, "Installation", Installation(p.installation()) + (p.twin() ? ", twin" : ""));
   if (p.installation() != orc::v1::PROPELLER_INSTALLATION_NONE) {
-    Add(&b, "Type", PropellerType(p.type()) +
-                        (p.blades() > 0 ? ", " + std::to_string(p.blades()) + " blades" : ""));
-    Add(&b, "Diameter, PRD", Metres(p.prd_m()));
+    Add(&b, "Type", PropellerType(p.type()));
+    if (p.blades() > 0) Add(&b, "Blades", std::to_string(p.blades()));
+    Add(&b, "Diameter (PRD)", Metres(p.prd_m()));
   }
   return b;
 }

@@ -71,11 +71,12 @@ expect_in "$work/cert-vpp.txtpb" 'polar_tool: "vpp-solve"'
 ! grep -q "Not a rating of this boat" "$work/cert-vpp.txt" || fail "vpp-solve's certificate says it is no rating"
 
 # The feed excerpt has one bad record: the rest is imported, exit 2.
-expect_rc 2 "$bin/orcfeed" import "$src/tests/data/feed/fin-excerpt.json" -o "$work/feed" --html
+expect_rc 2 "$bin/orcfeed" import "$src/tests/data/feed/fin-excerpt.json" -o "$work/feed" --html --text
 expect_in "$work/stderr" "fin-excerpt.json:4: record RefNo BADIMSL01: field IMSL: null"
 [ -f "$work/feed/04140004VE8.pb" ] || fail "orcfeed import wrote no 04140004VE8.pb"
 expect_in "$work/feed/left-out.txt" "BADIMSL01"
 expect_in "$work/feed/04140004VE8.html" "Not in ORC&#39;s feed: the rig measurements"
+expect_in "$work/feed/04140004VE8.txt" "Not in ORC's feed: the rig measurements"
 expect_rc 2 "$bin/orcfeed" recompute "$src/tests/data/feed/fin-excerpt.json" -o "$work/r.jsonl"
 expect_in "$work/r.jsonl" '{"RefNo":"04140004VE8","values":{"WL":{"published":[1460.9,'
 
