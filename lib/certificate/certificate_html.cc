@@ -36,7 +36,7 @@ header .gph b { font-size: 20px; color: #123b63; }
 .about { border: 1px solid #9fb0c2; background: #f1f5f9; border-radius: 3px; padding: 6px 10px;
          margin-bottom: 12px; font-size: 12.5px; }
 .grid3 { display: grid; grid-template-columns: 1fr 1fr 1fr; gap: 14px; margin-bottom: 12px; }
-.grid3.wide { grid-template-columns: 1fr 1fr 1.35fr; }
+.grid3.wide { grid-template-columns: minmax(0, .7fr) minmax(0, 1fr) minmax(0, 1.5fr); }
 .stack > * + * { margin-top: 12px; }
 .box { border: 1px solid #c9d2dc; border-radius: 3px; break-inside: avoid; }
 .box h2, section h2 { font-size: 12px; letter-spacing: .08em; text-transform: uppercase;
@@ -52,6 +52,7 @@ section { margin-bottom: 12px; break-inside: avoid; }
 table { border-collapse: collapse; width: 100%; font-size: 13px; font-variant-numeric: tabular-nums; }
 th { background: #e6ecf2; color: #123b63; font-weight: bold; padding: 3px 7px; text-align: right; }
 th.t, td.t { text-align: left; white-space: nowrap; }
+.box td.t + td.t { white-space: normal; }  /* a sail's type wraps before the blocks beside it do */
 td { padding: 2.5px 7px; text-align: right; border-bottom: 1px solid #edf0f3; white-space: nowrap; }
 tr.rule td { border-top: 1.5px solid #9fb0c2; }
 tr.sub td { background: #e6ecf2 !important; color: #123b63; font-weight: bold; font-size: 12px;
