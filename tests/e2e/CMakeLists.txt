@@ -18,3 +18,6 @@ set_tests_properties(e2e.fleet PROPERTIES RUN_SERIAL ON)
 add_test(NAME e2e.slurm
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(e2e.slurm PROPERTIES RUN_SERIAL ON SKIP_RETURN_CODE 77 TIMEOUT 400)
+add_test(NAME e2e.print
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/print_test.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(e2e.print PROPERTIES SKIP_RETURN_CODE 77)
