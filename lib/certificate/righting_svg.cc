@@ -50,9 +50,12 @@ std::string RightingArmSvg(const RightingCurve& curve, int width, int height) {
   s += "<polyline class=\"curve\" stroke=\"#123b63\" points=\"" + points + "\"/>\n";
   if (curve.lps_deg > 0 && curve.lps_deg <= 180) {
     const double lx = x(curve.lps_deg);
+    // Left of the LPS the curve is above zero: the label goes under it when
+    // the plot reaches below zero, over the curve's top otherwise.
+    const double label_y = bottom < -step / 2 ? lower - 4 : upper + 12;
     s += "<line x1=\"" + SvgNumber(lx) + "\" y1=\"" + SvgNumber(upper) + "\" x2=\"" + SvgNumber(lx) +
          "\" y2=\"" + SvgNumber(lower) + "\" stroke=\"#b8222f\" stroke-dasharray=\"4 3\"/><text x=\"" +
-         SvgNumber(lx - 4) + "\" y=\"" + SvgNumber(upper + 12) +
+         SvgNumber(lx - 4) + "\" y=\"" + SvgNumber(label_y) +
          "\" class=\"tick\" text-anchor=\"end\" style=\"fill:#b8222f\">LPS " + Decimals(curve.lps_deg, 1) +
          "\u00b0</text>\n";
   }
