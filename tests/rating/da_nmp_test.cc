@@ -136,6 +136,20 @@ TEST(DaNmp, RatedSpeedsAreTheCorrectedPolar) {
   EXPECT_LT(da.displayed_percent(), field.Beating(6) + field.Running(6) + CreditOf(credits, "L/vol"));
 }
 
+// The certificate says on its face which tool predicted the speeds and
+// what that tool warned about: da-nmp carries both on.
+TEST(DaNmp, KeepsThePredictionsToolAndWarnings) {
+  orc::v1::Polar polar = orc::testing::SyntheticPolar();
+  polar.mutable_provenance()->set_tool("vpp-solve");
+  polar.mutable_provenance()->add_warnings("10 kt: upwind sails reefed to the limit");
+  std::vector<std::string> warnings;
+  const orc::v1::Rated rated = RunDaNmp({}, CruiserRacer(), polar, Rules(), "polar.pb", &warnings);
+  EXPECT_EQ(rated.polar_tool(), "vpp-solve");
+  ASSERT_EQ(rated.polar_warnings_size(), 1);
+  EXPECT_EQ(rated.polar_warnings(0), "10 kt: upwind sails reefed to the limit");
+  EXPECT_TRUE(warnings.empty());  // the prediction's own warnings are not da-nmp's
+}
+
 TEST(DaNmp, RatedCurveContinuesPastTheRunOptimumToDeadDownwind) {
   const orc::v1::Polar polar = orc::testing::SyntheticPolar();
   std::vector<std::string> warnings;
@@ -185,6 +199,10 @@ TEST(DaNmp, BadPolarsAreNamed) {
   p.mutable_winds(3)->mutable_twa_rad()->Set(3, p.winds(3).twa_rad(4) - Radians(0.5));
   p.mutable_winds(3)->mutable_twa_rad()->Set(2, p.winds(3).twa_rad(1) + Radians(0.5));
   EXPECT_NE(error(p).find("winds[3] (8 kt): twa_rad[3]: step of"), std::string::npos) << error(p);
+  // An optimum a few millionths of a degree past the grid is no coarser polar.
+  p = orc::testing::SyntheticPolar();
+  p.mutable_winds(3)->mutable_twa_rad()->Set(3, p.winds(3).twa_rad(2) + Radians(2.00003));
+  EXPECT_EQ(error(p), "");
   p = orc::testing::SyntheticPolar();
   p.mutable_winds(0)->mutable_speed_ms()->Set(7, std::nan(""));
   EXPECT_NE(error(p).find("speed_ms[7]"), std::string::npos) << error(p);
