@@ -27,3 +27,6 @@ add_test(NAME e2e.layering
 # The committed fixtures that are stage outputs are what the stages make today.
 add_test(NAME e2e.fixtures
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/regenerate-fixtures.sh --check ${CMAKE_BINARY_DIR}/bin)
+add_test(NAME e2e.print
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/print_test.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(e2e.print PROPERTIES SKIP_RETURN_CODE 77)
