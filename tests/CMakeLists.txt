@@ -103,7 +103,7 @@ if(benchmark_FOUND)
 endif()
 orc_test(export_test
   SOURCES export/test_polars.cc export/polar_readers.cc export/sailing_polar_test.cc
-          export/polar_grid_test.cc export/formats_test.cc export/feed_export_test.cc
+          export/polar_grid_test.cc export/formats_test.cc export/feed_export_test.cc export/compare_test.cc
   DEPS orc_export orc_feed orc_rules)
 add_test(NAME e2e.polar_tools
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export/polar_tools_test.sh ${CMAKE_BINARY_DIR}/bin

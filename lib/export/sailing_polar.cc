@@ -122,18 +122,15 @@ rating::ContinuousPolar ContinuousOf(const WindCurve& wind, double step_rad) {
 }
 
 // Table 8.2 and its single numbers computed from the curves at the
-// certificate's wind speeds.
-void CoursesOf(const orc::v1::RatingRules& rules, const std::string& path, SailingPolar* polar) {
+// certificate's wind speeds; none when the polar lacks one of them.
+void CoursesOf(const orc::v1::RatingRules& rules, SailingPolar* polar) {
   const double step = Radians(rules.continuous_polar_step_deg());
   std::vector<rating::WindCurve> curves;
   for (double tws_kt : rules.certificate_wind_speeds_kt()) {
     auto it = std::find_if(polar->winds.begin(), polar->winds.end(), [&](const WindCurve& w) {
       return std::abs(units::MsToKnots(w.tws_ms()) - tws_kt) < 1e-6;
     });
-    if (it == polar->winds.end()) {
-      throw InputError(path + ": no " + FormatNumber(tws_kt) +
-                       " kt wind — expected every wind speed of the certificate");
-    }
+    if (it == polar->winds.end()) return;
     curves.push_back({tws_kt, ContinuousOf(*it, step)});
   }
   polar->allowances = rating::AllowancesFromPolars(rules, curves);
@@ -230,7 +227,7 @@ SailingPolar SailingPolarOf(const orc::v1::Polar& polar, const orc::v1::RatingRu
             SailsOf(polar, wind.beat().configuration()), SailsOf(polar, wind.run().configuration()));
   }
   if (out.winds.empty()) throw InputError(path + ": no winds — expected a solved polar");
-  CoursesOf(rules, path, &out);
+  CoursesOf(rules, &out);
   return out;
 }
 
@@ -250,8 +247,8 @@ SailingPolar SailingPolarOf(const orc::v1::Rated& rated, const orc::v1::RatingRu
             {wind.run_twa_rad(), wind.run_speed_ms()});
   }
   if (out.winds.empty()) throw InputError(path + ": no winds — expected a rated polar");
-  CoursesOf(rules, path, &out);
-  out.scoring.set_gph_s_per_nm(rating::GphOfRated(rules, rated));
+  CoursesOf(rules, &out);
+  if (out.allowances.wind_speed_kt_size()) out.scoring.set_gph_s_per_nm(rating::GphOfRated(rules, rated));
   return out;
 }
 

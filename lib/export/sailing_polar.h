@@ -91,7 +91,8 @@ struct SailingPolar {
   std::string description;  // one line: what the speeds are and where they are from
   std::vector<WindCurve> winds;  // increasing wind speed
   // Table 8.2 at the certificate's wind speeds: the certificate's own, or
-  // computed from the polar with the rules' courses (polar.pb, rated.pb).
+  // computed from the polar with the rules' courses (polar.pb, rated.pb;
+  // empty when the polar lacks one of those wind speeds).
   orc::v1::TimeAllowances allowances;
   // The single numbers of a certificate, or those the table gives (no GPH
   // or CDL for polar.pb; GPH for rated.pb).

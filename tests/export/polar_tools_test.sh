@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# End-to-end: polar-export on a velocity prediction, a certificate from
+# End-to-end: polar-export and polar-compare on a velocity prediction, a certificate from
 # certify and one from orcfeed import; bad usage and input exit 1 and write
 # nothing. polar_tools_test.sh BIN_DIR SOURCE_DIR
 set -uo pipefail
@@ -53,4 +53,17 @@ expect_in "$work/stderr" "cert.pb (orc.v1.Certificate)"
 expect_rc 1 "$bin/polar-export" "$work/cert.pb" -o "$work/x.csv" --angles 90,60
 expect_in "$work/stderr" "expected increasing angles"
 for f in x.pb x.json x.csv; do [ ! -e "$work/$f" ] || fail "polar-export wrote $f on bad input"; done
+
+# polar-compare: a velocity prediction, certify's and ORC's certificate.
+expect_rc 0 "$bin/polar-compare" "$work/polar.pb" "$work/cert.pb" "$work/feed/04140004VE8.pb" -o "$work/compare.html"
+expect_in "$work/stderr" "wrote $work/compare.html: 3 boats at 9 wind speeds"
+expect_in "$work/compare.html" 'id="tws-24"'
+expect_rc 0 "$bin/polar-compare" "$work/polar.pb" "$work/cert.pb" "$work/feed/04140004VE8.pb" -o "$work/again.html"
+cmp -s "$work/compare.html" "$work/again.html" || fail "polar-compare is not deterministic"
+expect_rc 1 "$bin/polar-compare" "$work/cert.pb" -o "$work/one.html"
+expect_in "$work/stderr" "expected two or more to compare"
+expect_rc 1 "$bin/polar-compare" "$work/cert.pb" "$work/rig.pb" -o "$work/bad.html"
+expect_rc 1 "$bin/polar-compare" "$work/cert.pb" "$work/polar.pb" -o "$work/bad.csv"
+expect_rc 1 "$bin/polar-compare" "$work/cert.pb" "$work/polar.pb" -o "$work/bad.html" --angles 0
+for f in one.html bad.html bad.csv; do [ ! -e "$work/$f" ] || fail "polar-compare wrote $f on bad input"; done
 echo "polar tools: ok"
