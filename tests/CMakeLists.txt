@@ -7,6 +7,12 @@ target_compile_definitions(orc_test_support PRIVATE
   ORC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(orc_test_support PUBLIC GTest::gtest)
 
+# The sample fleet's boats through lpp and riganal in memory.
+add_library(orc_sample_stages STATIC support/sample_stages.cc)
+target_include_directories(orc_sample_stages PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(orc_sample_stages PRIVATE ORC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(orc_sample_stages PUBLIC orc_rig orc_lpp orc_offsets orc_boat orc_rules)
+
 # orc_test(name SOURCES a.cc b.cc DEPS libs...): one GoogleTest executable,
 # its cases registered with CTest one by one.
 function(orc_test name)
@@ -70,9 +76,11 @@ orc_test(scoring_test
 orc_test(certificate_test
   SOURCES certificate/certify_test.cc rating/rating_inputs_test.cc
   DEPS orc_certificate orc_feed orc_rules)
+# A test helper, kept out of bin/ beside the tools: its polar is no VPP's.
 add_executable(write_synthetic_polar rating/write_synthetic_polar.cc)
 target_compile_options(write_synthetic_polar PRIVATE ${ORC_WARNINGS})
 target_link_libraries(write_synthetic_polar PRIVATE orc_io)
+set_target_properties(write_synthetic_polar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-bin)
 add_test(NAME e2e.rating_tools
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/certificate/rating_tools_test.sh ${CMAKE_BINARY_DIR}/bin
           ${PROJECT_SOURCE_DIR})
@@ -85,7 +93,7 @@ orc_test(hydro_test
 target_compile_definitions(hydro_test PRIVATE ORC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 orc_test(hydro_fleet_test
   SOURCES hydro/fleet_test.cc
-  DEPS orc_hydro orc_lpp orc_rig orc_offsets orc_boat orc_rules)
+  DEPS orc_hydro orc_sample_stages)
 target_compile_definitions(hydro_fleet_test PRIVATE ORC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 orc_test(aero_test
@@ -108,3 +116,7 @@ orc_test(export_test
 add_test(NAME e2e.polar_tools
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export/polar_tools_test.sh ${CMAKE_BINARY_DIR}/bin
           ${PROJECT_SOURCE_DIR})
+
+orc_test(vpp_test
+  SOURCES vpp/vpp_solve_test.cc vpp/yacht_model_test.cc
+  DEPS orc_vpp orc_sample_stages)

@@ -11,7 +11,7 @@ source "$src/tests/e2e/lib.sh"
 
 boat=$src/pipelines/sample-fleet/cr10/boat.txtpb
 hull=$src/tests/data/rating/cr10_rating_hull.txtpb
-expect_rc 0 "$bin/write_synthetic_polar" "$work/polar.pb"
+expect_rc 0 "$bin/../test-bin/write_synthetic_polar" "$work/polar.pb"
 expect_rc 0 "$bin/riganal" "$boat" "$src/tests/data/rig/cr10_hull.txtpb" -o "$work/rig.pb"
 expect_rc 2 "$bin/da-nmp" "$work/polar.pb" "$hull" "$work/rig.pb" "$boat" -o "$work/rated.pb" --allow-mixed
 expect_rc 2 "$bin/certify" "$work/rated.pb" "$hull" "$work/rig.pb" "$boat" -o "$work/cert.pb" --allow-mixed
