@@ -120,3 +120,14 @@ add_test(NAME e2e.polar_tools
 orc_test(vpp_test
   SOURCES vpp/vpp_solve_test.cc vpp/yacht_model_test.cc
   DEPS orc_vpp orc_sample_stages)
+
+orc_test(fleet_test
+  SOURCES fleet/variation_test.cc fleet/sensitivity_test.cc
+  DEPS orc_fleet orc_sample_stages)
+target_compile_definitions(fleet_test PRIVATE ORC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ORC_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+# The pipeline's stages, which the sensitivity test runs through Makefile.fleet.
+add_dependencies(fleet_test off2hull lpp riganal vpp-solve da-nmp certify)
+add_test(NAME e2e.rating_sensitivity_usage
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fleet/sensitivity_tool_test.sh ${CMAKE_BINARY_DIR}/bin
+          ${PROJECT_SOURCE_DIR})

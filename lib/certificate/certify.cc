@@ -101,6 +101,18 @@ bool CertifyOptions::IsValid(std::string* why) const {
   return true;
 }
 
+RatedCourses UnroundedCourses(const orc::v1::Rated& rated, const orc::v1::RatingRules& rules, double imsl_m) {
+  const double step = units::Radians(rules.continuous_polar_step_deg());
+  RatedCourses out;
+  for (double tws : rules.certificate_wind_speeds_kt()) {
+    out.curves.push_back({tws, rating::PolarOfRatedWind(WindAt(rated, tws), step)});
+  }
+  out.table = rating::AllowancesFromPolars(rules, out.curves);
+  out.scoring = rating::ScoringFromAllowances(rules, out.table, imsl_m);
+  out.scoring.set_gph_s_per_nm(rating::GphOfRated(rules, rated));
+  return out;
+}
+
 std::string DefaultRefNo(const CertifyInput& input) {
   std::string ref;
   for (char c : input.sail_no.empty() ? input.yacht_name : input.sail_no) {
@@ -119,16 +131,12 @@ orc::v1::Certificate RunCertify(const CertifyOptions& options, const CertifyInpu
   if (!problem.empty()) throw InputError("certify input: " + problem);
   rating::CheckRated(rated, rules, rated_path);
 
-  const double step = units::Radians(rules.continuous_polar_step_deg());
-  std::vector<rating::WindCurve> curves;
-  for (double tws : rules.certificate_wind_speeds_kt()) {
-    curves.push_back({tws, rating::PolarOfRatedWind(WindAt(rated, tws), step)});
-  }
+  RatedCourses courses = UnroundedCourses(rated, rules, input.imsl_m);
+  const std::vector<rating::WindCurve>& curves = courses.curves;
+  orc::v1::TimeAllowances& table = courses.table;
+  orc::v1::Scoring& scoring = courses.scoring;
   orc::v1::Certificate c;
   c.set_source(orc::v1::CERTIFICATE_SOURCE_CERTIFY);
-  orc::v1::TimeAllowances table = rating::AllowancesFromPolars(rules, curves);
-  orc::v1::Scoring scoring = rating::ScoringFromAllowances(rules, table, input.imsl_m);
-  scoring.set_gph_s_per_nm(rating::GphOfRated(rules, rated));
   const PublicationRounding& r = rules.rounding();
   RoundTable(r, &table);
   RoundScoring(r, &scoring);

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "lib/rating/time_allowances.h"
 #include "proto/certificate.pb.h"
 #include "proto/rated.pb.h"
 #include "proto/rules_rating.pb.h"
@@ -71,6 +73,17 @@ struct CertifyOptions {
 orc::v1::Certificate RunCertify(const CertifyOptions& options, const CertifyInput& input,
                                 const orc::v1::Rated& rated, const orc::v1::RatingRules& rules,
                                 const std::string& rated_path);
+
+// What RunCertify computes from a rated polar before it rounds: the
+// continuous polar of each certificate wind, Table 8.2 and the single
+// numbers with GPH and CDL. For comparisons of small changes, which the
+// publication rounding would hide. The rated polar must have been checked.
+struct RatedCourses {
+  std::vector<rating::WindCurve> curves;
+  orc::v1::TimeAllowances table;
+  orc::v1::Scoring scoring;
+};
+RatedCourses UnroundedCourses(const orc::v1::Rated& rated, const orc::v1::RatingRules& rules, double imsl_m);
 
 // The default RefNo of CertifyOptions.
 std::string DefaultRefNo(const CertifyInput& input);

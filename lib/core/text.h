@@ -33,6 +33,10 @@ std::string Quote(std::string_view s, size_t max_chars = 40);
 // Shortest decimal that reads back to the same double ("%.17g" trimmed).
 std::string FormatNumber(double value);
 
+// A field of a CSV row: as it is, or quoted (quotes doubled) when it holds
+// a comma, a quote or a line end.
+std::string CsvField(std::string_view s);
+
 // Appends one printf-formatted line (and its line end) to a report.
 void AppendLine(std::string* out, const char* format, ...) __attribute__((format(printf, 2, 3)));
 

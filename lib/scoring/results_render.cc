@@ -50,13 +50,6 @@ std::vector<std::string> Header(const orc::v1::Results& results) {
   return h;
 }
 
-std::string CsvField(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
 }  // namespace
 
 std::string ResultsText(const orc::v1::Results& results) {
