@@ -36,7 +36,9 @@ int main(int argc, char** argv) {
   app.add_option("--text", text, "Also write the certificate as plain text");
   app.add_option("--ref-no", options.ref_no,
                  "The certificate's RefNo (default: the sail number without blanks)");
-  app.add_option("--issue-date", options.issue_date, "Issue date to print (default: none)");
+  app.add_option("--issue-date", options.issue_date, "Issue date, YYYY-MM-DD (default: none)");
+  app.add_option("--valid-until", options.valid_until,
+                 "Last day of validity, YYYY-MM-DD (default: 31 December of the rating year)");
   app.add_option("--rules", rules_path, "Rules data file (default: the compiled-in ORC VPP 2026)");
   app.add_flag("--allow-mixed", allow_mixed, orc::io::kAllowMixedHelp);
 
@@ -57,16 +59,18 @@ int main(int argc, char** argv) {
     const std::vector<std::string> mixed = orc::io::CheckPartners(partners, {allow_mixed, rules.id});
 
     orc::v1::Certificate certificate = orc::certificate::RunCertify(
-        options, orc::certificate::CertifyInputOf(in.boat, in.rig, in.hull), rated,
+        options, orc::certificate::CertifyInputOf(in.boat, in.rig, in.hull, in.lpp.get()), rated,
         rules.rules.rating(), rated_path);
     orc::io::ProvenanceBuilder provenance(*orc::v1::Certificate::descriptor(), "certify");
     provenance.Input("rated", rated_sha);
     in.RecordIn(&provenance);
     provenance.Rules(rules.id)
-        .Options("ref_no=" + options.ref_no + "\nissue_date=" + options.issue_date);
+        .Options("ref_no=" + options.ref_no + "\nissue_date=" + options.issue_date +
+                 (options.valid_until.empty() ? "" : "\nvalid_until=" + options.valid_until));
     for (const std::string& w : mixed) {
       provenance.Warning(w);
       tool.Warn(w);
+      certificate.add_notes("Warning, certify: " + w);  // on the certificate's face too
     }
     provenance.StampInto(&certificate);
     orc::io::OutputTransaction out;
@@ -78,6 +82,7 @@ int main(int argc, char** argv) {
       out.Add(text, orc::certificate::CertificateText(certificate, rules.rules.rating()));
     }
     out.Commit();
+    for (const std::string& note : certificate.notes()) tool.Detail("note: " + note);
     const auto& s = certificate.scoring();
     tool.Summary("wrote " + output + " (RefNo " + certificate.identity().ref_no() + "): GPH " +
                  orc::FormatNumber(s.gph_s_per_nm()) + " s/NM, APHD " +

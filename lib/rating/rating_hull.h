@@ -1,8 +1,10 @@
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "proto/common.pb.h"
+#include "proto/lpp.pb.h"
 
 namespace orc::rating {
 
@@ -24,6 +26,9 @@ struct LoadedRatingHull {
   RatingHull hull;
   std::string sha256;  // of the file's bytes
   orc::v1::Provenance provenance;  // the file's own, for io::CheckPartners
+  // The whole file when it is lpp.pb (the certificate prints more of it);
+  // null for a RatingHullInputs file.
+  std::shared_ptr<const orc::v1::Lpp> lpp;
 };
 
 // Reads lpp.pb (orc.v1.Lpp) or an orc.v1.RatingHullInputs file (for a
