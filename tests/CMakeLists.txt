@@ -122,6 +122,24 @@ if(benchmark_FOUND)
   target_compile_options(aero_bench PRIVATE ${ORC_WARNINGS})
   target_link_libraries(aero_bench PRIVATE orc_aero orc_io orc_test_support benchmark::benchmark)
 endif()
+orc_test(export_test
+  SOURCES export/test_polars.cc export/polar_readers.cc export/sailing_polar_test.cc
+          export/polar_grid_test.cc export/formats_test.cc export/feed_export_test.cc export/compare_test.cc
+  DEPS orc_export orc_feed orc_rules)
+add_test(NAME e2e.polar_tools
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export/polar_tools_test.sh ${CMAKE_BINARY_DIR}/bin
+          ${PROJECT_SOURCE_DIR})
+
+orc_test(fleet_test
+  SOURCES fleet/variation_test.cc fleet/sensitivity_test.cc
+  DEPS orc_fleet orc_sample_stages)
+target_compile_definitions(fleet_test PRIVATE ORC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ORC_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+# The pipeline's stages, which the sensitivity test runs through Makefile.fleet.
+add_dependencies(fleet_test off2hull lpp riganal vpp-solve da-nmp certify)
+add_test(NAME e2e.rating_sensitivity_usage
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fleet/sensitivity_tool_test.sh ${CMAKE_BINARY_DIR}/bin
+          ${PROJECT_SOURCE_DIR})
 
 # Generated tables of the rules data: scripts/hydro_tables.py makes them
 # again from their sources (those in ../shared when present) and fails when

@@ -4,7 +4,7 @@
 # tests/. Usage: layering_test.sh SOURCE_DIR
 set -u
 src=$1
-order=(core io rules offsets hull lpp boat rig aero hydro solver vpp rating feed certificate
+order=(core io rules offsets hull lpp boat rig aero hydro solver vpp rating feed certificate export
        scoring fleet)
 declare -A rank
 for i in "${!order[@]}"; do rank[${order[$i]}]=$i; done
