@@ -42,6 +42,19 @@ void Bind(CLI::App& app, HullgenOptions* o) {
   a->add_option("--transom-immersion", o->transom_immersion_m,
                 "Transom depth below the DWL when the DWL runs to the transom, m")
       ->capture_default_str();
+  a->add_option("--keel-line-exponent", o->keel_line_exponent,
+                "Rise of the keel line towards the bow: larger gives finer ends")
+      ->capture_default_str();
+  optional("--wetted-surface", &o->wetted_surface_m2,
+           "Wetted surface target of hull and appendages below the DWL, m2 (fits the canoe draft)");
+  optional("--prismatic", &o->prismatic, "Prismatic coefficient target of the canoe body (fits the keel line)");
+  std::map<std::string, orc::offsets::YachtType> types{{"cruiser", orc::offsets::YachtType::kCruiser},
+                                                       {"racer", orc::offsets::YachtType::kRacer},
+                                                       {"sportboat", orc::offsets::YachtType::kSportboat}};
+  a->add_option_function<orc::offsets::YachtType>(
+       "--type", [o](orc::offsets::YachtType t) { o->type = t; },
+       "Size keel and rudder for the draft as on a cruiser, racer or sportboat (default: fixed fractions of LWL)")
+      ->transform(CLI::CheckedTransformer(types, CLI::ignore_case));
   std::map<std::string, KeelType> keels{{"none", KeelType::kNone},
                                         {"fin", KeelType::kFin},
                                         {"bulb", KeelType::kBulb},
@@ -97,9 +110,12 @@ int main(int argc, char** argv) {
     orc::io::WriteFileAtomic(output, orc::offsets::WriteOffsetFile(result.hull));
     using orc::FormatNumber;
     auto r3 = [](double v) { return FormatNumber(std::round(v * 1000) / 1000); };
+    if (!result.target_note.empty()) tool.Warn(result.target_note);
     tool.Summary("wrote " + output + ": " + std::to_string(result.hull.stations_size()) +
                  " stations, displacement " + FormatNumber(std::round(result.displacement_kg)) +
-                 " kg (section fullness " + r3(result.section_fullness) + "), freeboards " +
+                 " kg (section fullness " + r3(result.section_fullness) + "), wetted surface " +
+                 FormatNumber(std::round(result.wetted_surface_m2 * 100) / 100) + " m2, Cp " +
+                 r3(result.prismatic) + ", canoe draft " + r3(result.canoe_draft_m) + " m, freeboards " +
                  r3(result.freeboard_forward_m) + " m at X " + r3(result.forward_station_x_m) +
                  ", " + r3(result.freeboard_aft_m) + " m at X " + r3(result.aft_station_x_m));
     return 0;

@@ -1,6 +1,8 @@
 #include "lib/offsets/hullgen.h"
 
 #include <algorithm>
+#include <functional>
+#include <optional>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -8,7 +10,9 @@
 #include "lib/core/error.h"
 #include "lib/core/text.h"
 #include "lib/core/units.h"
+#include "lib/core/solve1d.h"
 #include "lib/offsets/hullgen_bodies.h"
+#include "lib/offsets/hullgen_integrals.h"
 #include "lib/offsets/off_parser.h"
 
 namespace orc::offsets {
@@ -31,7 +35,16 @@ struct Yacht {
   HullgenOptions options;
   hullgen::CanoeShape canoe;
   std::vector<std::unique_ptr<Body>> appendages;
-  std::vector<double> vertex_stations;  // appendage profile vertices
+  std::vector<double> vertex_stations;  // appendage profile vertices, DWL ends, widest section
+  // The appendages' shapes, for their wetted surface: each foil with the
+  // part of its span that is outside the hull.
+  struct WettedFoil {
+    hullgen::FoilShape shape;
+    double z_bottom, z_top;
+    int copies;
+  };
+  std::vector<WettedFoil> foils;
+  std::optional<hullgen::BulbShape> bulb;
 };
 
 std::string Range(const char* name, double value, const char* expected) {
@@ -49,19 +62,26 @@ double HighestKeel(const hullgen::CanoeShape& canoe, double x0, double x1) {
 Yacht BuildYacht(const HullgenOptions& o) {
   Yacht y;
   y.options = o;
-  y.canoe = {o.loa_m,
-             o.lwl_m,
-             *o.bow_overhang_m,
-             o.beam_m,
-             o.canoe_draft_m,
-             o.freeboard_bow_m,
-             o.freeboard_stern_m,
-             o.max_beam_position,
-             o.transom_beam_fraction,
-             o.transom_height_m,
-             o.transom_immersion_m,
-             2.0,
-             o.points_per_station};
+  hullgen::CanoeShape& c = y.canoe;
+  c.loa = o.loa_m;
+  c.lwl = o.lwl_m;
+  c.bow_overhang = *o.bow_overhang_m;
+  c.beam = o.beam_m;
+  c.canoe_draft = o.canoe_draft_m;
+  c.freeboard_bow = o.freeboard_bow_m;
+  c.freeboard_stern = o.freeboard_stern_m;
+  c.max_beam_position = o.max_beam_position;
+  c.transom_beam_fraction = o.transom_beam_fraction;
+  c.transom_height = o.transom_height_m;
+  c.transom_immersion = o.transom_immersion_m;
+  c.keel_line_exponent = o.keel_line_exponent;
+  c.points = o.points_per_station;
+  // lpp finds the waterline's ends between stations: a station on each end
+  // of the DWL puts them where they are. A station at the widest section
+  // makes the offsets' maximum beam the beam.
+  for (double x : {c.bow_overhang, c.bow_overhang + c.lwl, c.max_beam_position * c.loa}) {
+    y.vertex_stations.push_back(x);
+  }
   if (o.keel != KeelType::kNone) {
     hullgen::FoilShape fin;
     fin.x_le = *o.keel_x_m;
@@ -92,7 +112,11 @@ Yacht BuildYacht(const HullgenOptions& o) {
         y.vertex_stations.push_back(x);
       }
       y.appendages.push_back(hullgen::MakeBulb(bulb));
+      y.bulb = bulb;
     }
+    // The fin is wetted from its tip (the bulb's top) to its root.
+    y.foils.push_back({fin, o.keel == KeelType::kBulb ? fin.z_tip + 0.5 * *o.bulb_height_m : fin.z_tip,
+                       fin.z_root, 1});
     y.appendages.push_back(hullgen::MakeFoil(fin));
   }
   if (o.rudder && !o.twin_rudders) {
@@ -110,7 +134,22 @@ Yacht BuildYacht(const HullgenOptions& o) {
                      rudder.TrailingEdge(rudder.z_tip) - kVertexInset}) {
       y.vertex_stations.push_back(x);
     }
+    y.foils.push_back({rudder, rudder.z_tip, rudder.z_root, 1});
     y.appendages.push_back(hullgen::MakeFoil(rudder));
+  }
+  if (o.rudder && o.twin_rudders) {
+    // The double-rudder line's rudders, for the wetted surface only: a
+    // vertical foil of the same planform each side.
+    hullgen::FoilShape twin;
+    twin.x_le = *o.rudder_x_m;
+    twin.root_chord = *o.rudder_root_chord_m;
+    twin.tip_chord = *o.rudder_tip_chord_m;
+    twin.sweep_rad = 0;
+    twin.thickness_ratio = o.rudder_thickness_ratio;
+    twin.z_root = 0;
+    twin.z_top = 0;
+    twin.z_tip = -*o.rudder_span_m;
+    y.foils.push_back({twin, twin.z_tip, twin.z_root, 2});
   }
   return y;
 }
@@ -190,43 +229,170 @@ std::vector<orc::v1::OffsetPoint> CutStation(const std::vector<const Body*>& bod
   return points;
 }
 
-// Displacement of the union below the DWL, by Simpson's rule over fine
-// sections (area by the trapezoidal rule over fine Z steps).
-double DisplacementKg(const Yacht& yacht, const hullgen::CanoeShape& canoe_shape) {
-  auto canoe = hullgen::MakeCanoe(canoe_shape);
-  const auto bodies = AllBodies(yacht, *canoe);
-  const double z_bottom = -yacht.options.draft_m - 0.01;
-  const int nx = 400, nz = 300;
-  auto area = [&](double x) {
-    double sum = 0, prev = 0;
-    for (int k = 0; k <= nz; ++k) {
-      double z = z_bottom * (1.0 - double(k) / nz);
-      double y = UnionHalfBreadth(bodies, x, z);
-      if (k > 0) sum += 0.5 * (y + prev) * (-z_bottom / nz);
-      prev = y;
+// The appendages as bodies.
+std::vector<const Body*> AppendageBodies(const Yacht& yacht) {
+  std::vector<const Body*> bodies;
+  for (const auto& a : yacht.appendages) bodies.push_back(a.get());
+  return bodies;
+}
+
+// Displacement of the union of the bodies below the DWL: the canoe body's
+// volume in closed form plus what the appendages add outside it.
+double DisplacementKg(const hullgen::CanoeShape& shape, double appendage_volume) {
+  return (hullgen::IntegrateCanoe(shape).volume_m3 + appendage_volume) * units::kSeaWaterDensity;
+}
+
+double AppendageVolume(const Yacht& yacht, const hullgen::CanoeShape& shape) {
+  auto canoe = hullgen::MakeCanoe(shape);
+  return hullgen::AppendageVolumeOutside(AppendageBodies(yacht), *canoe, shape.loa,
+                                         -yacht.options.draft_m - 0.01);
+}
+
+double AppendageWettedArea(const Yacht& yacht) {
+  double area = 0;
+  for (const auto& f : yacht.foils) area += f.copies * hullgen::FoilWettedArea(f.shape, f.z_bottom, f.z_top);
+  if (yacht.bulb) area += hullgen::BulbWettedArea(*yacht.bulb);
+  return area;
+}
+
+// A yacht with its section fullness fitted to the displacement target.
+struct Fitted {
+  Yacht yacht;
+  double displacement_kg = 0;
+  double wetted_surface_m2 = 0;
+  double prismatic = 0;
+};
+
+// Builds the yacht of these (resolved) options and fits the section
+// fullness to the displacement: displacement grows with the superellipse
+// exponent, so the root is bracketed by its bounds. The appendages' share
+// depends on the fullness only where they meet the hull: it is updated
+// between fits until the fullness settles. Empty, with the reachable range
+// in why, when the target lies outside it.
+std::optional<Fitted> FitDisplacement(const HullgenOptions& o, std::string* why) {
+  Fitted f{BuildYacht(o)};
+  hullgen::CanoeShape shape = f.yacht.canoe;
+  constexpr double lo = 1.0, hi = 12.0;
+  shape.fullness = 2.0;
+  double appendages = AppendageVolume(f.yacht, shape);
+  for (int round = 0; round < 5; ++round) {
+    auto excess = [&](double p) {
+      shape.fullness = p;
+      return DisplacementKg(shape, appendages) - o.displacement_kg;
+    };
+    const double e_lo = excess(lo), e_hi = excess(hi);
+    if (e_lo > 0 || e_hi < 0) {
+      if (why) {
+        *why = "displacement " + FormatNumber(o.displacement_kg) +
+               " kg cannot be reached with these dimensions — expected between " +
+               FormatNumber(std::round(e_lo + o.displacement_kg)) + " and " +
+               FormatNumber(std::round(e_hi + o.displacement_kg)) +
+               " kg (change beam, canoe draft or LWL)";
+      }
+      return std::nullopt;
     }
-    return 2 * sum;
+    const double previous = shape.fullness;
+    const Root1D root = FindRoot(excess, lo, e_lo, hi, e_hi, 1e-7);
+    shape.fullness = root.x;
+    const double updated = AppendageVolume(f.yacht, shape);
+    const bool settled = std::fabs(updated - appendages) < 1e-6 * o.displacement_kg / units::kSeaWaterDensity;
+    appendages = updated;
+    if (settled && round > 0 && std::fabs(previous - shape.fullness) < 1e-6) break;
+  }
+  f.yacht.canoe = shape;
+  f.displacement_kg = DisplacementKg(shape, appendages);
+  f.wetted_surface_m2 = hullgen::CanoeWettedArea(shape) + AppendageWettedArea(f.yacht);
+  f.prismatic = hullgen::IntegrateCanoe(shape).Prismatic();
+  return f;
+}
+
+// Fits one shape parameter (set by `apply` on a copy of the options) so
+// that `measure` of the fitted yacht reaches `target`: a scan of `steps`
+// values over [lo, hi] finds the bracket nearest `start`, Brent's method
+// refines it. Without a bracket the reachable value nearest the target is
+// kept, and note says so.
+Fitted FitShape(const HullgenOptions& input, double lo, double hi, double start, double target,
+                const std::function<void(double, HullgenOptions*)>& apply,
+                const std::function<double(const Fitted&)>& measure, const char* what,
+                std::string* note) {
+  auto build = [&](double v) {
+    HullgenOptions o = input;
+    apply(v, &o);
+    return FitDisplacement(o.Resolve(), nullptr);
   };
-  const double h = yacht.options.loa_m / nx;
-  double volume = area(0) + area(yacht.options.loa_m);
-  for (int i = 1; i < nx; ++i) volume += (i % 2 ? 4 : 2) * area(i * h);
-  volume *= h / 3;
-  return volume * units::kSeaWaterDensity;
+  constexpr int steps = 10;
+  std::vector<double> vs, es;
+  std::optional<Fitted> nearest;
+  double nearest_error = 1e300;
+  for (int i = 0; i <= steps; ++i) {
+    const double v = lo + (hi - lo) * i / steps;
+    HullgenOptions trial = input;
+    apply(v, &trial);
+    if (!trial.IsValid(nullptr)) continue;
+    std::optional<Fitted> f = build(v);
+    if (!f) continue;
+    const double e = measure(*f) - target;
+    if (std::fabs(e) < nearest_error) {
+      nearest_error = std::fabs(e);
+      nearest = std::move(f);
+    }
+    vs.push_back(v);
+    es.push_back(e);
+  }
+  if (!nearest) {
+    throw InputError("hullgen: no " + std::string(what) + " between " + FormatNumber(lo) + " and " +
+                     FormatNumber(hi) + " reaches the displacement with these dimensions");
+  }
+  // The bracket nearest the start.
+  int best = -1;
+  for (size_t i = 0; i + 1 < vs.size(); ++i) {
+    if ((es[i] <= 0) != (es[i + 1] <= 0) &&
+        (best < 0 || std::fabs(0.5 * (vs[i] + vs[i + 1]) - start) <
+                         std::fabs(0.5 * (vs[best] + vs[best + 1]) - start))) {
+      best = int(i);
+    }
+  }
+  if (best < 0) {
+    *note = std::string(what) + " out of reach: target " + FormatNumber(target) + ", nearest " +
+            FormatNumber(std::round(measure(*nearest) * 1e4) / 1e4);
+    return std::move(*nearest);
+  }
+  std::optional<Fitted> last;
+  auto error = [&](double v) {
+    last = build(v);
+    return last ? measure(*last) - target : 0.0;  // inside a bracket of reachable ends
+  };
+  const Root1D root = FindRoot(error, vs[best], es[best], vs[best + 1], es[best + 1], 1e-5 * (hi - lo), 40);
+  error(root.x);  // the yacht of the root itself
+  if (!last) return std::move(*nearest);
+  return std::move(*last);
 }
 
 std::vector<double> StationPositions(const Yacht& yacht) {
   const double loa = yacht.options.loa_m;
-  std::vector<double> xs;
-  for (int i = 0; i <= 6; ++i) xs.push_back(loa * i / 40.0);   // 2.5 % in the front 15 %
-  for (int i = 8; i <= 40; i += 2) xs.push_back(loa * i / 40.0);  // then 5 %
+  std::vector<double> grid;
+  for (int i = 0; i <= 6; ++i) grid.push_back(loa * i / 40.0);   // 2.5 % in the front 15 %
+  for (int i = 8; i < 40; i += 2) grid.push_back(loa * i / 40.0);  // then 5 %
+  grid.push_back(loa);  // exactly: loa * 40 / 40 may miss the hull by an ulp
+  // Stations placed for a purpose win over a grid station too close to
+  // them, except the stem and the transom.
+  std::vector<double> extra;
   for (double x : yacht.vertex_stations) {
-    if (x > 0 && x < loa) xs.push_back(x);
+    if (x >= kMinStationGap && x <= loa - kMinStationGap) extra.push_back(x);
   }
-  std::sort(xs.begin(), xs.end());
+  std::sort(extra.begin(), extra.end());
   std::vector<double> kept;
-  for (double x : xs) {
+  for (double x : extra) {
     if (kept.empty() || x - kept.back() >= kMinStationGap) kept.push_back(x);
   }
+  for (size_t i = 0; i < grid.size(); ++i) {
+    const bool end = i == 0 || i + 1 == grid.size();
+    const bool clear = std::none_of(kept.begin(), kept.end(), [&](double x) {
+      return std::fabs(x - grid[i]) < kMinStationGap;
+    });
+    if (end || clear) kept.push_back(grid[i]);
+  }
+  std::sort(kept.begin(), kept.end());
   return kept;
 }
 
@@ -315,6 +481,18 @@ std::string HullgenOptions::Invalid() const {
       return Range("twin rudder angle", o.twin_rudder_angle_deg, "0 to 60 degrees");
     }
   }
+  if (o.wetted_surface_m2 && o.prismatic) {
+    return "both a wetted-surface and a prismatic target — expected at most one";
+  }
+  if (o.wetted_surface_m2 && !(*o.wetted_surface_m2 > 0 && *o.wetted_surface_m2 < o.loa_m * o.loa_m)) {
+    return Range("wetted surface", *o.wetted_surface_m2, "> 0 and less than LOA squared");
+  }
+  if (o.prismatic && !(*o.prismatic > 0.3 && *o.prismatic < 0.8)) {
+    return Range("prismatic coefficient", *o.prismatic, "0.3 to 0.8");
+  }
+  if (!(o.keel_line_exponent >= 0.5 && o.keel_line_exponent <= 5)) {
+    return Range("keel line exponent", o.keel_line_exponent, "0.5 to 5");
+  }
   if (!(o.points_per_station >= 6 && o.points_per_station <= 100)) {
     return Range("points per station", o.points_per_station, "6 to 100");
   }
@@ -337,6 +515,31 @@ HullgenOptions HullgenOptions::Resolve() const {
   const bool bulb = o.keel == KeelType::kBulb;
   if (!o.bow_overhang_m) o.bow_overhang_m = 0.55 * (o.loa_m - o.lwl_m);
   if (o.keel == KeelType::kNone) o.draft_m = std::max(o.draft_m, o.canoe_draft_m);
+  if (!o.bulb_length_m) o.bulb_length_m = (o.type == YachtType::kCruiser ? 0.24 : 0.28) * o.lwl_m;
+  if (!o.bulb_height_m) o.bulb_height_m = 0.12 * *o.bulb_length_m;
+  if (!o.bulb_width_m) o.bulb_width_m = 1.2 * *o.bulb_height_m;
+  if (o.type) {
+    // Sized for the draft: the fin's span below the canoe body and the
+    // type's aspect ratio (span / mean chord) and taper give the chords,
+    // held within 6 % and 30 % of LWL.
+    const YachtType t = *o.type;
+    const double span = std::max(0.1, o.draft_m - o.canoe_draft_m - (bulb ? 0.5 * *o.bulb_height_m : 0.0));
+    const double aspect = t == YachtType::kCruiser ? (bulb ? 1.8 : 1.3) : t == YachtType::kRacer ? 2.6 : 3.0;
+    const double taper = bulb ? 0.8 : o.keel == KeelType::kStub ? 0.9 : 0.6;
+    if (!o.keel_root_chord_m) {
+      o.keel_root_chord_m = std::clamp(2 * span / aspect / (1 + taper), 0.06 * o.lwl_m, 0.30 * o.lwl_m);
+    }
+    if (!o.keel_tip_chord_m) o.keel_tip_chord_m = taper * *o.keel_root_chord_m;
+    const double rudder_depth = o.draft_m - o.canoe_draft_m;
+    if (!o.rudder_span_m) {
+      o.rudder_span_m = std::max(0.3, (t == YachtType::kCruiser ? 0.65 : 0.8) * rudder_depth);
+    }
+    const double rudder_aspect = t == YachtType::kCruiser ? 2.2 : 3.0;
+    if (!o.rudder_root_chord_m) {
+      o.rudder_root_chord_m =
+          std::clamp(2 * *o.rudder_span_m / rudder_aspect / 1.6, 0.04 * o.lwl_m, 0.12 * o.lwl_m);
+    }
+  }
   if (!o.keel_root_chord_m) o.keel_root_chord_m = (bulb ? 0.10 : 0.14) * o.lwl_m;
   if (!o.keel_tip_chord_m) {
     o.keel_tip_chord_m = (bulb ? 0.80 : o.keel == KeelType::kStub ? 0.90 : 0.60) * *o.keel_root_chord_m;
@@ -344,9 +547,6 @@ HullgenOptions HullgenOptions::Resolve() const {
   // The keel's root sits about mid-length, a little ahead of the centre of
   // buoyancy, as on most yachts.
   if (!o.keel_x_m) o.keel_x_m = *o.bow_overhang_m + 0.45 * o.lwl_m - 0.6 * *o.keel_root_chord_m;
-  if (!o.bulb_length_m) o.bulb_length_m = 0.28 * o.lwl_m;
-  if (!o.bulb_height_m) o.bulb_height_m = 0.12 * *o.bulb_length_m;
-  if (!o.bulb_width_m) o.bulb_width_m = 1.2 * *o.bulb_height_m;
   if (!o.rudder_root_chord_m) o.rudder_root_chord_m = 0.07 * o.lwl_m;
   if (!o.rudder_tip_chord_m) o.rudder_tip_chord_m = 0.6 * *o.rudder_root_chord_m;
   if (!o.rudder_x_m) o.rudder_x_m = *o.bow_overhang_m + 0.90 * o.lwl_m - 0.25 * *o.rudder_root_chord_m;
@@ -357,34 +557,34 @@ HullgenOptions HullgenOptions::Resolve() const {
 HullgenResult GenerateHull(const HullgenOptions& input) {
   std::string why;
   if (!input.IsValid(&why)) throw InputError("hullgen: " + why);
-  Yacht yacht = BuildYacht(input.Resolve());
-  const HullgenOptions& o = yacht.options;
-
-  // Fit the section fullness to the displacement target: displacement grows
-  // with the superellipse exponent, so bisection converges.
-  hullgen::CanoeShape shape = yacht.canoe;
-  auto displacement = [&](double p) {
-    shape.fullness = p;
-    return DisplacementKg(yacht, shape);
-  };
-  double lo = 1.0, hi = 12.0;
-  const double d_lo = displacement(lo), d_hi = displacement(hi);
-  if (o.displacement_kg < d_lo || o.displacement_kg > d_hi) {
-    throw InputError("hullgen: displacement " + FormatNumber(o.displacement_kg) +
-                     " kg cannot be reached with these dimensions — expected between " +
-                     FormatNumber(std::round(d_lo)) + " and " + FormatNumber(std::round(d_hi)) +
-                     " kg (change beam, canoe draft or LWL)");
-  }
-  for (int i = 0; i < 50 && hi - lo > 1e-6; ++i) {
-    double mid = 0.5 * (lo + hi);
-    (displacement(mid) < o.displacement_kg ? lo : hi) = mid;
-  }
-  shape.fullness = 0.5 * (lo + hi);
-  yacht.canoe = shape;
-
   HullgenResult result;
+  std::optional<Fitted> fitted;
+  if (input.wetted_surface_m2) {
+    // Deeper canoe bodies have slacker, longer-girthed sections at the same
+    // displacement: the canoe draft sets the wetted surface.
+    const double top = std::min(0.45 * input.beam_m, input.draft_m - 0.06);
+    fitted = FitShape(
+        input, 0.03, std::max(0.04, top), input.canoe_draft_m, *input.wetted_surface_m2,
+        [](double v, HullgenOptions* o) { o->canoe_draft_m = v; },
+        [](const Fitted& f) { return f.wetted_surface_m2; }, "wetted surface", &result.target_note);
+  } else if (input.prismatic) {
+    fitted = FitShape(
+        input, 0.6, 4.0, input.keel_line_exponent, *input.prismatic,
+        [](double v, HullgenOptions* o) { o->keel_line_exponent = v; },
+        [](const Fitted& f) { return f.prismatic; }, "prismatic coefficient", &result.target_note);
+  } else {
+    fitted = FitDisplacement(input.Resolve(), &why);
+    if (!fitted) throw InputError("hullgen: " + why);
+  }
+  Yacht& yacht = fitted->yacht;
+  const HullgenOptions& o = yacht.options;
+  const hullgen::CanoeShape& shape = yacht.canoe;
   result.section_fullness = shape.fullness;
-  result.displacement_kg = DisplacementKg(yacht, shape);
+  result.displacement_kg = fitted->displacement_kg;
+  result.wetted_surface_m2 = fitted->wetted_surface_m2;
+  result.prismatic = fitted->prismatic;
+  result.canoe_draft_m = o.canoe_draft_m;
+  result.keel_line_exponent = o.keel_line_exponent;
   auto canoe = hullgen::MakeCanoe(shape);
   const auto bodies = AllBodies(yacht, *canoe);
 

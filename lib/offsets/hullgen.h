@@ -16,6 +16,14 @@ enum class KeelType {
           // goes in the boat file, as ORC's DXT data does)
 };
 
+// The kind of yacht, for the proportions of keel and rudder hullgen sizes
+// from the draft when their chords are not given.
+enum class YachtType {
+  kCruiser,    // long, moderately swept fin: aspect ratio about 1.3
+  kRacer,      // deep, narrow fin: aspect ratio about 2.6
+  kSportboat,  // deep, narrow fin on a light hull: aspect ratio about 3
+};
+
 // Main dimensions of a yacht, as a certificate gives them, from which hullgen
 // synthesizes a complete, valid offset file. Lengths in m, from the stem
 // (X), the centreline (Y) and the design waterline (Z = 0). Unset optional
@@ -36,6 +44,20 @@ struct HullgenOptions {
   // below the DWL (immersion) when the DWL runs to the transom.
   double transom_height_m = 0.12;
   double transom_immersion_m = 0.0;
+  // Exponent of the keel line's rise towards the bow (see CanoeShape).
+  double keel_line_exponent = 1.5;
+
+  // Shape targets, at most one. The wetted surface of hull and appendages
+  // below the DWL is reached by varying the canoe draft (canoe_draft_m is
+  // then where the search starts); the canoe body's prismatic coefficient
+  // Cp by varying the keel line exponent.
+  std::optional<double> wetted_surface_m2;
+  std::optional<double> prismatic;
+
+  // Unset: keel and rudder chords as fractions of LWL (10-14 % and 7 %).
+  // Set: keel and rudder sized for the draft, with this type's aspect
+  // ratio, sweep and rudder depth.
+  std::optional<YachtType> type;
 
   // Keel. The fin's root lies on the canoe body; for a bulb keel the fin
   // ends at the bulb's axis and the bulb bottom is at the draft.
@@ -80,6 +102,12 @@ struct HullgenResult {
   orc::v1::Hull hull;          // without Provenance: an .OFF is not a stage file
   double displacement_kg = 0;  // achieved, canoe body plus appendages
   double section_fullness = 0; // the fitted superellipse exponent of the sections
+  double wetted_surface_m2 = 0;    // hull and appendages below the DWL, hullgen's integral
+  double prismatic = 0;            // Cp of the canoe body
+  double canoe_draft_m = 0;        // as built (fitted with a wetted-surface target)
+  double keel_line_exponent = 0;   // as built (fitted with a prismatic target)
+  // The shape target could not be reached: what was built comes nearest.
+  std::string target_note;
   double freeboard_forward_m = 0;  // sheer above the DWL at the forward freeboard station
   double freeboard_aft_m = 0;      // and at the aft one
   double forward_station_x_m = 0;
@@ -88,9 +116,12 @@ struct HullgenResult {
 
 // Synthesizes the hull. Stations follow Appendix A: every 5 % of LOA, every
 // 2.5 % in the front 15 %, plus stations at every vertex of the appendages'
-// profiles and three more along the keel root (a double station in way of the
-// keel). Deterministic. InputError when the options are invalid or the
-// displacement target cannot be reached with these dimensions.
+// profiles, three more along the keel root, one at each end of the DWL (so
+// that lpp's waterline is the LWL given) and one at the widest section (so
+// that its maximum beam is the beam given). Deterministic. InputError when
+// the options are invalid or the displacement target cannot be reached with
+// these dimensions; a wetted-surface or prismatic target out of reach is
+// met as nearly as the dimensions allow (target_note says so).
 HullgenResult GenerateHull(const HullgenOptions& options);
 
 }  // namespace orc::offsets

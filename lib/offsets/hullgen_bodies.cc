@@ -143,12 +143,12 @@ double CanoeShape::KeelZ(double x) const {
   const double x_fwd = bow_overhang, x_aft = bow_overhang + lwl;
   if (x < x_fwd) return SheerZ(0) * (1.0 - x / x_fwd);  // raked stem
   if (x > x_aft) return transom_height * (x - x_aft) / (loa - x_aft);  // counter
-  // Keel line of the underwater body: deepest at 55 % of LWL, rising as u^1.5
-  // to the forefoot and fairer aft; with the sections' fitted fullness this
+  // Keel line of the underwater body: deepest at 55 % of LWL, rising as u^a
+  // (a = 1.5 by default) to the forefoot and fairer aft; with the sections' fitted fullness this
   // gives modern yacht coefficients (LCB 0.53-0.56 of LWL, Cp ~0.53, Cwp
   // 0.70-0.76, BWL ~0.86 B on the sample fleet).
   const double u = std::clamp((x - x_fwd) / lwl, 0.0, 1.0);
-  const double a = 1.5, um = 0.55, b = a * (1 - um) / um;
+  const double a = keel_line_exponent, um = 0.55, b = a * (1 - um) / um;
   const double g = std::pow(u / um, a) * std::pow((1 - u) / (1 - um), b);
   return -canoe_draft * g - transom_immersion * u * u * u;
 }

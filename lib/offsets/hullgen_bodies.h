@@ -24,6 +24,9 @@ struct CanoeShape {
   double freeboard_bow, freeboard_stern, max_beam_position, transom_beam_fraction;
   double transom_height, transom_immersion;
   double fullness = 2.0;  // superellipse exponent: 1 a V, 2 an ellipse, more a box
+  // Exponent of the keel line's rise to the forefoot: larger makes finer
+  // ends and a lower prismatic coefficient.
+  double keel_line_exponent = 1.5;
   int points = 24;
 
   double KeelZ(double x) const;    // canoe body bottom

@@ -97,10 +97,19 @@ TEST(Hullgen, StationsFollowAppendixA) {
   options.keel = KeelType::kNone;
   options.rudder = false;
   HullgenResult result = GenerateHull(options);
-  // Without appendages: every 2.5 % of LOA to 15 %, then every 5 %: 7 + 17.
-  ASSERT_EQ(result.hull.stations_size(), 24);
-  EXPECT_NEAR(result.hull.stations(6).x_m(), 0.15 * options.loa_m, 1e-9);
-  EXPECT_NEAR(result.hull.stations(7).x_m(), 0.20 * options.loa_m, 1e-9);
+  // Without appendages: every 2.5 % of LOA to 15 %, then every 5 %: 7 + 17,
+  // and one at each end of the DWL (0.715 m and 9.415 m from the stem) and
+  // at the widest section (58 % of LOA).
+  ASSERT_EQ(result.hull.stations_size(), 27);
+  EXPECT_NEAR(result.hull.stations(7).x_m(), 0.15 * options.loa_m, 1e-9);
+  EXPECT_NEAR(result.hull.stations(8).x_m(), 0.20 * options.loa_m, 1e-9);
+  EXPECT_NEAR(result.hull.stations(3).x_m(), 0.715, 1e-9);
+  const auto has = [&](double x) {
+    return std::any_of(result.hull.stations().begin(), result.hull.stations().end(),
+                       [&](const auto& s) { return std::fabs(s.x_m() - x) < 1e-9; });
+  };
+  EXPECT_TRUE(has(9.415));
+  EXPECT_TRUE(has(5.8));
   // Appendages add stations at their vertices.
   EXPECT_GT(GenerateHull(HullgenOptions()).hull.stations_size(), 24);
 }
@@ -189,6 +198,111 @@ TEST(Hullgen, RejectsImpossibleYachts) {
   o = HullgenOptions();
   o.keel_x_m = 9.5;
   EXPECT_NE(error(o).find("keel root leading edge"), std::string::npos) << error(o);
+}
+
+TEST(Hullgen, LengthsThatAreNotRoundNumbersWork) {
+  // The last grid station was LOA x 40 / 40, an ulp beyond the hull.
+  for (double loa : {14.7091, 14.71, 9.999999, 10.0000001, 7.3333}) {
+    HullgenOptions o;
+    o.loa_m = loa;
+    o.lwl_m = 0.88 * loa;
+    o.beam_m = 0.31 * loa;
+    o.canoe_draft_m = 0.045 * loa;
+    o.displacement_kg = 4600 * std::pow(loa / 10, 3);
+    o.keel = KeelType::kBulb;
+    o.draft_m = 0.19 * loa;
+    const HullgenResult r = GenerateHull(o);
+    EXPECT_EQ(r.hull.stations(r.hull.stations_size() - 1).x_m(), std::round(loa * 1e5) / 1e5) << loa;
+  }
+}
+
+// A deterministic sweep over valid dimensions: hullgen builds every yacht
+// whose displacement is in reach, or says why not; it never fails inside.
+TEST(Hullgen, NeverFailsInsideOnValidDimensions) {
+  uint32_t state = 12345;
+  auto uniform = [&](double lo, double hi) {
+    state = state * 1664525u + 1013904223u;
+    return lo + (hi - lo) * (state >> 8) / double(1 << 24);
+  };
+  int built = 0;
+  for (int i = 0; i < 40; ++i) {
+    HullgenOptions o;
+    o.loa_m = uniform(5, 30);
+    o.lwl_m = o.loa_m * uniform(0.75, 1.0);
+    o.beam_m = o.loa_m * uniform(0.2, 0.4);
+    o.canoe_draft_m = o.beam_m * uniform(0.08, 0.2);
+    o.freeboard_bow_m = 0.1 * o.loa_m;
+    o.freeboard_stern_m = 0.07 * o.loa_m;
+    o.keel = i % 3 == 0 ? KeelType::kFin : i % 3 == 1 ? KeelType::kBulb : KeelType::kStub;
+    o.draft_m = o.canoe_draft_m + o.loa_m * uniform(0.06, 0.16);
+    o.type = i % 2 ? std::optional<YachtType>(YachtType::kRacer) : std::nullopt;
+    o.twin_rudders = i % 5 == 0;
+    o.displacement_kg = 1025 * o.lwl_m * o.beam_m * o.canoe_draft_m * uniform(0.2, 0.35);
+    if (i % 4 == 0) o.wetted_surface_m2 = o.lwl_m * o.beam_m * uniform(0.7, 1.0);
+    if (!o.IsValid(nullptr)) continue;
+    try {
+      const HullgenResult r = GenerateHull(o);
+      std::vector<std::string> warnings;
+      ParseOffsetFile(WriteOffsetFile(r.hull), "sweep.off", &warnings);
+      ++built;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("cannot be reached"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_GT(built, 20);
+}
+
+TEST(Hullgen, ReachesAWettedSurfaceTarget) {
+  HullgenOptions o;
+  const double free = GenerateHull(o).wetted_surface_m2;
+  for (double target : {0.93 * free, 1.06 * free}) {
+    o.wetted_surface_m2 = target;
+    const HullgenResult r = GenerateHull(o);
+    // Brent's method on the canoe draft, to 1e-5 of its range.
+    EXPECT_NEAR(r.wetted_surface_m2, target, 1e-3 * target);
+    EXPECT_NEAR(r.displacement_kg, o.displacement_kg, 1e-4 * o.displacement_kg);
+    EXPECT_TRUE(r.target_note.empty()) << r.target_note;
+    // Less wetted surface at the same displacement: a deeper, slacker body.
+    EXPECT_EQ(r.canoe_draft_m > o.canoe_draft_m, target < free);
+  }
+  o.wetted_surface_m2 = 3 * free;  // out of reach: the nearest, and a note
+  const HullgenResult far = GenerateHull(o);
+  EXPECT_NE(far.target_note.find("out of reach"), std::string::npos);
+  EXPECT_LT(far.wetted_surface_m2, 1.5 * free);
+}
+
+TEST(Hullgen, ReachesAPrismaticTarget) {
+  HullgenOptions o;
+  for (double cp : {0.50, 0.56}) {
+    o.prismatic = cp;
+    const HullgenResult r = GenerateHull(o);
+    EXPECT_NEAR(r.prismatic, cp, 1e-3);
+    EXPECT_NEAR(r.displacement_kg, o.displacement_kg, 1e-4 * o.displacement_kg);
+  }
+  o.prismatic = 0.5;
+  o.wetted_surface_m2 = 30;
+  EXPECT_THROW(GenerateHull(o), InputError);  // one target at a time
+}
+
+TEST(Hullgen, KeelAndRudderSizedForTheDraftAndType) {
+  HullgenOptions o;
+  o.keel = KeelType::kFin;
+  o.draft_m = 2.0;
+  o.type = YachtType::kCruiser;
+  const HullgenOptions cruiser = o.Resolve();
+  o.type = YachtType::kRacer;
+  const HullgenOptions racer = o.Resolve();
+  // Same span below the canoe body (1.55 m): the racer's fin is narrower.
+  const double span = 2.0 - 0.45;
+  const double cruiser_mean = 0.5 * (*cruiser.keel_root_chord_m + *cruiser.keel_tip_chord_m);
+  const double racer_mean = 0.5 * (*racer.keel_root_chord_m + *racer.keel_tip_chord_m);
+  EXPECT_NEAR(span / cruiser_mean, 1.3, 1e-9);
+  EXPECT_NEAR(span / racer_mean, 2.6, 1e-9);
+  EXPECT_GT(*racer.rudder_span_m, *cruiser.rudder_span_m);
+  // A deeper draft, a longer root chord at the same aspect ratio.
+  o.draft_m = 2.4;
+  EXPECT_GT(*o.Resolve().keel_root_chord_m, *racer.keel_root_chord_m);
+  EXPECT_NO_THROW(GenerateHull(o));
 }
 
 }  // namespace
