@@ -2,6 +2,7 @@
 LPP ?= $(BIN)/lpp
 STAGE_FILES += lpp.pb
 
-$(OUT)/%/lpp.pb: $(OUT)/%/hull.pb $(FLEET)/%/boat.txtpb $(LPP) $(RULES)
+$(call outputs,lpp.pb): $(OUT)/%/lpp.pb: $(OUT)/%/hull.pb $(FLEET)/%/boat.txtpb $(LPP) $(RULES) \
+                                         $(call stamp,lpp,$(LPP) --rules $(RULES))
 	@mkdir -p $(@D)
 	@$(STAGE) $@ $(RUN) $(LPP) $(OUT)/$*/hull.pb $(FLEET)/$*/boat.txtpb --rules $(RULES) -o $@

@@ -2,6 +2,6 @@
 OFF2HULL ?= $(BIN)/off2hull
 STAGE_FILES += hull.pb
 
-$(OUT)/%/hull.pb: $(FLEET)/%/boat.off $(OFF2HULL)
+$(call outputs,hull.pb): $(OUT)/%/hull.pb: $(FLEET)/%/boat.off $(OFF2HULL) $(call stamp,off2hull,$(OFF2HULL))
 	@mkdir -p $(@D)
 	@$(STAGE) $@ $(RUN) $(OFF2HULL) $< -o $@
