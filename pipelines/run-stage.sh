@@ -9,16 +9,22 @@
 # has finished, so that a stage killed half-way (its output written or not)
 # never leaves a log that marks a later good output "warnings". Hidden
 # temporary files a killed stage left beside OUTPUT are removed first (one
-# make at a time runs into an OUT: Makefile.fleet holds its lock).
+# make at a time runs into an OUT: Makefile.fleet holds its lock). Every run
+# touches OUT/.make/stages-ran, which tells make to remake the summary, and
+# adds the boat to OUT/.make/changed, which tells summary.sh where to look.
 set -u
 output=$1
 shift
 dir=$(dirname "$output")
 base=$(basename "$output")
+state=$(dirname "$dir")/.make
+ran=$state/stages-ran
+echo "$(basename "$dir")" >> "$state/changed" 2>/dev/null
+touch "$ran" 2>/dev/null
 log=$output.log
 running=$dir/.$base.log.tmp.$$
 rm -f "$log" "$dir/.$base".tmp.* "$dir/.$base".log.tmp.*
-trap 'rm -f "$running"' EXIT
+trap 'rm -f "$running"; touch "$ran" 2>/dev/null' EXIT
 trap 'rm -f "$running"; trap - INT; kill -INT $$' INT
 trap 'rm -f "$running"; trap - TERM; kill -TERM $$' TERM
 "$@" 2>"$running" >/dev/null

@@ -1,46 +1,126 @@
 #!/usr/bin/env bash
-# summary.sh FLEET OUT BOATS_FILE "STAGE_FILES" [UNUSABLE_FILE]: the fleet
-# summary, one line a boat and stage, then the list of failures with their
-# messages. BOATS_FILE holds the boat names (blank-separated: the Makefile
-# admits no blanks in them), UNUSABLE_FILE the folders set aside, one a line.
-# Names come from files, not arguments, so that a fleet of any size fits.
+# summary.sh FLEET OUT BOATS_FILE "STAGE_FILES" [UNUSABLE_FILE [CHANGED_FILE CACHE_FILE]]:
+# the fleet summary, one line a boat and stage, then the list of failures
+# with their messages. BOATS_FILE holds the boat names, UNUSABLE_FILE the
+# folders set aside (names make cannot carry), one a line. Names come from
+# files, not arguments, so that a fleet of any size fits.
+#
+# The state of a boat's stage: ok (its file), warnings (its file and a log),
+# FAILED (a log only; the message is the log's first line) or - (not run).
+#
+# With CHANGED_FILE (boats whose stages ran since the last summary, one a
+# line: run-stage.sh appends them) and CACHE_FILE (every boat's row of the
+# last summary), only the changed boats are looked at, so that one boat
+# changed in ten thousand costs milliseconds; the whole fleet is listed again
+# (two finds joined in awk) when there is no cache, or the boats, the stages
+# or this script changed. CHANGED_FILE is emptied.
 set -u
 fleet=$1
 out=$2
-read -r -d '' -a boats <"$3"
-read -r -a stages <<<"$4"
+boats=$3
+stages=$4
 unusable=${5:-/dev/null}
-printf '%-12s' boat
-for s in "${stages[@]}"; do printf ' %-10s' "${s%.pb}"; done
-printf '\n'
-failures=()
-for b in "${boats[@]}"; do
-  [ -f "$fleet/$b/boat.off" ] || failures+=("$b/boat.off: missing — every boat folder needs boat.off (its offsets) beside boat.txtpb")
-  [ -f "$fleet/$b/boat.txtpb" ] || failures+=("$b/boat.txtpb: missing — every boat needs one beside boat.off")
-  printf '%-12s' "$b"
-  for s in "${stages[@]}"; do
-    f=$out/$b/$s
-    if [ -f "$f" ] && [ -f "$f.log" ]; then state=warnings
-    elif [ -f "$f" ]; then state=ok
-    elif [ -f "$f.log" ]; then state=FAILED; failures+=("$b/$s: $(grep -m1 -v '^\s*$' "$f.log")")
-    else state=-
-    fi
-    printf ' %-10s' "$state"
+changed=${6:-}
+cache=${7:-}
+
+full=1
+if [ -n "$cache" ] && [ -f "$cache" ] && [ -f "$changed" ] &&
+   [ "$(head -n 1 "$cache")" = "#stages $stages" ] &&
+   [ "$cache" -nt "$boats" ] && [ "$cache" -nt "$unusable" ] && [ "$cache" -nt "$0" ] &&
+   [ "$(LC_ALL=C sort -u "$changed" | wc -l)" -le 2000 ]; then
+  full=0
+fi
+
+files() {  # the inputs and outputs present: "in BOAT/FILE" and "out BOAT/FILE"
+  if [ "$full" -eq 1 ]; then
+    find "$fleet" -mindepth 2 -maxdepth 2 \( -name boat.off -o -name boat.txtpb \) -printf 'in %P\n'
+    find "$out" -mindepth 2 -maxdepth 2 \( -name '*.pb' -o -name '*.pb.log' \) -printf 'out %P\n'
+    return
+  fi
+  local b f
+  LC_ALL=C sort -u "$changed" | while IFS= read -r b; do
+    [ -n "$b" ] || continue
+    for f in boat.off boat.txtpb; do [ -f "$fleet/$b/$f" ] && echo "in $b/$f"; done
+    for f in "$out/$b"/*.pb "$out/$b"/*.pb.log; do [ -f "$f" ] && echo "out $b/${f##*/}"; done
   done
-  printf '\n'
-done
-set_aside=0
-while IFS= read -r name; do
-  [ -n "$name" ] || continue
-  set_aside=$((set_aside + 1))
-  case $name in
-    *' '*) why="has a space" ;;
-    *:*) why="has a colon" ;;
-    *) why="has a character other than letters, digits and . _ + @ -" ;;
-  esac
-  failures+=("'$name': set aside — the folder name $why, which make cannot carry; rename it (e.g. '$(printf '%s' "$name" | tr -c 'A-Za-z0-9._+@-' '_')')")
-done <"$unusable"
-printf '\n%d boats, %d failed stages' "${#boats[@]}" "$((${#failures[@]} - set_aside))"
-[ "$set_aside" -eq 0 ] || printf ', %d folders set aside' "$set_aside"
-printf '\n'
-for f in "${failures[@]}"; do printf '  %s\n' "$f"; done
+}
+
+new_cache=${cache:-/dev/null}
+[ -z "$cache" ] || new_cache=$cache.tmp.$$
+files | LC_ALL=C awk -v boats="$boats" -v stages="$stages" -v unusable="$unusable" -v out="$out" \
+  -v full="$full" -v changed="${changed:-/dev/null}" -v cache="${cache:-/dev/null}" -v new_cache="$new_cache" '
+  # One boat looked at: its row, and its failures in fail[b, 1..nfail[b]].
+  function look(b,   s, f, state, line) {
+    nfail[b] = 0
+    if (!((b "/boat.off") in input))
+      fail[b, ++nfail[b]] = b "/boat.off: missing — every boat folder needs boat.off (its offsets) beside boat.txtpb"
+    if (!((b "/boat.txtpb") in input))
+      fail[b, ++nfail[b]] = b "/boat.txtpb: missing — every boat needs one beside boat.off"
+    row[b] = sprintf("%-12s", b)
+    for (s = 1; s <= ns; s++) {
+      f = b "/" stage[s]
+      if ((f in have) && ((f ".log") in have)) state = "warnings"
+      else if (f in have) state = "ok"
+      else if ((f ".log") in have) {
+        state = "FAILED"
+        line = ""
+        while ((getline line < (out "/" f ".log")) > 0) if (line ~ /[^ \t]/) break
+        close(out "/" f ".log")
+        gsub(/\t/, " ", line)
+        fail[b, ++nfail[b]] = f ": " line
+      } else state = "-"
+      row[b] = row[b] sprintf(" %-10s", state)
+    }
+  }
+  BEGIN { ns = split(stages, stage, " ") }
+  $1 == "in" { input[$2] = 1; next }
+  $1 == "out" { have[$2] = 1; next }
+  END {
+    if (full == 0) {
+      while ((getline line < changed) > 0) if (line != "") again[line] = 1
+      while ((getline line < cache) > 0) {
+        if (line ~ /^#/) continue
+        k = split(line, part, "\t")
+        b = part[1]
+        if (b in again) continue
+        row[b] = part[2]
+        nfail[b] = k - 2
+        for (i = 3; i <= k; i++) fail[b, i - 2] = part[i]
+      }
+    }
+    printf "%-12s", "boat"
+    for (s = 1; s <= ns; s++) { name = stage[s]; sub(/\.pb$/, "", name); printf " %-10s", name }
+    printf "\n"
+    print "#stages " stages > new_cache
+    n = 0
+    failed = 0
+    while ((getline b < boats) > 0) {
+      if (b == "") continue
+      n++
+      if (full == 1 || (b in again) || !(b in row)) look(b)
+      print row[b]
+      record = b "\t" row[b]
+      for (i = 1; i <= nfail[b]; i++) { listed[++nl] = fail[b, i]; record = record "\t" fail[b, i] }
+      print record > new_cache
+    }
+    failed = nl
+    aside = 0
+    while ((getline name < unusable) > 0) {
+      if (name == "") continue
+      aside++
+      why = name ~ / / ? "has a space" : name ~ /:/ ? "has a colon" : \
+            "has a character other than letters, digits and . _ + @ -"
+      fixed = name
+      gsub(/[^A-Za-z0-9._+@-]/, "_", fixed)
+      listed[++nl] = "\047" name "\047: set aside — the folder name " why \
+                     ", which make cannot carry; rename it (e.g. \047" fixed "\047)"
+    }
+    printf "\n%d boats, %d failed stages", n, failed
+    if (aside > 0) printf ", %d folders set aside", aside
+    printf "\n"
+    for (i = 1; i <= nl; i++) printf "  %s\n", listed[i]
+  }' || exit 1
+if [ -n "$cache" ]; then
+  mv -f "$new_cache" "$cache"
+  [ -z "$changed" ] || : > "$changed"
+fi

@@ -90,10 +90,13 @@ expect_rc 0 fleet
 [ "$(remade_since "$work/t5c")" -eq 0 ] || fail "a rerun after swapping back remade files"
 
 # 6. Hidden temporary files of killed stages are removed: beside an output
-# that is remade, and everywhere else once the stages are done.
-touch "$work/out/alpha/.lpp.pb.tmp.AbC123" "$work/out/beta/.rig.pb.tmp.XyZ789" \
-      "$work/out/beta/.hull.pb.log.tmp.4242"
+# that is remade, and everywhere after a make that was killed (it leaves
+# .make/running behind).
+touch "$work/out/alpha/.lpp.pb.tmp.AbC123"
 touch "$work/fleet/alpha/boat.txtpb"
+expect_rc 0 fleet
+[ ! -e "$work/out/alpha/.lpp.pb.tmp.AbC123" ] || fail "the temporary file of a rerun stage was left"
+touch "$work/out/beta/.rig.pb.tmp.XyZ789" "$work/out/beta/.hull.pb.log.tmp.4242" "$work/out/.make/running"
 expect_rc 0 fleet
 leftover=$(find "$work/out" -name '.*.tmp.*')
 [ -z "$leftover" ] || fail "temporary files left: $leftover"

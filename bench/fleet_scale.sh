@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# The fleet Makefile's own overhead at fleet scale (a benchmark, not a test):
+# a fleet of N boat folders with stand-in stages that cost nothing, brought
+# up to date with make -t, then timed:
+#   no-op      make with nothing to do (stages and summary checked)
+#   one boat   make after touching one boat's boat.off: that boat's chain
+#              (stand-in stages, a few ms each) and the summary
+#   summary    pipelines/summary.sh alone over the fleet
+#   question   make -q stages
+# Usage: bench/fleet_scale.sh [N=10000] [REPEATS=3]
+set -eu
+src=$(cd "$(dirname "$0")/.." && pwd)
+n=${1:-10000}
+repeats=${2:-3}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+mkdir -p "$work/bin" "$work/fleet"
+for s in $(sed -n 's/^[A-Z0-9_]* ?= \$(BIN)\/\([a-z0-9-]*\)$/\1/p' "$src"/pipelines/*.mk); do
+  printf '#!/bin/sh\nfor a; do out=$a; done\necho x > "$out"\necho "%s: wrote $out" >&2\n' "$s" > "$work/bin/$s"
+  chmod +x "$work/bin/$s"
+done
+(cd "$work/fleet" && seq -f 'boat%05g' 1 "$n" | xargs mkdir)
+for d in "$work"/fleet/*/; do : > "$d/boat.off"; : > "$d/boat.txtpb"; done
+fleet() { make -f "$src/Makefile.fleet" FLEET="$work/fleet" OUT="$work/out" BIN="$work/bin" -j2 "$@"; }
+mkdir -p "$work/out" && (cd "$work/out" && seq -f 'boat%05g' 1 "$n" | xargs mkdir)
+fleet -t stages >/dev/null
+fleet summary >/dev/null
+# Wall time and CPU time (user + system, of make and everything it ran):
+# on a machine shared with other work the CPU time is the fairer figure.
+TIMEFORMAT='%R %U %S'
+keep_best() {  # keep_best "REAL USER SYS": the run with the least CPU so far
+  best=$(echo "$1 $best" | awk '{ cpu = $2 + $3; if (cpu < $5 || $4 == "") print $1, cpu; else print $4, $5 }')
+}
+report() { printf '%-10s %6.2f s wall %6.2f s CPU\n' "$1" $best; }
+best() {  # best LABEL COMMAND...: the run of least CPU among REPEATS
+  local label=$1 t; shift
+  best=""
+  for _ in $(seq 1 "$repeats"); do
+    t=$( { time "$@" >/dev/null 2>&1; } 2>&1)
+    keep_best "$t"
+  done
+  report "$label"
+}
+echo "fleet of $n boats, $(ls "$src"/pipelines/*.mk | wc -l) stages; best of $repeats"
+best no-op fleet
+best=""
+for _ in $(seq 1 "$repeats"); do
+  sleep 1.05
+  touch "$work/fleet/boat00042/boat.off"
+  t=$( { time fleet >/dev/null 2>&1; } 2>&1)
+  keep_best "$t"
+done
+report "one boat"
+best summary "$src/pipelines/summary.sh" "$work/fleet" "$work/out" "$work/out/.make/boats" \
+  "$(cd "$work/out/boat00001" && ls *.pb | tr '\n' ' ')" "$work/out/.make/unusable-names"
+best question fleet -q stages
