@@ -47,6 +47,9 @@ orc_test(feed_test
   SOURCES feed/csv_test.cc feed/feed_reader_test.cc feed/recompute_test.cc
           feed/feed_agreement_test.cc
   DEPS orc_feed)
+orc_test(feed_boats_test
+  SOURCES feed/boats_test.cc
+  DEPS orc_feed)
 orc_test(hull_test
   SOURCES hull/analytic_hulls.cc hull/polygon_test.cc hull/immersion_test.cc hull/sections_test.cc
   DEPS orc_hull orc_rules)

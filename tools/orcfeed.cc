@@ -1,11 +1,12 @@
 // orcfeed: ORC's public rating-data feed (JSON or CSV) to certificate files,
-// and the recomputation of every published value derivable from a
-// certificate's own allowances.
+// the recomputation of every published value derivable from a certificate's
+// own allowances, and boat folders synthesized from certificates.
 #include <filesystem>
 #include <iostream>
 
 #include "lib/certificate/certificate_html.h"
 #include "lib/core/error.h"
+#include "lib/feed/boats.h"
 #include "lib/feed/import.h"
 #include "lib/feed/recompute.h"
 #include "lib/io/atomic_file.h"
@@ -31,10 +32,14 @@ int main(int argc, char** argv) {
   orc::tools::Tool tool(
       {"orcfeed",
        "Import ORC's public rating-data feed (JSON with its rms array, or CSV) into one "
-       "certificate file per certificate, or recompute from each certificate's own allowances "
-       "every value derivable from them and compare it with the published one.",
-       "orcfeed import FIN.json NOR.csv -o certs/   |   orcfeed recompute FIN.json -o fin.jsonl",
-       "certify (writes certificates from a rated polar), score (reads either), orcdump"});
+       "certificate file per certificate, recompute from each certificate's own allowances "
+       "every value derivable from them and compare it with the published one, or make one "
+       "boat folder per certificate (hull, boat file and the published certificate) for the "
+       "fleet pipeline.",
+       "orcfeed import FIN.json NOR.csv -o certs/   |   orcfeed recompute FIN.json -o fin.jsonl"
+       "   |   orcfeed boats FIN.json -o fleet/ --limit 20",
+       "certify (writes certificates from a rated polar), score (reads either), hullgen, "
+       "Makefile.fleet, fleet-report, orcdump"});
   CLI::App& app = tool.app();
   app.require_subcommand(1);
   std::string rules_path;
@@ -63,8 +68,43 @@ int main(int argc, char** argv) {
   recompute->add_flag("--with-cr", with_cr,
                       "Also compare CR with its rebuild on a spline through the published points");
 
+  std::vector<std::string> boats_feeds;
+  std::string fleet_dir;
+  orc::feed::BoatsOptions boats_options;
+  CLI::App* boats = app.add_subcommand(
+      "boats",
+      "One boat folder per certificate (FLEET/<RefNo>/boat.off, boat.txtpb, published.pb) whose "
+      "lpp and riganal results match the certificate's published data; FLEET/boats.csv says how "
+      "nearly, FLEET/left-out.txt lists the certificates that cannot be represented and why");
+  boats->fallthrough();
+  boats->add_option("feeds", boats_feeds, "Feed files (.json or .csv)")->required();
+  boats->add_option("-o,--output", fleet_dir, "Fleet folder to write the boat folders into")->required();
+  boats->add_option("--ref", boats_options.ref_nos, "Only these RefNos");
+  boats->add_option("--limit", boats_options.limit, "At most this many boats, in feed order (0: all)")
+      ->capture_default_str();
+  boats->add_option("--jobs,-j", boats_options.jobs, "Certificates fitted in parallel")->capture_default_str();
+
   return tool.Run(argc, argv, [&]() {
     const orc::rules::LoadedRules rules = orc::rules::RulesFromOption(rules_path);
+    if (boats->parsed()) {
+      std::filesystem::create_directories(fleet_dir);
+      const std::string work = fleet_dir + "/.orcfeed-work";
+      std::filesystem::create_directories(work);
+      const orc::feed::BoatsResult result = orc::feed::RunBoats(boats_feeds, boats_options, rules, work);
+      std::filesystem::remove_all(work);
+      orc::feed::WriteFleet(result, fleet_dir);
+      ListBad(tool, result.left_out);
+      for (const auto& b : result.boats) {
+        for (const auto& note : b.notes) tool.Detail(b.ref_no + ": " + note);
+      }
+      tool.Summary("made " + std::to_string(result.boats.size()) + " boats in " + fleet_dir + " from " +
+                   std::to_string(boats_feeds.size()) + " feed files" +
+                   (result.left_out.empty()
+                        ? ""
+                        : ", left out " + std::to_string(result.left_out.size()) +
+                              " certificates (listed in left-out.txt)"));
+      return result.left_out.empty() ? 0 : 2;
+    }
     if (import->parsed()) {
       orc::feed::ImportResult result = orc::feed::RunImport(import_feeds, rules);
       std::filesystem::create_directories(out_dir);

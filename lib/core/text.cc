@@ -145,4 +145,10 @@ std::string FormatNumber(double value) {
   return buf;
 }
 
+std::string FormatFixed(double value, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", decimals, value);
+  return buf;
+}
+
 }  // namespace orc

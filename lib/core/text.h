@@ -33,4 +33,7 @@ std::string Quote(std::string_view s, size_t max_chars = 40);
 // Shortest decimal that reads back to the same double ("%.17g" trimmed).
 std::string FormatNumber(double value);
 
+// A fixed number of decimals ("%.*f"), for tables and reports.
+std::string FormatFixed(double value, int decimals);
+
 }  // namespace orc

@@ -175,24 +175,79 @@ std::vector<const Body*> AllBodies(const Yacht& yacht, const Body& canoe) {
 // The offsets of one station, bottom up: each connected part of the section
 // (bulb, fin, canoe body...) from its bottom to its top, with a poke-through
 // marker in every gap between parts. The canoe body's top is the sheer.
+// Where an appendage hanging from the canoe body meets it at x: the lowest
+// z above the canoe's keel where the canoe is at least as wide as the
+// appendage, or nothing when no appendage reaches the canoe body there.
+std::optional<double> Junction(const std::vector<const Body*>& bodies, double x, double canoe_lo,
+                               double canoe_hi) {
+  const Body& canoe = *bodies.front();
+  auto appendage = [&](double z) {
+    double y = 0;
+    for (size_t k = 1; k < bodies.size(); ++k) {
+      double lo, hi;
+      if (bodies[k]->Span(x, &lo, &hi) && z >= lo - 1e-9 && z <= hi + 1e-9) {
+        y = std::max(y, bodies[k]->HalfBreadth(x, z));
+      }
+    }
+    return y;
+  };
+  auto wider = [&](double z) { return canoe.HalfBreadth(x, z) >= appendage(z); };
+  if (appendage(canoe_lo) <= kMinPointGap) return std::nullopt;
+  // Scan up to the first z where the canoe is the wider, then bisect.
+  constexpr int steps = 200;
+  double below = canoe_lo;
+  for (int i = 1; i <= steps; ++i) {
+    const double z = canoe_lo + (canoe_hi - canoe_lo) * i / steps;
+    if (!wider(z)) {
+      below = z;
+      continue;
+    }
+    double above = z;
+    for (int k = 0; k < 40; ++k) {
+      const double mid = 0.5 * (below + above);
+      (wider(mid) ? above : below) = mid;
+    }
+    return above;
+  }
+  return std::nullopt;
+}
+
+// The offsets of one station, bottom up: each connected part of the section
+// (bulb, fin, canoe body...) from its bottom to its top, with a poke-through
+// marker in every gap between parts. The canoe body's top is the sheer. Where
+// a fin or rudder joins the canoe body the junction is coded 16, so that
+// lpp strips the appendage there whatever the angle between them.
 std::vector<orc::v1::OffsetPoint> CutStation(const std::vector<const Body*>& bodies, double x) {
   struct Interval {
     double lo, hi;
     std::vector<double> z;
+    bool canoe = false;
+    double canoe_lo = 0, canoe_hi = 0;
   };
   std::vector<Interval> parts;
-  for (const Body* b : bodies) {
+  for (size_t k = 0; k < bodies.size(); ++k) {
     Interval part;
-    if (!b->Span(x, &part.lo, &part.hi)) continue;
-    part.z = b->SampleZ(x);
+    if (!bodies[k]->Span(x, &part.lo, &part.hi)) continue;
+    part.z = bodies[k]->SampleZ(x);
+    if (k == 0) {
+      part.canoe = true;
+      part.canoe_lo = part.lo;
+      part.canoe_hi = part.hi;
+    }
     parts.push_back(std::move(part));
   }
   std::sort(parts.begin(), parts.end(), [](const Interval& a, const Interval& b) { return a.lo < b.lo; });
   std::vector<Interval> merged;
   for (auto& part : parts) {
     if (!merged.empty() && part.lo <= merged.back().hi + kMinPointGap) {
-      merged.back().hi = std::max(merged.back().hi, part.hi);
-      merged.back().z.insert(merged.back().z.end(), part.z.begin(), part.z.end());
+      Interval& m = merged.back();
+      m.hi = std::max(m.hi, part.hi);
+      m.z.insert(m.z.end(), part.z.begin(), part.z.end());
+      if (part.canoe) {
+        m.canoe = true;
+        m.canoe_lo = part.canoe_lo;
+        m.canoe_hi = part.canoe_hi;
+      }
     } else {
       merged.push_back(std::move(part));
     }
@@ -209,6 +264,10 @@ std::vector<orc::v1::OffsetPoint> CutStation(const std::vector<const Body*>& bod
   for (size_t i = 0; i < merged.size(); ++i) {
     Interval& part = merged[i];
     if (i > 0) add(0.5 * (merged[i - 1].hi + part.lo), kPokeThroughY, 2);
+    std::optional<double> junction;
+    if (part.canoe && part.lo < part.canoe_lo - kMinPointGap) {
+      junction = Junction(bodies, x, part.canoe_lo, part.canoe_hi);
+    }
     std::vector<double>& z = part.z;
     z.push_back(part.lo);
     z.push_back(part.hi);
@@ -216,12 +275,16 @@ std::vector<orc::v1::OffsetPoint> CutStation(const std::vector<const Body*>& bod
     std::vector<double> kept;
     for (double v : z) {
       if (v < part.lo || v > part.hi) continue;
+      if (junction && std::fabs(v - *junction) < kMinPointGap) continue;
       if (kept.empty() || v - kept.back() >= kMinPointGap) kept.push_back(v);
+    }
+    if (junction) {
+      kept.insert(std::upper_bound(kept.begin(), kept.end(), *junction), *junction);
     }
     if (kept.back() < part.hi) kept.back() = part.hi;
     // A flat foil tip starts at the centreline.
     if (UnionHalfBreadth(bodies, x, kept.front()) > kMinPointGap) add(kept.front(), 0.0, 0);
-    for (double v : kept) add(v, UnionHalfBreadth(bodies, x, v), 0);
+    for (double v : kept) add(v, UnionHalfBreadth(bodies, x, v), junction && v == *junction ? 16 : 0);
     const bool top = i + 1 == merged.size();
     if (!top && points.back().y_m() > kMinPointGap) add(kept.back(), 0.0, 0);
   }

@@ -54,6 +54,8 @@ HullInputs FromLpp(const orc::v1::Lpp& lpp, double x_mizzen_m) {
 
 }  // namespace
 
+HullInputs HullInputsFromLpp(const orc::v1::Lpp& lpp, double x_mizzen_m) { return FromLpp(lpp, x_mizzen_m); }
+
 LoadedHullInputs ReadHullInputs(const std::string& path, double x_mizzen_m) {
   const std::unique_ptr<google::protobuf::Message> message = io::ReadAnyStage(path);
   LoadedHullInputs loaded;

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "lib/rig/hull_inputs.h"
+#include "proto/lpp.pb.h"
 
 namespace orc::rig {
 
@@ -17,5 +18,8 @@ struct LoadedHullInputs {
   std::string schema;  // the schema read
 };
 LoadedHullInputs ReadHullInputs(const std::string& path, double x_mizzen_m = 0);
+
+// The hull inputs of an Lpp message already in memory.
+HullInputs HullInputsFromLpp(const orc::v1::Lpp& lpp, double x_mizzen_m = 0);
 
 }  // namespace orc::rig

@@ -1,0 +1,68 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "lib/offsets/hullgen.h"
+#include "proto/boat.pb.h"
+#include "proto/certificate.pb.h"
+
+namespace orc::feed {
+
+// What a certificate publishes of the boat, that the synthesized boat is to
+// reproduce through lpp and riganal (SI).
+struct BoatTargets {
+  double loa_m = 0;
+  double imsl_m = 0;
+  double max_beam_m = 0;
+  double draft_m = 0;
+  double displacement_kg = 0;     // measurement trim
+  double wetted_surface_m2 = 0;   // hull and appendages, sailing trim
+  double area_main_m2 = 0;
+  double area_jib_m2 = 0;
+  double area_symmetric_m2 = 0;   // 0: none
+  double area_asymmetric_m2 = 0;  // 0: none
+  // Limit of positive stability: the stability index where published (read
+  // as the LPS, a stand-in: ORC adds capsize and size increments that the
+  // public text does not give), else the median index of the division on
+  // the shared feed (Cruiser/Racer 120, Racer 116, sportboat 105 degrees).
+  double lps_rad = 0;
+};
+
+// A first design of the boat of a certificate: hullgen's options for the hull
+// (LWL, displacement and wetted-surface targets still to be fitted against
+// lpp) and the boat file with the rig, sails, crew, stability and identity.
+struct BoatDesign {
+  BoatTargets targets;
+  offsets::HullgenOptions hull;
+  orc::v1::Boat boat;  // without afloat freeboards: they come from the hull built
+  // Guesses made where the certificate is silent, for the boat file's
+  // header ("division not published: taken as Cruiser/Racer").
+  std::vector<std::string> notes;
+};
+
+// The design, with the proportions of a yacht of the certificate's division,
+// age and size (the stand-ins are documented in boat_design.cc). RecordError
+// with the reason when the certificate cannot be represented: a multihull's
+// beam, data the feed lacks (no LOA, IMS L, beam, draft, displacement, wetted
+// surface or mainsail area), dimensions outside what hullgen builds.
+BoatDesign DesignFromCertificate(const orc::v1::Certificate& certificate);
+
+// The sail and rig measurements of the design that give these rated areas
+// (measured mainsail area of eq 5.2's footnote, jib eq 5.8, spinnakers eq
+// 5.12 and no larger than the default areas of eqs 5.13-5.18, which would
+// replace them). Exposed for the tests.
+void DesignRig(const BoatTargets& targets, orc::v1::Division division, int age_year,
+               orc::v1::Boat* boat);
+
+// The inclining test giving this metacentric height in measurement trim:
+// readings as a measurer takes them, a weight heeling the boat about 2
+// degrees moved across 80 % of the beam, and half of it.
+void SetIncliningTest(const BoatTargets& targets, double gm_m, orc::v1::Boat* boat);
+
+// A first guess of GM for the type (0.30 B on Cruiser/Racers and sportboats,
+// 0.38 B on Racers, more with a deeper keel), refined by the fit until lpp's
+// LPS meets the target.
+double TypicalGm(const BoatTargets& targets, orc::v1::Division division);
+
+}  // namespace orc::feed
