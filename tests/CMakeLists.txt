@@ -103,3 +103,6 @@ if(benchmark_FOUND)
   target_compile_options(aero_bench PRIVATE ${ORC_WARNINGS})
   target_link_libraries(aero_bench PRIVATE orc_aero orc_io orc_test_support benchmark::benchmark)
 endif()
+orc_test(fleet_test
+  SOURCES fleet/fleet_test.cc
+  DEPS orc_fleet orc_feed orc_rules)

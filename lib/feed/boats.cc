@@ -353,7 +353,10 @@ std::string FitTable(const std::vector<MadeBoat>& boats) {
           {t.area_jib_m2, a.area_jib_m2, 3}, {t.area_symmetric_m2, a.area_symmetric_m2, 3},
           {t.area_asymmetric_m2, a.area_asymmetric_m2, 3},
           {units::Degrees(t.lps_rad), units::Degrees(a.lps_rad), 1}}) {
-      out += "," + FormatFixed(target, decimals) + "," + FormatFixed(achieved, decimals);
+      for (double v : {target, achieved}) {
+        out += ',';
+        out += FormatFixed(v, decimals);
+      }
     }
     out += "\n";
   }

@@ -11,7 +11,7 @@ trap 'rm -rf "$work"' EXIT
 . "$src/tests/e2e/lib.sh"
 
 found=0
-for tool in off2hull lpp riganal vpp-solve da-nmp certify score orcdump orcfeed hullgen; do
+for tool in off2hull lpp riganal vpp-solve da-nmp certify score orcdump orcfeed hullgen fleet-report fleet-diff; do
   [ -x "$bin/$tool" ] || continue
   found=$((found + 1))
   expect_rc 0 "$bin/$tool" --help
@@ -69,4 +69,15 @@ for args in "$src"/pipelines/sample-fleet/*/hullgen.args; do
   expect_rc 0 "$bin/hullgen" $(cat "$args") -o "$work/regen.off"
   cmp -s "$work/regen.off" "$boat/boat.off" || fail "$boat/boat.off differs from hullgen $(cat "$args")"
 done
+# hullgen builds lengths that are not round numbers (14.7091 once failed:
+# "station X ... misses the hull").
+for loa in 14.7091 14.71; do
+  expect_rc 0 "$bin/hullgen" --loa "$loa" --lwl 13 --beam 4.3 --canoe-draft 0.55 --displacement 9500 \
+    --keel bulb --draft 2.7 -o "$work/odd.off"
+done
+
+# fleet-report and fleet-diff: an OUT that is not there is bad input, nothing written.
+expect_rc 1 "$bin/fleet-report" "$work/no-such-out" -o "$work/none.html"
+[ ! -e "$work/none.html" ] || fail "fleet-report wrote a page for a missing run"
+expect_rc 1 "$bin/fleet-diff" "$work/no-such-out" "$work/no-such-out" -o "$work/none.html"
 echo "tools: all checks passed ($found executables)"

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# From published certificates to a fleet report: orcfeed boats on the feed
+# excerpt, the fleet Makefile over the boats it made, a certificate for each
+# (a synthetic polar through da-nmp and certify until vpp-solve lands),
+# fleet-report against the published certificates and fleet-diff of two runs.
+# Usage: feed_fleet_test.sh SOURCE_DIR BUILD_DIR
+set -u
+src=$1
+build=$2
+bin=$build/bin
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+. "$src/tests/e2e/lib.sh"
+
+# The excerpt's bad record is left out with its reason: exit 2.
+expect_rc 2 "$bin/orcfeed" boats "$src/tests/data/feed/fin-excerpt.json" -o "$work/fleet"
+expect_in "$work/fleet/left-out.txt" "BADIMSL01"
+for ref in 04140004VE8 04140004WH2; do
+  for f in boat.off boat.txtpb published.pb; do
+    [ -f "$work/fleet/$ref/$f" ] || fail "orcfeed boats wrote no $ref/$f"
+  done
+done
+# Run again: nothing changes, so make has nothing to redo.
+touch "$work/t0"; sleep 1.1
+expect_rc 2 "$bin/orcfeed" boats "$src/tests/data/feed/fin-excerpt.json" -o "$work/fleet"
+[ -z "$(find "$work/fleet" -newer "$work/t0" -type f)" ] || fail "a second orcfeed boats rewrote files"
+
+fleet() { make -f "$src/Makefile.fleet" FLEET="$work/fleet" OUT="$1" BUILD="$build" -j2; }
+expect_rc 0 fleet "$work/out"
+expect_in "$work/out/summary.txt" "2 boats, 0 failed stages"
+
+# Certificates for the boats.
+expect_rc 0 "$bin/write_synthetic_polar" "$work/polar.pb"
+certify_all() {  # certify_all OUT FLEET
+  for ref in 04140004VE8 04140004WH2; do
+    local o=$1/$ref f=$2/$ref/boat.txtpb
+    expect_rc 0 "$bin/da-nmp" "$work/polar.pb" "$o/lpp.pb" "$o/rig.pb" "$f" -o "$o/rated.pb"
+    expect_rc 0 "$bin/certify" "$o/rated.pb" "$o/lpp.pb" "$o/rig.pb" "$f" -o "$o/cert.pb" --issue-date 2026-09-01
+  done
+}
+certify_all "$work/out" "$work/fleet"
+
+# The report finds the fleet from the run, and compares both boats.
+expect_rc 0 "$bin/fleet-report" "$work/out" --csv
+expect_in "$work/stderr" "2 boats, 2 computed, 2 compared with their published certificates"
+expect_in "$work/out/report.html" "Satusaari"
+expect_in "$work/out/report.html" "<svg"
+expect_in "$work/out/report.csv" "04140004WH2,"
+expect_rc 0 make -f "$src/Makefile.fleet" FLEET="$work/fleet" OUT="$work/out" BUILD="$build" report
+
+# A second run with one boat twenty years older (more dynamic allowance): the diff names it.
+cp -r "$work/fleet" "$work/fleet2"
+sed -i 's/year: 2012/year: 1980/' "$work/fleet2/04140004VE8/boat.txtpb"
+make -f "$src/Makefile.fleet" FLEET="$work/fleet2" OUT="$work/out2" BUILD="$build" -j2 >/dev/null 2>&1 ||
+  fail "the second run failed"
+certify_all "$work/out2" "$work/fleet2"
+expect_rc 0 "$bin/fleet-diff" "$work/out" "$work/out2" -o "$work/diff.html" --csv
+expect_in "$work/stderr" "2 boats rated in both runs, 1 changed"
+expect_in "$work/diff.html" "04140004VE8"
+expect_in "$work/diff.csv" "04140004VE8,"
+grep -q "^04140004WH2,.*,0.000,.*$" "$work/diff.csv" || fail "the unchanged boat shows a change: $(cat "$work/diff.csv")"
+echo "feed fleet: all checks passed"
