@@ -1,6 +1,7 @@
 // orcfeed: ORC's public rating-data feed (JSON or CSV) to certificate files,
 // the recomputation of every published value derivable from a certificate's
 // own allowances, and boat folders synthesized from certificates.
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -90,6 +91,13 @@ int main(int argc, char** argv) {
       std::filesystem::create_directories(fleet_dir);
       const std::string work = fleet_dir + "/.orcfeed-work";
       std::filesystem::create_directories(work);
+      if (!tool.quiet()) {
+        boats_options.progress = [](size_t done, size_t total) {
+          if (done == total || done % std::max<size_t>(1, total / 20) == 0) {
+            std::cerr << "orcfeed: " << done << " of " << total << " certificates fitted\n";
+          }
+        };
+      }
       const orc::feed::BoatsResult result = orc::feed::RunBoats(boats_feeds, boats_options, rules, work);
       std::filesystem::remove_all(work);
       orc::feed::WriteFleet(result, fleet_dir);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <thread>
@@ -307,8 +308,21 @@ BoatsResult RunBoats(const std::vector<std::string>& feeds, const BoatsOptions& 
   };
   std::vector<Slot> slots(chosen.size());
   std::atomic<size_t> next{0};
+  size_t done = 0;
+  std::mutex progress_lock;
   auto work = [&]() {
     for (size_t i = next++; i < chosen.size(); i = next++) {
+      struct Report {
+        ~Report() {
+          if (!options.progress) return;
+          std::lock_guard<std::mutex> hold(lock);
+          options.progress(++done, total);
+        }
+        const BoatsOptions& options;
+        std::mutex& lock;
+        size_t& done;
+        size_t total;
+      } report{options, progress_lock, done, chosen.size()};
       try {
         slots[i].boat = MakeBoat(*chosen[i], options, rules, work_dir);
       } catch (const RecordError& e) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,9 @@ struct BoatsOptions {
   double length_tolerance = 0.002;
   double displacement_tolerance = 0.002;
   double wetted_surface_tolerance = 0.005;
+  // Called after each certificate with the number done and the total (from
+  // the worker threads, one call at a time); empty: no progress reports.
+  std::function<void(size_t done, size_t total)> progress;
 
   bool IsValid(std::string* why) const;
 };

@@ -96,7 +96,7 @@ touch "$work/out/alpha/.lpp.pb.tmp.AbC123"
 touch "$work/fleet/alpha/boat.txtpb"
 expect_rc 0 fleet
 [ ! -e "$work/out/alpha/.lpp.pb.tmp.AbC123" ] || fail "the temporary file of a rerun stage was left"
-touch "$work/out/beta/.rig.pb.tmp.XyZ789" "$work/out/beta/.hull.pb.log.tmp.4242" "$work/out/.make/running"
+touch "$work/out/beta/.rig.pb.tmp.XyZ789" "$work/out/beta/.hull.pb.log.tmp.4242" "$work/out/.make.running"
 expect_rc 0 fleet
 leftover=$(find "$work/out" -name '.*.tmp.*')
 [ -z "$leftover" ] || fail "temporary files left: $leftover"
@@ -154,7 +154,24 @@ awk '{ print $3, ($1 == "start" ? 1 : -1) }' "$work/builds.log" | sort -n |
   fail "stage executables were built concurrently: $(cat "$work/builds.log")"
 [ "$(grep -c start "$work/builds.log")" -eq "$(echo $stages | wc -w)" ] || fail "builds: $(cat "$work/builds.log")"
 
-# 10. Ten thousand boats: the boat list reaches the summary (not as one
+# 10. Slices (the tasks of a job array) run at the same time into one OUT,
+# each boat made once; the summary then covers the fleet.
+rm -rf "$work/out" "$work/calls.log"
+new_fleet "$work/fleet" delta epsilon zeta
+FAKE_DELAY=0.3 fleet SLICE=1/2 >"$work/slice1.out" 2>&1 &
+first=$!
+FAKE_DELAY=0.3 fleet SLICE=2/2 >"$work/slice2.out" 2>&1 || fail "slice 2/2 failed: $(cat "$work/slice2.out")"
+wait "$first" || fail "slice 1/2 failed: $(cat "$work/slice1.out")"
+! grep -q "another make is running" "$work/slice1.out" "$work/slice2.out" || fail "one slice waited for the other"
+expect_in "$work/slice2.out" "slice 2/2 of $work/fleet done"
+[ "$(sort "$work/calls.log" | uniq -d | wc -l)" -eq 0 ] || fail "slices made a file twice: $(sort "$work/calls.log" | uniq -d)"
+[ "$(wc -l < "$work/calls.log")" -eq $((6 * $(echo $stages | wc -w))) ] || fail "slices made $(wc -l < "$work/calls.log") files"
+expect_rc 0 fleet summary
+expect_in "$work/out/summary.txt" "6 boats, 0 failed stages"
+expect_rc 2 fleet SLICE=3/2
+expect_in "$work/stderr" "SLICE=3/2 — expected K/N with 1 <= K <= N"
+
+# 11. Ten thousand boats: the boat list reaches the summary (not as one
 # argument: "Argument list too long" at about 10,000 boats before).
 mkdir "$work/big"
 (cd "$work/big" && seq -f 'boat%05g' 1 10500 | xargs mkdir)
