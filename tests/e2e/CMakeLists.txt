@@ -12,4 +12,4 @@ add_test(NAME e2e.feed_fleet
 set_tests_properties(e2e.feed_fleet PROPERTIES RUN_SERIAL ON TIMEOUT 300)
 add_test(NAME e2e.slurm
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-set_tests_properties(e2e.slurm PROPERTIES RUN_SERIAL ON SKIP_RETURN_CODE 77 TIMEOUT 400)
+set_tests_properties(e2e.slurm PROPERTIES RUN_SERIAL ON SKIP_RETURN_CODE 77 TIMEOUT 1800)

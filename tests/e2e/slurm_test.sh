@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The fleet on a Slurm cluster: starts a single-node cluster (slurmctld and
-# slurmd in a temporary folder, no munge: auth/none), runs
+# slurmd in a temporary folder, no munge: auth/none), runs a fleet of 102
+# boats (the sample fleet's, hulls scaled: varied_fleet.sh) with
 #   salloc -n 2 make -f Makefile.fleet -j2 RUN='srun -n1 -c1 --exact'
-# and checks that every stage file was made by its own job step.
+# and checks that every stage file was made by its own job step and that
+# every output is byte for byte the local run's.
 # Exits 77 (skipped) without Slurm or root.
 # Usage: slurm_test.sh SOURCE_DIR BUILD_DIR
 set -u
@@ -52,12 +54,23 @@ for _ in $(seq 1 50); do
 done
 sinfo -h -o %t | grep -q idle || { cat "$work/ctld.out" "$work/d.out" >&2; fail "the test cluster did not come up"; }
 
-timeout 300 salloc -n 2 make -f "$src/Makefile.fleet" BUILD="$build" OUT="$work/out" -j2 \
+boats=102
+bash "$src/tests/e2e/varied_fleet.sh" "$src" "$build/bin" "$work/fleet" "$boats" || fail "the fleet was not made"
+make -f "$src/Makefile.fleet" FLEET="$work/fleet" BUILD="$build" OUT="$work/local" -j2 >"$work/stdout" 2>"$work/stderr" ||
+  { cat "$work/stderr" >&2; fail "the fleet failed locally"; }
+timeout 1200 salloc -n 2 make -f "$src/Makefile.fleet" FLEET="$work/fleet" BUILD="$build" OUT="$work/out" -j2 \
   RUN='srun -n1 -c1 --exact' >"$work/stdout" 2>"$work/stderr" ||
   { cat "$work/stdout" "$work/stderr" >&2; fail "the fleet failed on Slurm"; }
 made=$(find "$work/out" -name '*.pb' | wc -l)
 steps=$(grep -c "launch task StepId=" "$work/slurmd.log")
-[ "$made" -gt 0 ] || fail "no stage files were made"
+[ "$made" -ge $((boats * 3)) ] || fail "$made stage files for $boats boats"
 [ "$steps" -eq "$made" ] || fail "$made stage files but $steps job steps"
-expect_in "$work/out/summary.txt" "0 failed stages"
-echo "slurm: $made stage files made by $steps job steps"
+expect_in "$work/out/summary.txt" "$boats boats, 0 failed stages"
+# Byte for byte the local run: every stage file and the summary.
+(cd "$work/local" && find . -name '*.pb' -o -name summary.txt | sort) > "$work/local.list"
+(cd "$work/out" && find . -name '*.pb' -o -name summary.txt | sort) > "$work/slurm.list"
+cmp -s "$work/local.list" "$work/slurm.list" || fail "the runs made different files: $(diff "$work/local.list" "$work/slurm.list" | head)"
+while read -r f; do
+  cmp -s "$work/local/$f" "$work/out/$f" || fail "$f differs between the local and the Slurm run"
+done < "$work/local.list"
+echo "slurm: $made stage files of $boats boats made by $steps job steps, identical to the local run"
