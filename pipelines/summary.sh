@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# summary.sh FLEET OUT BOATS_FILE "STAGE_FILES" [UNUSABLE_FILE [CHANGED_FILE CACHE_FILE]]:
-# the fleet summary, one line a boat and stage, then the list of failures
-# with their messages. BOATS_FILE holds the boat names, UNUSABLE_FILE the
+# summary.sh FLEET OUT BOATS_FILE "STAGE_FILES" [UNUSABLE_FILE [CHANGED_FILE CACHE_FILE [ORCDUMP]]]:
+# the fleet summary, one line a boat and stage with its ratings (GPH, ILCWA,
+# CDL, read from cert.pb with ORCDUMP) where the certificate was made, then
+# the list of failures with their messages. BOATS_FILE holds the boat names, UNUSABLE_FILE the
 # folders set aside (names make cannot carry), one a line. Names come from
 # files, not arguments, so that a fleet of any size fits.
 #
@@ -22,6 +23,7 @@ stages=$4
 unusable=${5:-/dev/null}
 changed=${6:-}
 cache=${7:-}
+orcdump=${8:-}
 
 full=1
 if [ -n "$cache" ] && [ -f "$cache" ] && [ -f "$changed" ] &&
@@ -31,17 +33,34 @@ if [ -n "$cache" ] && [ -f "$cache" ] && [ -f "$changed" ] &&
   full=0
 fi
 
-files() {  # the inputs and outputs present: "in BOAT/FILE" and "out BOAT/FILE"
+# "rating BOAT GPH ILCWA CDL" of a certificate (windward/leeward ToD for
+# ILCWA), from its text form.
+ratings() {
+  [ -n "$orcdump" ] && [ -x "$orcdump" ] || return 0
+  "$orcdump" "$out/$1/cert.pb" 2>/dev/null | awk -v b="$1" '
+    /^scoring \{/ { in_scoring = 1 }
+    in_scoring && /^  gph_s_per_nm:/ { gph = $2 }
+    in_scoring && /^  cdl_m:/ { cdl = $2 }
+    in_scoring && /^  windward_leeward \{/ { wl = 1 }
+    wl && /tod_s_per_nm:/ { ilcwa = $2; wl = 0 }
+    END { if (gph != "") print "rating", b, gph, ilcwa, cdl }'
+}
+
+files() {  # the inputs and outputs present: "in BOAT/FILE" and "out BOAT/FILE", and ratings
+  local b f
   if [ "$full" -eq 1 ]; then
     find "$fleet" -mindepth 2 -maxdepth 2 \( -name boat.off -o -name boat.txtpb \) -printf 'in %P\n'
     find "$out" -mindepth 2 -maxdepth 2 \( -name '*.pb' -o -name '*.pb.log' \) -printf 'out %P\n'
+    find "$out" -mindepth 2 -maxdepth 2 -name cert.pb -printf '%h\n' | while IFS= read -r b; do
+      ratings "${b##*/}"
+    done
     return
   fi
-  local b f
   LC_ALL=C sort -u "$changed" | while IFS= read -r b; do
     [ -n "$b" ] || continue
     for f in boat.off boat.txtpb; do [ -f "$fleet/$b/$f" ] && echo "in $b/$f"; done
     for f in "$out/$b"/*.pb "$out/$b"/*.pb.log; do [ -f "$f" ] && echo "out $b/${f##*/}"; done
+    [ -f "$out/$b/cert.pb" ] && ratings "$b"
   done
 }
 
@@ -71,10 +90,12 @@ files | LC_ALL=C awk -v boats="$boats" -v stages="$stages" -v unusable="$unusabl
       } else state = "-"
       row[b] = row[b] sprintf(" %-10s", state)
     }
+    if (b in rating) row[b] = row[b] " " rating[b]
   }
   BEGIN { ns = split(stages, stage, " ") }
   $1 == "in" { input[$2] = 1; next }
   $1 == "out" { have[$2] = 1; next }
+  $1 == "rating" { rating[$2] = sprintf("%8s %8s %7s", $3, $4, $5); next }
   END {
     if (full == 0) {
       while ((getline line < changed) > 0) if (line != "") again[line] = 1
@@ -90,7 +111,7 @@ files | LC_ALL=C awk -v boats="$boats" -v stages="$stages" -v unusable="$unusabl
     }
     printf "%-12s", "boat"
     for (s = 1; s <= ns; s++) { name = stage[s]; sub(/\.pb$/, "", name); printf " %-10s", name }
-    printf "\n"
+    printf " %8s %8s %7s\n", "GPH", "ILCWA", "CDL"
     print "#stages " stages > new_cache
     n = 0
     failed = 0

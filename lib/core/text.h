@@ -35,5 +35,7 @@ std::string FormatNumber(double value);
 
 // A fixed number of decimals ("%.*f"), for tables and reports.
 std::string FormatFixed(double value, int decimals);
+// Appends one printf-formatted line (and its line end) to a report.
+void AppendLine(std::string* out, const char* format, ...) __attribute__((format(printf, 2, 3)));
 
 }  // namespace orc

@@ -4,6 +4,7 @@
 
 #include "lib/rig/hull_inputs.h"
 #include "proto/lpp.pb.h"
+#include "proto/common.pb.h"
 
 namespace orc::rig {
 
@@ -16,6 +17,7 @@ struct LoadedHullInputs {
   HullInputs hull;
   std::string sha256;  // of the file's bytes
   std::string schema;  // the schema read
+  orc::v1::Provenance provenance;  // the file's own, for io::CheckPartners
 };
 LoadedHullInputs ReadHullInputs(const std::string& path, double x_mizzen_m = 0);
 
