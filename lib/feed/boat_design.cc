@@ -116,11 +116,13 @@ void DesignRig(const BoatTargets& t, Division division, int age_year, orc::v1::B
   // Spinnakers (eq 5.12: SL (SFL + 4 SHW) / 6): the luff from the halyard
   // height, the foot from the area. A symmetric one on a pole of J, an
   // asymmetric one tacked on the centreline at TPS 1.1 J (below the 1.125 J
-  // where eq 5.17's default would take over).
+  // where eq 5.17's default would take over), both longer for a wide foot.
+  // The foot is at most 2.7 times the tack distance (a spinnaker's is up to
+  // 2.8): a longer pole or sprit where the area asks for a wider sail.
   if (t.area_symmetric_m2 > 0) {
-    rig->set_spl_m(Round(j));
     const double sl = 0.95 * std::hypot(isp, j);
     const double sfl = t.area_symmetric_m2 / (0.7 * sl);  // SHW 0.8 SFL
+    rig->set_spl_m(Round(std::max(j, sfl / 2.7)));
     auto* s = sails->add_spinnakers();
     s->set_name("S1");
     s->set_kind(orc::v1::SPINNAKER_KIND_SYMMETRIC);
@@ -131,11 +133,14 @@ void DesignRig(const BoatTargets& t, Division division, int age_year, orc::v1::B
     s->set_shw_m(Round(0.8 * sfl));
   }
   if (t.area_asymmetric_m2 > 0) {
-    const double tps = 1.1 * j;
+    double tps = 1.1 * j, slu = 0, sle = 0, sfl = 0;
+    for (int i = 0; i < 3; ++i) {
+      slu = 0.98 * std::hypot(isp, tps);
+      sle = 0.88 * slu;
+      sfl = t.area_asymmetric_m2 / (0.5 * (slu + sle) * (1 + 4 * 0.78) / 6);  // SHW 0.78 SFL
+      tps = std::max(1.1 * j, sfl / 2.7);
+    }
     rig->set_tps_m(Round(tps));
-    const double slu = 0.98 * std::hypot(isp, tps), sle = 0.88 * slu;
-    const double luff = 0.5 * (slu + sle);
-    const double sfl = t.area_asymmetric_m2 / (luff * (1 + 4 * 0.78) / 6);  // SHW 0.78 SFL
     auto* s = sails->add_spinnakers();
     s->set_name("A1");
     s->set_kind(orc::v1::SPINNAKER_KIND_ASYMMETRIC);

@@ -52,6 +52,7 @@ lpp::LppOptions FitLppOptions() {
 struct Measured {
   BoatTargets values;
   orc::v1::Lpp lpp;
+  std::vector<std::string> warnings;  // lpp's and riganal's on the boat as written
   double mdl_max_m = 0;  // eq 5.31: a larger mast section adds to the mainsail girths
 };
 
@@ -76,7 +77,9 @@ Measured Measure(const orc::v1::Hull& hull, const std::string& boat_path, const 
                              a.flying_headsails};
   const lpp::LppInputs inputs = lpp::InputsFromBoat(loaded.boat, areas, boat_path, rules.rules.lpp());
   Measured m;
-  m.lpp = lpp::RunLpp(hull, "boat.off", inputs, options, rules.rules.lpp()).lpp;
+  lpp::LppResult lpp_result = lpp::RunLpp(hull, "boat.off", inputs, options, rules.rules.lpp());
+  m.lpp = std::move(lpp_result.lpp);
+  m.warnings = std::move(lpp_result.warnings);
   BoatTargets& v = m.values;
   v.loa_m = m.lpp.hull().loa_m();
   v.max_beam_m = m.lpp.hull().bmax_m();
@@ -89,6 +92,7 @@ Measured Measure(const orc::v1::Hull& hull, const std::string& boat_path, const 
   const rig::RiganalResult r =
       rig::RunRiganal(rig::RiganalOptions(), loaded.boat, rig::HullInputsFromLpp(m.lpp), rules.rules.rig());
   m.mdl_max_m = r.rig.mainsail().mdl_max_m();
+  m.warnings.insert(m.warnings.end(), r.warnings.begin(), r.warnings.end());
   const auto& rated = r.rig.rated_areas();
   v.area_main_m2 = rated.main_measured_m2() > 0 ? rated.main_measured_m2() : rated.main_m2();
   v.area_jib_m2 = rated.jib_m2();
@@ -259,6 +263,12 @@ MadeBoat MakeBoat(const FeedCertificate& c, const BoatsOptions& options, const r
   std::remove(boat_path.c_str());
   made.achieved = m.values;
   if (!hull_note.empty()) made.notes.push_back("hullgen: " + hull_note);
+  for (std::string w : m.warnings) {
+    const size_t at = w.find(boat_path);  // the fit's own copy of the file: name it as written
+    if (at != std::string::npos) w.replace(at, boat_path.size(), "boat.txtpb");
+    made.notes.push_back("warning: " + w);
+  }
+  const bool warned = !m.warnings.empty();
   if (made.iterations >= options.max_iterations) {
     made.notes.push_back("fit stopped after " + std::to_string(made.iterations) + " hulls: IMS L " +
                          FormatNumber(std::round(1e4 * Relative(made.achieved.imsl_m, t.imsl_m)) / 100) +
@@ -269,7 +279,7 @@ MadeBoat MakeBoat(const FeedCertificate& c, const BoatsOptions& options, const r
                          " % off the certificate, LPS " +
                          FormatFixed(units::Degrees(made.achieved.lps_rad - t.lps_rad), 1) + " deg off its target");
     made.boat_text = BoatText(boat, made, boat.identity().name());
-  } else if (!hull_note.empty()) {
+  } else if (!hull_note.empty() || warned) {
     made.boat_text = BoatText(boat, made, boat.identity().name());
   }
   return made;

@@ -416,7 +416,7 @@ Fitted FitShape(const HullgenOptions& input, double lo, double hi, double start,
     }
   }
   if (best < 0) {
-    *note = std::string(what) + " out of reach: target " + FormatNumber(target) + ", nearest " +
+    *note = std::string(what) + " out of reach: target " + FormatFixed(target, 4) + ", nearest " +
             FormatNumber(std::round(measure(*nearest) * 1e4) / 1e4);
     return std::move(*nearest);
   }

@@ -21,7 +21,8 @@ stages=$(sed -n 's/^[A-Z0-9_]* ?= \$(BIN)\/\([a-z0-9-]*\)$/\1/p' "$src"/pipeline
 for s in $stages; do
   cat > "$work/bin/$s" <<SCRIPT
 #!/bin/bash
-out=\${@: -1}
+out=; prev=
+for a; do [ "\$prev" = -o ] && out=\$a; prev=\$a; done
 echo "$s \$out" >> "$work/calls.log"
 sleep \${FAKE_DELAY:-0}
 [ -z "\${FAKE_HOOK:-}" ] || . "\$FAKE_HOOK"
