@@ -78,7 +78,9 @@ void ExpectMatchesCertificate(const Pipeline& p, const std::string& ref) {
   EXPECT_NEAR(rated.jib_m2(), d.area_jib_m2(), 0.02 * d.area_jib_m2());
   EXPECT_NEAR(rated.symmetric_m2(), d.area_symmetric_m2(), 0.02 * d.area_symmetric_m2());
   EXPECT_NEAR(rated.asymmetric_m2(), d.area_asymmetric_m2(), 0.02 * d.area_asymmetric_m2());
-  if (d.crew_weight_kg() > 0) EXPECT_EQ(p.boat.crew().crew_weight_kg(), d.crew_weight_kg());
+  if (d.crew_weight_kg() > 0) {
+    EXPECT_EQ(p.boat.crew().crew_weight_kg(), d.crew_weight_kg());
+  }
   EXPECT_EQ(p.boat.identity().age_date().year(), id.age_year());
   const char* divisions[] = {"", "C", "R", "S"};
   if (!id.division().empty() && id.division() != " ") {
