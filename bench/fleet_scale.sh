@@ -15,7 +15,7 @@ repeats=${2:-3}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/bin" "$work/fleet"
-for s in $(sed -n 's/^[A-Z0-9_]* ?= \$(BIN)\/\([a-z0-9-]*\)$/\1/p' "$src"/pipelines/*.mk); do
+for s in $(sed -n 's/^[A-Z0-9_]* ?= \$(BIN)\/\([a-z0-9-]*\)$/\1/p' "$src"/pipelines/*.mk) orcdump; do
   printf '#!/bin/sh\nprev=\nfor a; do [ "$prev" = -o ] && out=$a; prev=$a; done\necho x > "$out"\necho "%s: wrote $out" >&2\n' "$s" > "$work/bin/$s"
   chmod +x "$work/bin/$s"
 done

@@ -5,10 +5,10 @@ CERTIFY ?= $(BIN)/certify
 STAGE_FILES += cert.pb
 
 $(call outputs,cert.pb): $(OUT)/%/cert.pb: $(OUT)/%/rated.pb $(OUT)/%/lpp.pb $(OUT)/%/rig.pb \
-                                           $(FLEET)/%/boat.txtpb $(CERTIFY) $(RULES) \
+                                           $(FLEET)/%/boat.txtpb $(CERTIFY) $(RULES_PB) \
                                            $(call stamp,certify,$(CERTIFY) --rules $(RULES))
 	@mkdir -p $(@D)
 	@rm -f $(OUT)/$*/cert.html $(OUT)/$*/cert.txt
 	@$(STAGE) $(OUT)/$*/cert.pb $(RUN) $(CERTIFY) $(OUT)/$*/rated.pb $(OUT)/$*/lpp.pb $(OUT)/$*/rig.pb \
-	  $(FLEET)/$*/boat.txtpb --rules $(RULES) -o $(OUT)/$*/cert.pb --html $(OUT)/$*/cert.html \
+	  $(FLEET)/$*/boat.txtpb --rules $(RULES_PB) -o $(OUT)/$*/cert.pb --html $(OUT)/$*/cert.html \
 	  --text $(OUT)/$*/cert.txt || { rm -f $(OUT)/$*/cert.html $(OUT)/$*/cert.txt; exit 1; }

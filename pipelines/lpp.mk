@@ -2,7 +2,7 @@
 LPP ?= $(BIN)/lpp
 STAGE_FILES += lpp.pb
 
-$(call outputs,lpp.pb): $(OUT)/%/lpp.pb: $(OUT)/%/hull.pb $(FLEET)/%/boat.txtpb $(LPP) $(RULES) \
+$(call outputs,lpp.pb): $(OUT)/%/lpp.pb: $(OUT)/%/hull.pb $(FLEET)/%/boat.txtpb $(LPP) $(RULES_PB) \
                                          $(call stamp,lpp,$(LPP) --rules $(RULES))
 	@mkdir -p $(@D)
-	@$(STAGE) $@ $(RUN) $(LPP) $(OUT)/$*/hull.pb $(FLEET)/$*/boat.txtpb --rules $(RULES) -o $@
+	@$(STAGE) $@ $(RUN) $(LPP) $(OUT)/$*/hull.pb $(FLEET)/$*/boat.txtpb --rules $(RULES_PB) -o $@

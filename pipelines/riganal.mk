@@ -2,7 +2,7 @@
 RIGANAL ?= $(BIN)/riganal
 STAGE_FILES += rig.pb
 
-$(call outputs,rig.pb): $(OUT)/%/rig.pb: $(FLEET)/%/boat.txtpb $(OUT)/%/lpp.pb $(RIGANAL) $(RULES) \
+$(call outputs,rig.pb): $(OUT)/%/rig.pb: $(FLEET)/%/boat.txtpb $(OUT)/%/lpp.pb $(RIGANAL) $(RULES_PB) \
                                          $(call stamp,riganal,$(RIGANAL) --rules $(RULES))
 	@mkdir -p $(@D)
-	@$(STAGE) $@ $(RUN) $(RIGANAL) $(FLEET)/$*/boat.txtpb $(OUT)/$*/lpp.pb --rules $(RULES) -o $@
+	@$(STAGE) $@ $(RUN) $(RIGANAL) $(FLEET)/$*/boat.txtpb $(OUT)/$*/lpp.pb --rules $(RULES_PB) -o $@

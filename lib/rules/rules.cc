@@ -1,7 +1,6 @@
 #include "lib/rules/rules.h"
 
-#include <google/protobuf/text_format.h>
-
+#include <cstddef>
 #include <string_view>
 
 #include "lib/core/error.h"
@@ -11,14 +10,19 @@
 
 namespace orc::rules {
 
-extern const char kDefaultRulesText[];
+extern const char kDefaultRulesBinary[];
+extern const std::size_t kDefaultRulesBinarySize;
+extern const char kDefaultRulesSha256[];
 extern const std::string_view kDefaultRulesPath;
 
 namespace {
 
-std::string Identity(const orc::v1::Rules& rules) {
-  std::string digest = Sha256Hex(io::Serialize(rules, io::Format::kBinary));
+std::string Identity(const orc::v1::Rules& rules, const std::string& digest) {
   return rules.name() + " " + rules.edition() + " sha256:" + digest.substr(0, 16);
+}
+
+std::string Identity(const orc::v1::Rules& rules) {
+  return Identity(rules, Sha256Hex(io::Serialize(rules, io::Format::kBinary)));
 }
 
 void CheckSchema(const orc::v1::Rules& rules, const std::string& path) {
@@ -37,11 +41,10 @@ void CheckSchema(const orc::v1::Rules& rules, const std::string& path) {
 const LoadedRules& DefaultRules() {
   static const LoadedRules rules = [] {
     LoadedRules loaded;
-    google::protobuf::TextFormat::Parser parser;
-    Check(parser.ParseFromString(kDefaultRulesText, &loaded.rules),
+    Check(loaded.rules.ParseFromArray(kDefaultRulesBinary, static_cast<int>(kDefaultRulesBinarySize)),
           "the compiled-in rules data does not parse");
     CheckSchema(loaded.rules, std::string(kDefaultRulesPath));
-    loaded.id = Identity(loaded.rules);
+    loaded.id = Identity(loaded.rules, kDefaultRulesSha256);
     return loaded;
   }();
   return rules;

@@ -18,7 +18,8 @@ struct LoadedRules {
   std::string file_sha256;
 };
 
-// The compiled-in default (lib/rules/orc-2026.txtpb), parsed once.
+// The compiled-in default (lib/rules/orc-2026.txtpb, encoded as binary at
+// build time), parsed once.
 const LoadedRules& DefaultRules();
 
 // A rules file given with --rules (.txtpb, .json or .pb); InputError naming

@@ -31,13 +31,23 @@ echo "$s: wrote \$out" >&2
 SCRIPT
   chmod +x "$work/bin/$s"
 done
+# orcdump converts RULES to binary for the stages (Makefile.fleet): a
+# stand-in that writes its -o file, not a stage run.
+cat > "$work/bin/orcdump" <<SCRIPT
+#!/bin/bash
+out=; prev=
+for a; do [ "\$prev" = -o ] && out=\$a; prev=\$a; done
+[ -z "\$out" ] || echo "rules" > "\$out"
+SCRIPT
+chmod +x "$work/bin/orcdump"
+stage_files() { find "$work/out" -name '*.pb' ! -path '*/.make/*' | wc -l; }
 new_fleet() {  # new_fleet DIR BOATS...: boat folders with both input files
   local dir=$1; shift
   mkdir -p "$dir"
   for b in "$@"; do mkdir -p "$dir/$b"; echo off > "$dir/$b/boat.off"; echo boat > "$dir/$b/boat.txtpb"; done
 }
 fleet() { make -f "$src/Makefile.fleet" FLEET="$work/fleet" OUT="$work/out" BIN="$work/bin" BUILD="$work/nobuild" -j2 "$@"; }
-remade_since() { find "$work/out" -name '*.pb' -newer "$1" | wc -l; }
+remade_since() { find "$work/out" -name '*.pb' ! -path '*/.make/*' -newer "$1" | wc -l; }
 new_fleet "$work/fleet" alpha beta gamma
 
 # 1. Folder names with a space or a colon are set aside with a message; the
@@ -131,7 +141,7 @@ FAKE_DELAY=0.5 fleet >"$work/second.out" 2>&1
 wait "$first" || fail "the first make failed: $(cat "$work/first.out")"
 expect_in "$work/second.out" "another make is running into $work/out; waiting for it to finish"
 calls=$(wc -l < "$work/calls.log")
-[ "$calls" -eq "$(find "$work/out" -name '*.pb' | wc -l)" ] || fail "$calls stage runs for $(find "$work/out" -name '*.pb' | wc -l) files: $(sort "$work/calls.log" | uniq -d)"
+[ "$calls" -eq "$(stage_files)" ] || fail "$calls stage runs for $(stage_files) files: $(sort "$work/calls.log" | uniq -d)"
 ! grep -q "wrote" "$work/second.out" || fail "the second make ran stages: $(cat "$work/second.out")"
 
 # 9. Missing stage executables are built one build at a time, however many
@@ -153,7 +163,7 @@ expect_rc 0 make -f "$src/Makefile.fleet" FLEET="$work/fleet" OUT="$work/out" BU
 awk '{ print $3, ($1 == "start" ? 1 : -1) }' "$work/builds.log" | sort -n |
   awk '{ depth += $2; if (depth > 1) { print "overlap"; exit } }' | grep -q overlap &&
   fail "stage executables were built concurrently: $(cat "$work/builds.log")"
-[ "$(grep -c start "$work/builds.log")" -eq "$(echo $stages | wc -w)" ] || fail "builds: $(cat "$work/builds.log")"
+[ "$(grep -c start "$work/builds.log")" -eq "$(echo $stages orcdump | wc -w)" ] || fail "builds: $(cat "$work/builds.log")"
 
 # 10. Slices (the tasks of a job array) run at the same time into one OUT,
 # each boat made once; the summary then covers the fleet.

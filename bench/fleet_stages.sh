@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# The real fleet through every stage (a benchmark, not a test): boats made by
+# `orcfeed boats` from every feed file of ../shared/data/orc-feed-2026 (the
+# first PER_FEED certificates of each), then make -f Makefile.fleet -j JOBS
+# to the certificates, timed. Prints
+#   boats       made, and what orcfeed boats cost per boat
+#   fleet       wall time, boats per minute, CPU per boat (all stages)
+#   per stage   CPU per boat run: mean, median, 90th percentile, worst
+#   no-op       make again with nothing to do
+#   fidelity    fleet-report's computed-against-published lines
+# Usage: bench/fleet_stages.sh [PER_FEED=3] [JOBS=2] [KEEP_DIR]
+# (run it niced on a shared machine: nice -n 10 bench/fleet_stages.sh)
+set -eu
+src=$(cd "$(dirname "$0")/.." && pwd)
+per_feed=${1:-3}
+jobs=${2:-2}
+bin=${BIN:-$src/build/bin}
+feeds=$src/../shared/data/orc-feed-2026
+[ -d "$feeds" ] || { echo "fleet_stages.sh: $feeds missing — the shared ORC feed is needed" >&2; exit 1; }
+if [ -n "${3:-}" ]; then work=$3; mkdir -p "$work"; else work=$(mktemp -d); trap 'rm -rf "$work"' EXIT; fi
+mkdir -p "$work/fleet"
+
+# Every stage run through GNU time: "stage user sys wall" a line.
+cat > "$work/timed" <<SCRIPT
+#!/bin/sh
+exec /usr/bin/time -a -o "$work/times" -f "\${1##*/} %U %S %e" "\$@"
+SCRIPT
+chmod +x "$work/timed"
+: > "$work/times"
+
+start=$(date +%s.%N)
+for f in "$feeds"/*.json "$feeds"/*.csv; do
+  name=$(basename "$f")
+  case $name in *.csv) [ -f "${f%.csv}.json" ] && continue ;; esac  # the same boats as the JSON
+  "$bin/orcfeed" boats "$f" -o "$work/made-$name" --limit "$per_feed" -j "$jobs" -q || [ $? -eq 2 ]
+  for b in "$work/made-$name"/*/; do [ -f "$b/boat.off" ] && cp -r "$b" "$work/fleet/"; done
+done
+made=$(find "$work/fleet" -mindepth 1 -maxdepth 1 -type d | wc -l)
+made_s=$(echo "$(date +%s.%N) - $start" | bc)
+printf 'boats      %d made from %s (%d per feed file), %.2f s wall for orcfeed boats -j %d\n' \
+  "$made" "$feeds" "$per_feed" "$made_s" "$jobs"
+
+cpu0=$(awk '{ print $14 + $15 + $16 + $17 }' /proc/$$/stat)
+start=$(date +%s.%N)
+make -s -f "$src/Makefile.fleet" FLEET="$work/fleet" OUT="$work/out" BIN="$bin" RUN="$work/timed" -j "$jobs" \
+  > "$work/make.log" 2>&1 || true
+wall=$(echo "$(date +%s.%N) - $start" | bc)
+awk -v wall="$wall" -v n="$made" '{ cpu += $2 + $3 } END {
+  printf "fleet      %d boats in %.1f s wall at -j: %.1f boats per minute, %.2f s CPU per boat (stages)\n",
+    n, wall, 60 * n / wall, cpu / n }' "$work/times"
+echo "per stage  CPU per run, s: mean median p90 worst (runs)"
+for s in off2hull lpp riganal vpp-solve da-nmp certify; do
+  grep "^$s " "$work/times" | awk '{ print $2 + $3 }' | sort -g | awk -v s="$s" '
+    { v[NR] = $1; t += $1 } END { if (NR) printf "  %-9s %7.3f %7.3f %7.3f %7.3f (%d)\n", s, t / NR,
+      v[int((NR + 1) / 2)], v[int(0.9 * NR + 0.999)], v[NR], NR }'
+done
+grep -c FAILED "$work/out/summary.txt" | sed 's/^/failed     stages: /' || true
+
+start=$(date +%s.%N)
+make -s -f "$src/Makefile.fleet" FLEET="$work/fleet" OUT="$work/out" BIN="$bin" -j "$jobs" > /dev/null 2>&1 || true
+printf 'no-op      %.2f s wall\n' "$(echo "$(date +%s.%N) - $start" | bc)"
+
+"$bin/fleet-report" "$work/out" -o "$work/report.html" --csv -q 2>/dev/null || true
+[ -f "$work/report.html" ] && echo "fidelity   report in $work/report.html (and report.csv)"
