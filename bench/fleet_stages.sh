@@ -10,6 +10,16 @@
 #   fidelity    fleet-report's computed-against-published lines
 # Usage: bench/fleet_stages.sh [PER_FEED=3] [JOBS=2] [KEEP_DIR]
 # (run it niced on a shared machine: nice -n 10 bench/fleet_stages.sh)
+#
+# Measured 2026-12-17 (PER_FEED=2: 12 boats from 7 feed files, -j2, the
+# machine shared with other builds, so wall times are high): CPU per boat run
+# off2hull 0.016 s, lpp 0.19, riganal 0.036, vpp-solve 0.89 (worst 1.10),
+# da-nmp 0.064, certify 0.051: 1.25 s CPU per boat, 16.6 boats per minute
+# wall; no-op rerun 0.70 s; orcfeed boats 1.6 s wall per boat. Computed
+# against published (|delta|, median / 90th percentile / worst): GPH 8.1 /
+# 18.1 / 40.3 % (computed slower: signed median +8.1 %), ILCWA 11.2 / 21.6 /
+# 47.5 %, OSN 8.4 / 19.4 / 42.7 %, CDL 12.3 / 23.4 / 31.9 %, each boat's
+# largest speed difference 25.4 / 46.2 / 60.2 %.
 set -eu
 src=$(cd "$(dirname "$0")/.." && pwd)
 per_feed=${1:-3}
