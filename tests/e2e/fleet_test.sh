@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # End-to-end checks of Makefile.fleet on a copy of the sample fleet: a fresh
-# run makes every stage file of every boat; a second run does nothing;
+# run makes every stage file of every boat; a second run does nothing, nor
+# one after a comment is added to the rules file;
 # touching one boat's input reruns only that boat; a bad boat fails alone,
 # is listed in the summary, and a rerun after the fix redoes only it.
 # Usage: fleet_test.sh SOURCE_DIR BUILD_DIR
@@ -11,7 +12,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 . "$src/tests/e2e/lib.sh"
 cp -r "$src/pipelines/sample-fleet" "$work/fleet"
-fleet() { make -f "$src/Makefile.fleet" FLEET="$work/fleet" OUT="$work/out" BUILD="$build" -j2 "$@"; }
+cp "$src/lib/rules/orc-2026.txtpb" "$work/rules.txtpb"
+fleet() { make -f "$src/Makefile.fleet" FLEET="$work/fleet" OUT="$work/out" BUILD="$build" RULES="$work/rules.txtpb" -j2 "$@"; }
 stamp() { find "$work/out" -name '*.pb' -newer "$1" | sort; }
 
 expect_rc 0 fleet
@@ -25,6 +27,11 @@ sleep 1.1
 expect_rc 0 fleet
 [ -z "$(stamp "$work/t0")" ] || fail "a second run remade: $(stamp "$work/t0")"
 expect_rc 0 fleet -q stages
+
+# An edit of the rules file that changes no value (a comment) reruns no stage.
+echo "# a comment" >> "$work/rules.txtpb"
+expect_rc 0 fleet
+[ -z "$(stamp "$work/t0")" ] || fail "a comment in the rules file remade: $(stamp "$work/t0")"
 
 touch "$work/t1"
 sleep 1.1
