@@ -61,7 +61,9 @@ make -f "$src/Makefile.fleet" FLEET="$work/fleet" BUILD="$build" OUT="$work/loca
 timeout 1200 salloc -n 2 make -f "$src/Makefile.fleet" FLEET="$work/fleet" BUILD="$build" OUT="$work/out" -j2 \
   RUN='srun -n1 -c1 --exact' >"$work/stdout" 2>"$work/stderr" ||
   { cat "$work/stdout" "$work/stderr" >&2; fail "the fleet failed on Slurm"; }
-made=$(find "$work/out" -name '*.pb' | wc -l)
+# The stage files (OUT/.make/rules.pb, the rules converted once, is made by
+# make itself, not by a job step).
+made=$(find "$work/out" -name '*.pb' ! -path '*/.make/*' | wc -l)
 steps=$(grep -c "launch task StepId=" "$work/slurmd.log")
 [ "$made" -ge $((boats * 3)) ] || fail "$made stage files for $boats boats"
 [ "$steps" -eq "$made" ] || fail "$made stage files but $steps job steps"
