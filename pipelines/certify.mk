@@ -8,10 +8,11 @@ CERTIFY ?= $(BIN)/certify
 ISSUE_DATE ?=
 STAGE_FILES += cert.pb
 
-$(OUT)/%/cert.pb $(OUT)/%/cert.html $(OUT)/%/cert.txt: $(OUT)/%/rated.pb $(OUT)/%/lpp.pb $(OUT)/%/rig.pb \
-                                                       $(FLEET)/%/boat.txtpb $(CERTIFY) $(RULES)
+$(call outputs,cert.pb): $(OUT)/%/cert.pb: $(OUT)/%/rated.pb $(OUT)/%/lpp.pb $(OUT)/%/rig.pb \
+                                           $(FLEET)/%/boat.txtpb $(CERTIFY) $(RULES_PB) \
+                                           $(call stamp,certify,$(CERTIFY) --rules $(RULES))
 	@mkdir -p $(@D)
 	@rm -f $(OUT)/$*/cert.html $(OUT)/$*/cert.txt
 	@$(STAGE) $(OUT)/$*/cert.pb $(RUN) $(CERTIFY) $(OUT)/$*/rated.pb $(OUT)/$*/lpp.pb $(OUT)/$*/rig.pb \
-	  $(FLEET)/$*/boat.txtpb --rules $(RULES) -o $(OUT)/$*/cert.pb --html $(OUT)/$*/cert.html \
+	  $(FLEET)/$*/boat.txtpb --rules $(RULES_PB) -o $(OUT)/$*/cert.pb --html $(OUT)/$*/cert.html \
 	  --text $(OUT)/$*/cert.txt $(if $(ISSUE_DATE),--issue-date $(ISSUE_DATE)) || { rm -f $(OUT)/$*/cert.html $(OUT)/$*/cert.txt; exit 1; }

@@ -62,6 +62,9 @@ orc_test(feed_test
   SOURCES feed/csv_test.cc feed/feed_reader_test.cc feed/recompute_test.cc
           feed/feed_agreement_test.cc
   DEPS orc_feed)
+orc_test(feed_boats_test
+  SOURCES feed/boats_test.cc
+  DEPS orc_feed)
 orc_test(hull_test
   SOURCES hull/analytic_hulls.cc hull/polygon_test.cc hull/immersion_test.cc hull/sections_test.cc
   DEPS orc_hull orc_rules)
@@ -131,8 +134,8 @@ add_test(NAME e2e.polar_tools
           ${PROJECT_SOURCE_DIR})
 
 orc_test(fleet_test
-  SOURCES fleet/variation_test.cc fleet/sensitivity_test.cc
-  DEPS orc_fleet orc_sample_stages)
+  SOURCES fleet/fleet_test.cc fleet/variation_test.cc fleet/sensitivity_test.cc
+  DEPS orc_fleet orc_feed orc_rules orc_sample_stages)
 target_compile_definitions(fleet_test PRIVATE ORC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ORC_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 # The pipeline's stages, which the sensitivity test runs through Makefile.fleet.

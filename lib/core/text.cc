@@ -146,6 +146,12 @@ std::string FormatNumber(double value) {
   return buf;
 }
 
+std::string FormatFixed(double value, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", decimals, value);
+  return buf;
+}
+
 void AppendLine(std::string* out, const char* format, ...) {
   char buf[1024];
   va_list args;

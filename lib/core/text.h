@@ -37,6 +37,8 @@ std::string FormatNumber(double value);
 // a comma, a quote or a line end.
 std::string CsvField(std::string_view s);
 
+// A fixed number of decimals ("%.*f"), for tables and reports.
+std::string FormatFixed(double value, int decimals);
 // Appends one printf-formatted line (and its line end) to a report.
 void AppendLine(std::string* out, const char* format, ...) __attribute__((format(printf, 2, 3)));
 

@@ -98,7 +98,13 @@ TEST(RatingSensitivity, TheSignsADesignerExpects) {
   EXPECT_NE(html.find("per 1 % of the measurement"), std::string::npos);
   EXPECT_EQ(html.find("nan"), std::string::npos);
   EXPECT_EQ(SplitLines(csv).size(), 2u + 5u);  // header, base, 5 variants
-  EXPECT_NE(csv.find("\ncrew,kg,423.757,6000,failed: lpp.pb:"), std::string::npos) << csv;
+  // The refused variant is a row with lpp's message (the base crew weight
+  // is whatever lpp made of sb8's boat file).
+  bool refused_row = false;
+  for (std::string_view line : SplitLines(csv)) {
+    refused_row |= line.rfind("crew,kg,", 0) == 0 && line.find(",6000,failed: lpp.pb:") != std::string::npos;
+  }
+  EXPECT_TRUE(refused_row) << csv;
   EXPECT_NE(html.find("failed: lpp.pb:"), std::string::npos);
   EXPECT_EQ(csv.rfind("measurement,unit,base_value,delta,status,GPH_s_per_nm,", 0), 0u);
 }
