@@ -10,6 +10,9 @@ namespace {
 
 // Speeds tried from MaxSpeed down when bracketing the sailing speed.
 constexpr double kScanFactor = 0.8;
+// Scans need only the sign of the drive at the balancing heel, so their
+// heels are found to this tolerance (rad); roots to full precision.
+constexpr double kScanHeelTolerance = 1e-6;
 
 struct EquilibriumProblem {
   const BoatModel& model;
@@ -100,11 +103,8 @@ AtSpeed HeelFor(EquilibriumProblem& p, double speed, double tolerance = 1e-12) {
 }
 
 // The largest speed at which the drive (at the balancing heel) vanishes,
-// bracketed by stepping down from MaxSpeed. The scan needs only the sign of
-// the drive, so its heels are found to 1e-6 rad; the root between the
-// bracket's ends to full precision.
+// bracketed by stepping down from MaxSpeed.
 Motion Bracketed(EquilibriumProblem& p) {
-  constexpr double kScanHeelTolerance = 1e-6;
   double hi = p.model.MaxSpeed();
   AtSpeed at_hi = HeelFor(p, hi, kScanHeelTolerance);
   if (!(at_hi.residuals.drive_n < 0)) return {hi, at_hi.heel};  // faster than MaxSpeed
@@ -136,7 +136,6 @@ Motion Bracketed(EquilibriumProblem& p) {
 // again, the root beyond (and again from there) is the sailing speed.
 Motion LargestNearby(EquilibriumProblem& p, Motion m) {
   constexpr double kProbeStep = 0.02, kProbeReach = 0.1;
-  constexpr double kScanHeelTolerance = 1e-6;
   const double top = std::min(p.model.MaxSpeed(), (1 + kProbeReach) * m.speed_ms);
   double v = m.speed_ms;
   for (int guard = 0; guard < 100; ++guard) {
