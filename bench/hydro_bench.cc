@@ -33,7 +33,8 @@ std::vector<hydro::HydroState> States(double max_heel_deg) {
   return states;
 }
 
-void Sweep(benchmark::State& state, const hydro::HydroParameters& p, double max_heel_deg, double cl) {
+void Sweep(benchmark::State& state, const hydro::HydroParameters& p, double max_heel_deg,
+           double cl) {
   const hydro::HydroModel model(p, rules::DefaultRules().rules);
   std::vector<hydro::HydroState> states = States(max_heel_deg);
   for (auto& s : states) s.foil_cl = cl;
@@ -49,7 +50,9 @@ BENCHMARK(BM_Evaluate);
 
 // Above 30 degrees the rail-under drag evaluates the upright residuary
 // resistance too.
-void BM_EvaluateRailUnder(benchmark::State& state) { Sweep(state, hydro::testing::SysserLike(), 40, 0); }
+void BM_EvaluateRailUnder(benchmark::State& state) {
+  Sweep(state, hydro::testing::SysserLike(), 40, 0);
+}
 BENCHMARK(BM_EvaluateRailUnder);
 
 // A yacht with a foil: foil loads, and conditions blended over heel and

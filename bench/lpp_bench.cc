@@ -47,7 +47,8 @@ const orc::offsets::HullgenResult& Yacht() {
     for (int added = 0, i = 1; added < 2 && i + 1 < r.hull.stations_size(); ++i) {
       const auto& a = r.hull.stations(i);
       const auto& b = r.hull.stations(i + 1);
-      if (a.points_size() == b.points_size() && a.code() == orc::v1::STATION_CODE_NONE && a.x_m() > 1.0) {
+      if (a.points_size() == b.points_size() && a.code() == orc::v1::STATION_CODE_NONE &&
+          a.x_m() > 1.0) {
         InsertMidStation(&r.hull, i);
         ++added;
         ++i;
@@ -99,7 +100,8 @@ void BM_BuildModel(benchmark::State& state) {
   const auto& rules = orc::rules::DefaultRules().rules.lpp();
   std::vector<std::string> warnings;
   for (auto _ : state) {
-    orc::lpp::HullModel model(orc::hull::BuildGeometry(Yacht().hull, rules.stripping(), "b", &warnings), 96);
+    orc::lpp::HullModel model(
+        orc::hull::BuildGeometry(Yacht().hull, rules.stripping(), "b", &warnings), 96);
     benchmark::DoNotOptimize(model);
   }
 }
@@ -108,7 +110,8 @@ BENCHMARK(BM_BuildModel)->Unit(benchmark::kMillisecond);
 void BM_Flotation(benchmark::State& state) {
   const auto& rules = orc::rules::DefaultRules().rules.lpp();
   std::vector<std::string> warnings;
-  const orc::lpp::HullModel model(orc::hull::BuildGeometry(Yacht().hull, rules.stripping(), "b", &warnings), 96);
+  const orc::lpp::HullModel model(
+      orc::hull::BuildGeometry(Yacht().hull, rules.stripping(), "b", &warnings), 96);
   orc::hull::Waterplane p = orc::hull::Waterplane::Level(0);
   p.heel_rad = 0.3;
   for (auto _ : state) benchmark::DoNotOptimize(orc::lpp::Float(model, p));
@@ -118,11 +121,13 @@ BENCHMARK(BM_Flotation)->Unit(benchmark::kMicrosecond);
 void BM_FreeTrimHeel(benchmark::State& state) {
   const auto& rules = orc::rules::DefaultRules().rules.lpp();
   std::vector<std::string> warnings;
-  const orc::lpp::HullModel model(orc::hull::BuildGeometry(Yacht().hull, rules.stripping(), "b", &warnings), 96);
+  const orc::lpp::HullModel model(
+      orc::hull::BuildGeometry(Yacht().hull, rules.stripping(), "b", &warnings), 96);
   const orc::lpp::Flotation f = orc::lpp::Float(model, orc::hull::Waterplane::Level(0));
   const orc::lpp::Loading load{f.volume, {f.centre.x, 0, 0.1}, 1025};
   for (auto _ : state) {
-    benchmark::DoNotOptimize(orc::lpp::RightingArmAt(model, orc::hull::Waterplane::Level(0), load, 0.4));
+    benchmark::DoNotOptimize(
+        orc::lpp::RightingArmAt(model, orc::hull::Waterplane::Level(0), load, 0.4));
   }
 }
 BENCHMARK(BM_FreeTrimHeel)->Unit(benchmark::kMicrosecond);
@@ -130,9 +135,12 @@ BENCHMARK(BM_FreeTrimHeel)->Unit(benchmark::kMicrosecond);
 void BM_Lengths(benchmark::State& state) {
   const auto& rules = orc::rules::DefaultRules().rules.lpp();
   std::vector<std::string> warnings;
-  const orc::lpp::HullModel model(orc::hull::BuildGeometry(Yacht().hull, rules.stripping(), "b", &warnings), 96);
-  const orc::lpp::Flotation f = orc::lpp::Float(model, orc::hull::Waterplane::Level(0), {true, 1.0});
-  for (auto _ : state) benchmark::DoNotOptimize(orc::lpp::ComputeLengths(model, f, 10.0, rules.lengths()));
+  const orc::lpp::HullModel model(
+      orc::hull::BuildGeometry(Yacht().hull, rules.stripping(), "b", &warnings), 96);
+  const orc::lpp::Flotation f =
+      orc::lpp::Float(model, orc::hull::Waterplane::Level(0), {true, 1.0});
+  for (auto _ : state)
+    benchmark::DoNotOptimize(orc::lpp::ComputeLengths(model, f, 10.0, rules.lengths()));
 }
 BENCHMARK(BM_Lengths)->Unit(benchmark::kMicrosecond);
 

@@ -36,7 +36,9 @@ void BM_Polar(benchmark::State& state, const char* name) {
 BENCHMARK_CAPTURE(BM_Polar, cb11, "cb11")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 BENCHMARK_CAPTURE(BM_Polar, ck15, "ck15")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 BENCHMARK_CAPTURE(BM_Polar, cr10, "cr10")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
-BENCHMARK_CAPTURE(BM_Polar, maxi20, "maxi20")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(BM_Polar, maxi20, "maxi20")
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
 BENCHMARK_CAPTURE(BM_Polar, rc12, "rc12")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 BENCHMARK_CAPTURE(BM_Polar, sb8, "sb8")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 

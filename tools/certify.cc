@@ -1,8 +1,8 @@
 // certify: the rating certificate of a rated polar (chapter 8), as a
 // certificate file and for people as HTML and plain text.
+#include "lib/certificate/certify.h"
 #include "lib/certificate/certificate_html.h"
 #include "lib/certificate/certificate_text.h"
-#include "lib/certificate/certify.h"
 #include "lib/certificate/certify_input.h"
 #include "lib/core/text.h"
 #include "lib/io/atomic_file.h"
@@ -28,8 +28,7 @@ int main(int argc, char** argv) {
   bool allow_mixed = false;
   CLI::App& app = tool.app();
   app.add_option("rated", rated_path, "Rated polar (rated.pb, from da-nmp)")->required();
-  app.add_option("lpp", hull_path,
-                 "Hull quantities: lpp.pb (or an orc.v1.RatingHullInputs file)")
+  app.add_option("lpp", hull_path, "Hull quantities: lpp.pb (or an orc.v1.RatingHullInputs file)")
       ->required();
   app.add_option("rig", rig_path, "Rig analysis (rig.pb, from riganal)")->required();
   app.add_option("boat", boat_path, "Boat file (boat.txtpb)")->required();
@@ -58,7 +57,8 @@ int main(int argc, char** argv) {
     std::vector<orc::io::Partner> partners = in.partners;
     partners.insert(partners.begin(),
                     orc::io::StagePartner("rated", rated_path, rated_sha, rated.provenance()));
-    const std::vector<std::string> mixed = orc::io::CheckPartners(partners, {allow_mixed, rules.id});
+    const std::vector<std::string> mixed =
+        orc::io::CheckPartners(partners, {allow_mixed, rules.id});
 
     orc::v1::Certificate certificate = orc::certificate::RunCertify(
         options, orc::certificate::CertifyInputOf(in.boat, in.rig, in.hull, in.lpp.get()), rated,
@@ -66,9 +66,9 @@ int main(int argc, char** argv) {
     orc::io::ProvenanceBuilder provenance(*orc::v1::Certificate::descriptor(), "certify");
     provenance.Input("rated", rated_sha);
     in.RecordIn(&provenance);
-    provenance.Rules(rules.id)
-        .Options("ref_no=" + options.ref_no + "\nissue_date=" + options.issue_date +
-                 (options.valid_until.empty() ? "" : "\nvalid_until=" + options.valid_until));
+    provenance.Rules(rules.id).Options(
+        "ref_no=" + options.ref_no + "\nissue_date=" + options.issue_date +
+        (options.valid_until.empty() ? "" : "\nvalid_until=" + options.valid_until));
     provenance.StandInsOf(rated).StandIns(
         orc::rules::StandInsIn(rules.rules, {orc::rating::kRulesRead}));
     for (const std::string& w : mixed) {

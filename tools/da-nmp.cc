@@ -24,7 +24,8 @@ std::string Percent(double value) {
 
 std::string Why(orc::v1::DaApplication application, const orc::v1::RatingRules& rules) {
   switch (application) {
-    case orc::v1::DA_APPLICATION_CRUISER_RACER_APPENDIX_1: return "Cruiser/Racer complying with Appendix 1";
+    case orc::v1::DA_APPLICATION_CRUISER_RACER_APPENDIX_1:
+      return "Cruiser/Racer complying with Appendix 1";
     case orc::v1::DA_APPLICATION_OLDER_THAN_LIMIT:
       return "older than " + std::to_string(rules.da().older_than_years()) + " years";
     default: return "not applied";
@@ -44,15 +45,15 @@ int main(int argc, char** argv) {
   bool allow_mixed = false;
   CLI::App& app = tool.app();
   app.add_option("polar", polar_path, "Velocity prediction (polar.pb, from vpp-solve)")->required();
-  app.add_option("lpp", hull_path,
-                 "Hull quantities: lpp.pb (or an orc.v1.RatingHullInputs file)")
+  app.add_option("lpp", hull_path, "Hull quantities: lpp.pb (or an orc.v1.RatingHullInputs file)")
       ->required();
   app.add_option("rig", rig_path, "Rig analysis (rig.pb, from riganal)")->required();
   app.add_option("boat", boat_path, "Boat file (boat.txtpb)")->required();
   app.add_option("-o,--output", output, "Rated polar to write (.pb, .txtpb or .json)")->required();
   app.add_option("--rules", rules_path, "Rules data file (default: the compiled-in ORC VPP 2026)");
   app.add_flag("--allow-mixed", allow_mixed, orc::io::kAllowMixedHelp);
-  app.add_option("--da", da, "Dynamic Allowance: rule (3.6, the default), always or never (studies)")
+  app.add_option("--da", da,
+                 "Dynamic Allowance: rule (3.6, the default), always or never (studies)")
       ->check(CLI::IsMember({"rule", "always", "never"}))
       ->option_text("rule|always|never");
 
@@ -72,7 +73,8 @@ int main(int argc, char** argv) {
     std::vector<orc::io::Partner> partners = in.partners;
     partners.insert(partners.begin(),
                     orc::io::StagePartner("polar", polar_path, polar_sha, polar.provenance()));
-    const std::vector<std::string> mixed = orc::io::CheckPartners(partners, {allow_mixed, rules.id});
+    const std::vector<std::string> mixed =
+        orc::io::CheckPartners(partners, {allow_mixed, rules.id});
     std::vector<std::string> warnings;
     orc::v1::Rated rated =
         orc::rating::RunDaNmp(options, orc::rating::DaNmpInputOf(in.boat, in.rig, in.hull), polar,
@@ -96,15 +98,16 @@ int main(int argc, char** argv) {
       tool.Detail("DA " + c.name() + ": ratio " + orc::FormatNumber(c.ratio()) + ", credit " +
                   Percent(c.credit_percent()));
     }
-    tool.Summary("wrote " + output + ": " + std::to_string(rated.winds_size()) + " winds, DA " +
-                 Percent(rated.da().displayed_percent()) + " (" + Why(rated.da().application(), rules.rules.rating()) +
-                 (rated.da().applied() != (rated.da().application() !=
-                                           orc::v1::DA_APPLICATION_NOT_APPLIED)
-                      ? ", overridden by --da"
-                      : "") +
-                 "), NMP " + Percent(rated.nmp().penalty_percent()) + ", RS " +
-                 Percent(rated.rs().percent()) +
-                 (warnings.empty() ? "" : ", " + std::to_string(warnings.size()) + " warnings"));
+    tool.Summary(
+        "wrote " + output + ": " + std::to_string(rated.winds_size()) + " winds, DA " +
+        Percent(rated.da().displayed_percent()) + " (" +
+        Why(rated.da().application(), rules.rules.rating()) +
+        (rated.da().applied() != (rated.da().application() != orc::v1::DA_APPLICATION_NOT_APPLIED)
+             ? ", overridden by --da"
+             : "") +
+        "), NMP " + Percent(rated.nmp().penalty_percent()) + ", RS " +
+        Percent(rated.rs().percent()) +
+        (warnings.empty() ? "" : ", " + std::to_string(warnings.size()) + " warnings"));
     return warnings.empty() ? 0 : 2;
   });
 }

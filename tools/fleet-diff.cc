@@ -7,13 +7,14 @@
 #include "tools/common/tool.h"
 
 int main(int argc, char** argv) {
-  orc::tools::Tool tool(
-      {"fleet-diff",
-       "Compare two runs of the same fleet (a rules edit, a swapped stage): per boat the change of GPH, "
-       "ILCWA, APHD, OSN and CDL and the largest boat-speed change with where it is, the boats whose rank "
-       "in their division changed, and histograms of the changes.",
-       "fleet-diff out/before out/after -o diff.html --csv",
-       "Makefile.fleet (makes the runs), fleet-report"});
+  orc::tools::Tool tool({"fleet-diff",
+                         "Compare two runs of the same fleet (a rules edit, a swapped stage): per "
+                         "boat the change of GPH, "
+                         "ILCWA, APHD, OSN and CDL and the largest boat-speed change with where it "
+                         "is, the boats whose rank "
+                         "in their division changed, and histograms of the changes.",
+                         "fleet-diff out/before out/after -o diff.html --csv",
+                         "Makefile.fleet (makes the runs), fleet-report"});
   std::string a_dir, b_dir, html = "diff.html", csv;
   CLI::App& app = tool.app();
   app.add_option("a", a_dir, "OUT folder of the first run")->required();
@@ -24,16 +25,17 @@ int main(int argc, char** argv) {
       ->default_str("-");
 
   return tool.Run(argc, argv, [&]() {
-    const orc::fleet::FleetDiff diff =
-        orc::fleet::BuildDiff(orc::fleet::ReadFleetRun(a_dir, ""), orc::fleet::ReadFleetRun(b_dir, ""));
+    const orc::fleet::FleetDiff diff = orc::fleet::BuildDiff(orc::fleet::ReadFleetRun(a_dir, ""),
+                                                             orc::fleet::ReadFleetRun(b_dir, ""));
     orc::io::WriteFileAtomic(html, orc::fleet::DiffHtml(diff));
     if (tool.app().count("--csv") > 0) {
-      if (csv.empty() || csv == "-") csv = std::filesystem::path(html).replace_extension(".csv").string();
+      if (csv.empty() || csv == "-")
+        csv = std::filesystem::path(html).replace_extension(".csv").string();
       orc::io::WriteFileAtomic(csv, orc::fleet::DiffCsv(diff));
     }
-    tool.Summary("wrote " + html + ": " + std::to_string(diff.in_both) + " boats rated in both runs, " +
-                 std::to_string(diff.changed) + " changed, " + std::to_string(diff.rank_changes) +
-                 " with another rank in their division");
+    tool.Summary("wrote " + html + ": " + std::to_string(diff.in_both) +
+                 " boats rated in both runs, " + std::to_string(diff.changed) + " changed, " +
+                 std::to_string(diff.rank_changes) + " with another rank in their division");
     return 0;
   });
 }

@@ -16,7 +16,8 @@ using orc::offsets::KeelType;
 // One CLI11 binding for the options struct.
 void Bind(CLI::App& app, HullgenOptions* o) {
   auto optional = [&](const char* name, std::optional<double>* target, const char* help) {
-    app.add_option_function<double>(name, [target](double v) { *target = v; }, help)
+    app.add_option_function<double>(
+           name, [target](double v) { *target = v; }, help)
         ->type_name("M");
   };
   auto* a = &app;
@@ -48,13 +49,16 @@ void Bind(CLI::App& app, HullgenOptions* o) {
       ->capture_default_str();
   optional("--wetted-surface", &o->wetted_surface_m2,
            "Wetted surface target of hull and appendages below the DWL, m2 (fits the canoe draft)");
-  optional("--prismatic", &o->prismatic, "Prismatic coefficient target of the canoe body (fits the keel line)");
-  std::map<std::string, orc::offsets::YachtType> types{{"cruiser", orc::offsets::YachtType::kCruiser},
-                                                       {"racer", orc::offsets::YachtType::kRacer},
-                                                       {"sportboat", orc::offsets::YachtType::kSportboat}};
+  optional("--prismatic", &o->prismatic,
+           "Prismatic coefficient target of the canoe body (fits the keel line)");
+  std::map<std::string, orc::offsets::YachtType> types{
+      {"cruiser", orc::offsets::YachtType::kCruiser},
+      {"racer", orc::offsets::YachtType::kRacer},
+      {"sportboat", orc::offsets::YachtType::kSportboat}};
   a->add_option_function<orc::offsets::YachtType>(
        "--type", [o](orc::offsets::YachtType t) { o->type = t; },
-       "Size keel and rudder for the draft as on a cruiser, racer or sportboat (default: fixed fractions of LWL)")
+       "Size keel and rudder for the draft as on a cruiser, racer or sportboat (default: fixed "
+       "fractions of LWL)")
       ->transform(CLI::CheckedTransformer(types, CLI::ignore_case))
       ->option_text("cruiser|racer|sportboat");
   std::map<std::string, KeelType> keels{{"none", KeelType::kNone},
@@ -75,7 +79,8 @@ void Bind(CLI::App& app, HullgenOptions* o) {
   optional("--bulb-length", &o->bulb_length_m, "Bulb length, m");
   optional("--bulb-height", &o->bulb_height_m, "Bulb height, m");
   optional("--bulb-width", &o->bulb_width_m, "Bulb width, m");
-  a->add_flag_callback("--no-rudder", [o] { o->rudder = false; }, "No rudder");
+  a->add_flag_callback(
+      "--no-rudder", [o] { o->rudder = false; }, "No rudder");
   a->add_flag("--twin-rudders", o->twin_rudders, "Twin rudders (the double-rudder line)");
   optional("--rudder-x", &o->rudder_x_m, "Rudder root leading edge from the stem, m");
   optional("--rudder-root-chord", &o->rudder_root_chord_m, "Rudder root chord, m");
@@ -86,7 +91,8 @@ void Bind(CLI::App& app, HullgenOptions* o) {
   a->add_option("--twin-rudder-angle", o->twin_rudder_angle_deg,
                 "Lateral inclination of twin rudders, degrees")
       ->capture_default_str();
-  a->add_option("--name", o->file_name, "FILE field of line 1 (7 characters)")->capture_default_str();
+  a->add_option("--name", o->file_name, "FILE field of line 1 (7 characters)")
+      ->capture_default_str();
   a->add_option("--class", o->class_name, "CLASS field of line 1")->capture_default_str();
   a->add_option("--age-date", o->age_date, "Age date 1MYY of line 1")->capture_default_str();
   a->add_flag("--imperial", o->imperial, "Write ft*100 instead of mm");
@@ -118,9 +124,10 @@ int main(int argc, char** argv) {
                  " stations, displacement " + FormatNumber(std::round(result.displacement_kg)) +
                  " kg (section fullness " + r3(result.section_fullness) + "), wetted surface " +
                  FormatNumber(std::round(result.wetted_surface_m2 * 100) / 100) + " m2, Cp " +
-                 r3(result.prismatic) + ", canoe draft " + r3(result.canoe_draft_m) + " m, freeboards " +
-                 r3(result.freeboard_forward_m) + " m at X " + r3(result.forward_station_x_m) +
-                 ", " + r3(result.freeboard_aft_m) + " m at X " + r3(result.aft_station_x_m));
+                 r3(result.prismatic) + ", canoe draft " + r3(result.canoe_draft_m) +
+                 " m, freeboards " + r3(result.freeboard_forward_m) + " m at X " +
+                 r3(result.forward_station_x_m) + ", " + r3(result.freeboard_aft_m) + " m at X " +
+                 r3(result.aft_station_x_m));
     return 0;
   });
 }

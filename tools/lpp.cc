@@ -22,12 +22,13 @@
 #include "tools/common/tool.h"
 
 int main(int argc, char** argv) {
-  orc::tools::Tool tool({"lpp",
-                         "Lines processing (ORC VPP chapter 4): strip the appendages, float the hull in "
-                         "measurement and sailing trim, and compute lengths, BTR, MHSD, appendage "
-                         "strips, righting moments and the VPP's heel and volume tables.",
-                         "lpp hull.pb boat.txtpb -o lpp.pb --report",
-                         "off2hull (writes hull.pb), riganal, vpp-solve, certify (read lpp.pb), orcdump"});
+  orc::tools::Tool tool(
+      {"lpp",
+       "Lines processing (ORC VPP chapter 4): strip the appendages, float the hull in "
+       "measurement and sailing trim, and compute lengths, BTR, MHSD, appendage "
+       "strips, righting moments and the VPP's heel and volume tables.",
+       "lpp hull.pb boat.txtpb -o lpp.pb --report",
+       "off2hull (writes hull.pb), riganal, vpp-solve, certify (read lpp.pb), orcdump"});
   std::string hull_path, boat_path, output, rules_path, show_path;
   bool report = false, allow_mixed = false;
   orc::lpp::LppOptions options;
@@ -43,7 +44,8 @@ int main(int argc, char** argv) {
   app.add_flag("--allow-mixed", allow_mixed, orc::io::kAllowMixedHelp);
   app.add_flag("--report", report, "Print the LPP printout to stdout");
   app.add_option("--show", show_path, "Print the LPP printout of an existing lpp.pb and exit");
-  app.add_option("--heel-table-deg", heel_deg, "Heel angles of the VPP table (default 0 to 60 by 5)")
+  app.add_option("--heel-table-deg", heel_deg,
+                 "Heel angles of the VPP table (default 0 to 60 by 5)")
       ->delimiter(',');
   app.add_option("--rm-step-deg", rm_step_deg, "Step of the righting arm curve (default 2)");
   app.add_option("--volume-rows", options.volume_rows, "Rows of the volume table (default 11)");
@@ -80,12 +82,14 @@ int main(int argc, char** argv) {
                                         orc::rig::InventoryAreasOf(boat->boat, rules.rules.rig()),
                                         boat_path, rules.rules.lpp());
     }
-    const std::vector<std::string> mixed = orc::io::CheckPartners(partners, {allow_mixed, rules.id});
-    orc::lpp::LppResult result = orc::lpp::RunLpp(hull, hull_path, inputs, options, rules.rules.lpp());
+    const std::vector<std::string> mixed =
+        orc::io::CheckPartners(partners, {allow_mixed, rules.id});
+    orc::lpp::LppResult result =
+        orc::lpp::RunLpp(hull, hull_path, inputs, options, rules.rules.lpp());
     result.warnings.insert(result.warnings.begin(), mixed.begin(), mixed.end());
     if (boat) {
-      for (std::string& w : orc::boat::HullPlausibility(
-               boat->boat, orc::boat::HullFactsOf(result.lpp), boat_path)) {
+      for (std::string& w :
+           orc::boat::HullPlausibility(boat->boat, orc::boat::HullFactsOf(result.lpp), boat_path)) {
         result.warnings.push_back(std::move(w));
       }
     }
@@ -108,13 +112,16 @@ int main(int argc, char** argv) {
     orc::io::WriteStage(output, result.lpp);
     if (report) std::cout << orc::lpp::LppReport(result.lpp);
     const auto& s = result.lpp.sailing_trim();
-    tool.Summary("wrote " + output + ": DSPL " + orc::FormatNumber(std::round(s.displacement_kg())) +
-                 " kg, LSM1 " + orc::FormatNumber(std::round(s.lengths().lsm1_m() * 1e4) / 1e4) +
-                 " m, BTR " + orc::FormatNumber(std::round(s.btr() * 1e4) / 1e4) + ", MHSD " +
-                 orc::FormatNumber(std::round(result.lpp.draft().mhsd_m() * 1e4) / 1e4) + " m, LPS " +
-                 orc::FormatNumber(std::round(orc::units::Degrees(result.lpp.stability().lps_rad()) * 10) / 10) +
-                 " deg" +
-                 (result.warnings.empty() ? "" : ", " + std::to_string(result.warnings.size()) + " warnings"));
+    tool.Summary(
+        "wrote " + output + ": DSPL " + orc::FormatNumber(std::round(s.displacement_kg())) +
+        " kg, LSM1 " + orc::FormatNumber(std::round(s.lengths().lsm1_m() * 1e4) / 1e4) +
+        " m, BTR " + orc::FormatNumber(std::round(s.btr() * 1e4) / 1e4) + ", MHSD " +
+        orc::FormatNumber(std::round(result.lpp.draft().mhsd_m() * 1e4) / 1e4) + " m, LPS " +
+        orc::FormatNumber(std::round(orc::units::Degrees(result.lpp.stability().lps_rad()) * 10) /
+                          10) +
+        " deg" +
+        (result.warnings.empty() ? ""
+                                 : ", " + std::to_string(result.warnings.size()) + " warnings"));
     return result.warnings.empty() ? 0 : 2;
   });
 }

@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
                          "hullgen (writes .OFF files), lpp (reads hull.pb), orcdump"});
   std::string input, output;
   tool.app().add_option("offsets", input, "Offset file (.off)")->required();
-  tool.app().add_option("-o,--output", output, "Hull file to write (.pb, .txtpb or .json)")
+  tool.app()
+      .add_option("-o,--output", output, "Hull file to write (.pb, .txtpb or .json)")
       ->required();
 
   return tool.Run(argc, argv, [&]() {
@@ -34,14 +35,13 @@ int main(int argc, char** argv) {
     for (const auto& s : hull.stations()) {
       points += s.points_size();
       tool.Detail("station " + std::to_string(s.number()) + " (line " +
-                  std::to_string(s.source_line()) + "): X " + orc::FormatNumber(s.x_m()) +
-                  " m, " + std::to_string(s.points_size()) + " points, side " +
-                  orc::v1::StationSide_Name(s.side()) + ", " +
-                  orc::v1::StationCode_Name(s.code()) + ", sheer Z " +
-                  orc::FormatNumber(s.points(s.sheer_index()).z_m()) + " m");
+                  std::to_string(s.source_line()) + "): X " + orc::FormatNumber(s.x_m()) + " m, " +
+                  std::to_string(s.points_size()) + " points, side " +
+                  orc::v1::StationSide_Name(s.side()) + ", " + orc::v1::StationCode_Name(s.code()) +
+                  ", sheer Z " + orc::FormatNumber(s.points(s.sheer_index()).z_m()) + " m");
     }
-    tool.Summary("wrote " + output + ": " + std::to_string(hull.stations_size()) +
-                 " stations, " + std::to_string(points) + " points, LOA " +
+    tool.Summary("wrote " + output + ": " + std::to_string(hull.stations_size()) + " stations, " +
+                 std::to_string(points) + " points, LOA " +
                  orc::FormatNumber(hull.header().loa_m()) + " m" +
                  (warnings.empty() ? "" : ", " + std::to_string(warnings.size()) + " warnings"));
     return warnings.empty() ? 0 : 2;

@@ -40,7 +40,8 @@ int main(int argc, char** argv) {
         throw orc::InputError(std::string(flag) + " asks for " + orc::io::FormatName(format) +
                               ", but -o " + output + " names a " + orc::io::FormatName(named) +
                               " file — the file name decides the format: rename the output or "
-                              "leave out " + flag);
+                              "leave out " +
+                              flag);
       }
       format = named;
     } else if (binary) {

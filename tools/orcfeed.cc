@@ -76,7 +76,8 @@ int main(int argc, char** argv) {
   bool html = false;
   import->add_flag("--html", html, "Also write each certificate as <RefNo>.html, as certify does");
   bool text = false;
-  import->add_flag("--text", text, "Also write each certificate as plain text, <RefNo>.txt, as certify does");
+  import->add_flag("--text", text,
+                   "Also write each certificate as plain text, <RefNo>.txt, as certify does");
 
   std::vector<std::string> recompute_feeds;
   std::string jsonl;
@@ -85,7 +86,8 @@ int main(int argc, char** argv) {
       "recompute", "Published against recomputed values, one JSON object per certificate per line");
   recompute->fallthrough();
   recompute->add_option("feeds", recompute_feeds, "Feed files (.json or .csv)")->required();
-  recompute->add_option("-o,--output", jsonl, "JSON Lines file to write (default: standard output)");
+  recompute->add_option("-o,--output", jsonl,
+                        "JSON Lines file to write (default: standard output)");
   recompute->add_flag("--with-cr", with_cr,
                       "Also compare CR with its rebuild on a spline through the published points");
 
@@ -99,11 +101,15 @@ int main(int argc, char** argv) {
       "nearly, FLEET/left-out.txt lists the certificates that cannot be represented and why");
   boats->fallthrough();
   boats->add_option("feeds", boats_feeds, "Feed files (.json or .csv)")->required();
-  boats->add_option("-o,--output", fleet_dir, "Fleet folder to write the boat folders into")->required();
+  boats->add_option("-o,--output", fleet_dir, "Fleet folder to write the boat folders into")
+      ->required();
   boats->add_option("--ref", boats_options.ref_nos, "Only these RefNos");
-  boats->add_option("--limit", boats_options.limit, "At most this many boats, in feed order (0: all)")
+  boats
+      ->add_option("--limit", boats_options.limit,
+                   "At most this many boats, in feed order (0: all)")
       ->capture_default_str();
-  boats->add_option("--jobs,-j", boats_options.jobs, "Certificates fitted in parallel")->capture_default_str();
+  boats->add_option("--jobs,-j", boats_options.jobs, "Certificates fitted in parallel")
+      ->capture_default_str();
 
   return tool.Run(argc, argv, [&]() {
     const orc::rules::LoadedRules rules = orc::rules::RulesFromOption(rules_path);
@@ -118,15 +124,16 @@ int main(int argc, char** argv) {
           }
         };
       }
-      const orc::feed::BoatsResult result = orc::feed::RunBoats(boats_feeds, boats_options, rules, work);
+      const orc::feed::BoatsResult result =
+          orc::feed::RunBoats(boats_feeds, boats_options, rules, work);
       std::filesystem::remove_all(work);
       orc::feed::WriteFleet(result, fleet_dir);
       ListBad(tool, result.left_out);
       for (const auto& b : result.boats) {
         for (const auto& note : b.notes) tool.Detail(b.ref_no + ": " + note);
       }
-      tool.Summary("made " + std::to_string(result.boats.size()) + " boats in " + fleet_dir + " from " +
-                   std::to_string(boats_feeds.size()) + " feed files" +
+      tool.Summary("made " + std::to_string(result.boats.size()) + " boats in " + fleet_dir +
+                   " from " + std::to_string(boats_feeds.size()) + " feed files" +
                    (result.left_out.empty()
                         ? ""
                         : ", left out " + std::to_string(result.left_out.size()) +
@@ -166,8 +173,9 @@ int main(int argc, char** argv) {
       ListBad(tool, result.bad);
       tool.Summary("wrote " + std::to_string(result.certificates.size()) + " certificates to " +
                    out_dir + " from " + std::to_string(import_feeds.size()) + " feed files" +
-                   (result.bad.empty() ? "" : ", left out " + std::to_string(result.bad.size()) +
-                                                  " records (listed in left-out.txt)"));
+                   (result.bad.empty() ? ""
+                                       : ", left out " + std::to_string(result.bad.size()) +
+                                             " records (listed in left-out.txt)"));
       return result.bad.empty() ? 0 : 2;
     }
     orc::io::CheckOutputs({{"-o", jsonl, orc::io::OutputKind::kJsonLines}}, recompute_feeds);
@@ -188,10 +196,10 @@ int main(int argc, char** argv) {
     }
     ListBad(tool, result.bad);
     if (!tool.quiet()) std::cerr << agreement.Table();
-    tool.Summary("recomputed " + std::to_string(result.certificates.size()) + " certificates" +
-                 (jsonl.empty() ? "" : " into " + jsonl) +
-                 (result.bad.empty() ? "" : ", left out " + std::to_string(result.bad.size()) +
-                                                " records"));
+    tool.Summary(
+        "recomputed " + std::to_string(result.certificates.size()) + " certificates" +
+        (jsonl.empty() ? "" : " into " + jsonl) +
+        (result.bad.empty() ? "" : ", left out " + std::to_string(result.bad.size()) + " records"));
     return result.bad.empty() ? 0 : 2;
   });
 }

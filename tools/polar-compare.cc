@@ -28,14 +28,16 @@ int main(int argc, char** argv) {
                  "True wind angles of the speed tables, degrees, comma-separated "
                  "(default: the certificate's 52,60,75,90,110,120,135,150)")
       ->delimiter(',');
-  app.add_option("--rules", rules_path,
-                 "Rules data file, for the courses of a polar.pb (default: the compiled-in ORC VPP 2026)");
+  app.add_option(
+      "--rules", rules_path,
+      "Rules data file, for the courses of a polar.pb (default: the compiled-in ORC VPP 2026)");
 
   return tool.Run(argc, argv, [&]() {
     std::vector<std::string> all_inputs = inputs;
     all_inputs.push_back(rules_path);
     orc::io::CheckOutputs({{"-o", output, orc::io::OutputKind::kHtml}}, all_inputs);
-    if (inputs.size() < 2) throw orc::InputError("polar-compare: one polar — expected two or more to compare");
+    if (inputs.size() < 2)
+      throw orc::InputError("polar-compare: one polar — expected two or more to compare");
     const orc::rules::LoadedRules rules = orc::rules::RulesFromOption(rules_path);
     std::vector<orc::polars::SailingPolar> polars;
     for (const std::string& path : inputs) {

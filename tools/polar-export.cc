@@ -24,7 +24,8 @@ int main(int argc, char** argv) {
   orc::polars::ExportOptions options;
   double step_deg = 0;
   CLI::App& app = tool.app();
-  app.add_option("polar", input, "cert.pb, rated.pb or polar.pb (or their .txtpb/.json forms)")->required();
+  app.add_option("polar", input, "cert.pb, rated.pb or polar.pb (or their .txtpb/.json forms)")
+      ->required();
   app.add_option("-o,--output", output,
                  "File to write: .csv (CSV grid), .txt (Expedition), .pol (OpenCPN/qtVlm), .json")
       ->required();
@@ -40,8 +41,9 @@ int main(int argc, char** argv) {
                      ->delimiter(',');
   app.add_option("--step", step_deg, "Rows every STEP degrees from STEP to 180 instead")
       ->excludes(angles);
-  app.add_option("--rules", rules_path,
-                 "Rules data file, for the courses of a polar.pb (default: the compiled-in ORC VPP 2026)");
+  app.add_option(
+      "--rules", rules_path,
+      "Rules data file, for the courses of a polar.pb (default: the compiled-in ORC VPP 2026)");
 
   return tool.Run(argc, argv, [&]() {
     options.format = orc::polars::FormatForOutput(output, format_name);
@@ -51,7 +53,8 @@ int main(int argc, char** argv) {
     }
     if (app.count("--step")) {
       if (!(step_deg >= 0.5 && step_deg <= 90)) {
-        throw orc::InputError("--step " + orc::FormatNumber(step_deg) + ": expected 0.5 to 90 degrees");
+        throw orc::InputError("--step " + orc::FormatNumber(step_deg) +
+                              ": expected 0.5 to 90 degrees");
       }
       options.angles_deg.clear();
       for (double a = step_deg; a < 180 + 1e-9; a += step_deg) {
@@ -61,13 +64,15 @@ int main(int argc, char** argv) {
     std::string why;
     if (!options.IsValid(&why)) throw orc::InputError("polar-export: " + why);
     const orc::rules::LoadedRules rules = orc::rules::RulesFromOption(rules_path);
-    const orc::polars::SailingPolar polar = orc::polars::ReadSailingPolar(input, rules.rules.rating());
+    const orc::polars::SailingPolar polar =
+        orc::polars::ReadSailingPolar(input, rules.rules.rating());
     orc::io::WriteFileAtomic(output, orc::polars::ExportPolar(polar, options));
     tool.Detail(polar.label + ": " + polar.description);
     const std::string scaled =
         options.efficiency != 1 ? ", efficiency " + orc::FormatNumber(options.efficiency) : "";
     tool.Summary("wrote " + output + " (" + orc::polars::FormatName(options.format) + ", " +
-                 std::to_string(polar.winds.size()) + " wind speeds, " + polar.label + scaled + ")");
+                 std::to_string(polar.winds.size()) + " wind speeds, " + polar.label + scaled +
+                 ")");
     return 0;
   });
 }

@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
         orc::rig::RunRiganal(options, boat.boat, hull.hull, rules.rules.rig());
     result.warnings.insert(result.warnings.begin(), mixed.begin(), mixed.end());
     for (std::string& w : orc::boat::RigPlausibility(boat.boat, hull.hull.loa_m,
-                                                           &result.rig.rated_areas(), boat_path)) {
+                                                     &result.rig.rated_areas(), boat_path)) {
       result.warnings.push_back(std::move(w));
     }
 

@@ -38,15 +38,22 @@ int main(int argc, char** argv) {
   std::string race_path, output, text, csv, html, rules_path;
   std::vector<std::string> certificate_paths;
   CLI::App& app = tool.app();
-  app.add_option("race", race_path, "Race file (.txtpb; see pipelines/example-race.txtpb)")->required();
+  app.add_option("race", race_path, "Race file (.txtpb; see pipelines/example-race.txtpb)")
+      ->required();
   app.add_option("certificates", certificate_paths, "Certificate files of the entries")->required();
   app.add_option("-o,--output", output, "Results file (.pb, .txtpb or .json)")->required();
   app.add_option("--text", text, "Also write a text table (without FILE: beside -o, .txt)")
-      ->expected(0, 1)->default_str("-")->option_text("[FILE.txt]");
+      ->expected(0, 1)
+      ->default_str("-")
+      ->option_text("[FILE.txt]");
   app.add_option("--csv", csv, "Also write CSV (without FILE: beside -o, .csv)")
-      ->expected(0, 1)->default_str("-")->option_text("[FILE.csv]");
+      ->expected(0, 1)
+      ->default_str("-")
+      ->option_text("[FILE.csv]");
   app.add_option("--html", html, "Also write HTML (without FILE: beside -o, .html)")
-      ->expected(0, 1)->default_str("-")->option_text("[FILE.html]");
+      ->expected(0, 1)
+      ->default_str("-")
+      ->option_text("[FILE.html]");
   app.add_option("--rules", rules_path, "Rules data file (default: the compiled-in ORC VPP 2026)");
 
   return tool.Run(argc, argv, [&]() {
@@ -91,7 +98,8 @@ int main(int argc, char** argv) {
     out.Commit();
     tool.Detail(orc::scoring::ResultsText(results));
     int finished = 0;
-    for (const auto& r : results.results()) finished += r.status() == orc::v1::ENTRY_STATUS_FINISHED;
+    for (const auto& r : results.results())
+      finished += r.status() == orc::v1::ENTRY_STATUS_FINISHED;
     tool.Summary("wrote " + output + ": " + std::to_string(results.results_size()) + " entries, " +
                  std::to_string(finished) + " finished; " + results.method());
     return 0;

@@ -113,8 +113,9 @@ AeroConstants CompileAeroRules(const orc::v1::AeroRules& rules) {
   // Against flat, the optimiser's control: a monotone cubic through the
   // table's points (the text does not say how it is interpolated; a linear
   // table's kinks would hold the optimum flat on its points).
-  c.fcdmult = CheckedTable(rules.sail_drag().fcdmult_flat(), rules.sail_drag().fcdmult(), 1,
-                           "sail_drag.fcdmult_flat", "sail_drag.fcdmult", Interpolation::kMonotoneCubic);
+  c.fcdmult =
+      CheckedTable(rules.sail_drag().fcdmult_flat(), rules.sail_drag().fcdmult(), 1,
+                   "sail_drag.fcdmult_flat", "sail_drag.fcdmult", Interpolation::kMonotoneCubic);
   for (int i = 0; i < rules.sail_drag().fcdmult().size(); ++i) {
     Positive(rules.sail_drag().fcdmult(i), "sail_drag.fcdmult[" + std::to_string(i) + "]");
   }

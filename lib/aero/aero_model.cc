@@ -24,14 +24,11 @@ constexpr int kSecantSteps = 12;
 
 double BlanketingAt(const Sail& sail, double awa_rad, const BlanketingConstants& c) {
   switch (sail.blanketing) {
-    case Blanketing::kMainsail:
-      return MainsailBlanketing(awa_rad, sail.blanketing_factor, c);
-    case Blanketing::kJib:
-      return JibBlanketing(awa_rad, sail.blanketing_factor, c);
+    case Blanketing::kMainsail: return MainsailBlanketing(awa_rad, sail.blanketing_factor, c);
+    case Blanketing::kJib: return JibBlanketing(awa_rad, sail.blanketing_factor, c);
     case Blanketing::kMizzenStaysail:
       return MizzenStaysailBlanketing(awa_rad, sail.blanketing_factor, c);
-    case Blanketing::kNone:
-      break;
+    case Blanketing::kNone: break;
   }
   return 1;  // 5.6.3
 }

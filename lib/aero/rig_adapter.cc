@@ -63,14 +63,9 @@ class Adapter {
       w.side_area_by_heel_m2 = hull_side.area_m2;
     }
     switch (in.reef_share()) {
-      case orc::v1::REEF_SHARE_RFM:
-        w.reef_share = ReefShare::kRfm;
-        break;
-      case orc::v1::REEF_SHARE_ONE_MINUS_RFM:
-        w.reef_share = ReefShare::kOneMinusRfm;
-        break;
-      default:
-        w.reef_share = ReefShare::kAll;
+      case orc::v1::REEF_SHARE_RFM: w.reef_share = ReefShare::kRfm; break;
+      case orc::v1::REEF_SHARE_ONE_MINUS_RFM: w.reef_share = ReefShare::kOneMinusRfm; break;
+      default: w.reef_share = ReefShare::kAll;
     }
     w.zce_m = in.zce_m();
     w.zce_heel_m = in.zce_heel_m();
@@ -87,35 +82,23 @@ class Adapter {
  private:
   SailRole Role(orc::v1::SailRole r, const std::string& field) const {
     switch (r) {
-      case orc::v1::SAIL_ROLE_MAINSAIL:
-        return SailRole::kMainsail;
-      case orc::v1::SAIL_ROLE_JIB:
-        return SailRole::kJib;
-      case orc::v1::SAIL_ROLE_SPINNAKER:
-        return SailRole::kSpinnaker;
-      case orc::v1::SAIL_ROLE_FLYING_HEADSAIL:
-        return SailRole::kFlyingHeadsail;
-      case orc::v1::SAIL_ROLE_JIB_DOWNWIND:
-        return SailRole::kJibDownwind;
-      case orc::v1::SAIL_ROLE_MIZZEN:
-        return SailRole::kMizzen;
-      case orc::v1::SAIL_ROLE_MIZZEN_STAYSAIL:
-        return SailRole::kMizzenStaysail;
-      default:
-        Fail(field, "is " + std::to_string(int(r)) + " — expected a sail role");
+      case orc::v1::SAIL_ROLE_MAINSAIL: return SailRole::kMainsail;
+      case orc::v1::SAIL_ROLE_JIB: return SailRole::kJib;
+      case orc::v1::SAIL_ROLE_SPINNAKER: return SailRole::kSpinnaker;
+      case orc::v1::SAIL_ROLE_FLYING_HEADSAIL: return SailRole::kFlyingHeadsail;
+      case orc::v1::SAIL_ROLE_JIB_DOWNWIND: return SailRole::kJibDownwind;
+      case orc::v1::SAIL_ROLE_MIZZEN: return SailRole::kMizzen;
+      case orc::v1::SAIL_ROLE_MIZZEN_STAYSAIL: return SailRole::kMizzenStaysail;
+      default: Fail(field, "is " + std::to_string(int(r)) + " — expected a sail role");
     }
   }
 
   Blanketing BlanketingOf(orc::v1::Blanketing b, const std::string& field) const {
     switch (b) {
-      case orc::v1::BLANKETING_MAINSAIL:
-        return Blanketing::kMainsail;
-      case orc::v1::BLANKETING_JIB:
-        return Blanketing::kJib;
-      case orc::v1::BLANKETING_NONE:
-        return Blanketing::kNone;
-      case orc::v1::BLANKETING_MIZZEN_STAYSAIL:
-        return Blanketing::kMizzenStaysail;
+      case orc::v1::BLANKETING_MAINSAIL: return Blanketing::kMainsail;
+      case orc::v1::BLANKETING_JIB: return Blanketing::kJib;
+      case orc::v1::BLANKETING_NONE: return Blanketing::kNone;
+      case orc::v1::BLANKETING_MIZZEN_STAYSAIL: return Blanketing::kMizzenStaysail;
       default:
         Fail(field, "is " + std::to_string(int(b)) + " — expected a blanketing function of 5.6");
     }
@@ -123,16 +106,11 @@ class Adapter {
 
   WindageKind Kind(orc::v1::WindageKind k, const std::string& field) const {
     switch (k) {
-      case orc::v1::WINDAGE_KIND_HULL:
-        return WindageKind::kHull;
-      case orc::v1::WINDAGE_KIND_MAST_SAIL:
-        return WindageKind::kMastSail;
-      case orc::v1::WINDAGE_KIND_MAST_BARE:
-        return WindageKind::kMastBare;
-      case orc::v1::WINDAGE_KIND_RIGGING:
-        return WindageKind::kRigging;
-      case orc::v1::WINDAGE_KIND_CREW:
-        return WindageKind::kCrew;
+      case orc::v1::WINDAGE_KIND_HULL: return WindageKind::kHull;
+      case orc::v1::WINDAGE_KIND_MAST_SAIL: return WindageKind::kMastSail;
+      case orc::v1::WINDAGE_KIND_MAST_BARE: return WindageKind::kMastBare;
+      case orc::v1::WINDAGE_KIND_RIGGING: return WindageKind::kRigging;
+      case orc::v1::WINDAGE_KIND_CREW: return WindageKind::kCrew;
       default:
         Fail(field, "is " + std::to_string(int(k)) + " — expected a windage element of Table 5.12");
     }

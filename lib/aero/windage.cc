@@ -12,12 +12,9 @@ double WindageDragArea(const WindageElement& e, double awa_rad, double side_area
 
 double ExposedShare(ReefShare share, double rfm) {
   switch (share) {
-    case ReefShare::kRfm:
-      return rfm;
-    case ReefShare::kOneMinusRfm:
-      return 1 - rfm;
-    case ReefShare::kAll:
-      break;
+    case ReefShare::kRfm: return rfm;
+    case ReefShare::kOneMinusRfm: return 1 - rfm;
+    case ReefShare::kAll: break;
   }
   return 1;
 }

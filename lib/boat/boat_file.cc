@@ -2,10 +2,10 @@
 
 #include <filesystem>
 
-#include "lib/core/sha256.h"
-#include "lib/core/text.h"
 #include "lib/boat/defaults.h"
 #include "lib/boat/validate.h"
+#include "lib/core/sha256.h"
+#include "lib/core/text.h"
 #include "lib/io/text_input.h"
 
 namespace orc::boat {

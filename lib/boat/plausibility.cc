@@ -12,30 +12,30 @@ namespace {
 // Bands of plausible ratios. Outside them a measurement is more likely
 // mistyped than real; each is wide enough for every sample and published
 // boat we know (racers, cruisers, sportboats, old and new).
-constexpr double kPOverIg[] = {0.6, 1.7};        // mainsail hoist / foretriangle height
-constexpr double kEOverJ[] = {0.3, 3.5};         // mainsail foot / foretriangle base
-constexpr double kPOverE[] = {1.5, 8.0};         // mainsail aspect ratio
-constexpr double kIgOverJ[] = {1.5, 8.0};        // foretriangle aspect ratio
-constexpr double kMastOverLoa[] = {0.6, 2.6};    // (P + BAS) / LOA
-constexpr double kIspOverIg[] = {0.8, 1.4};      // spinnaker halyard / jib halyard
+constexpr double kPOverIg[] = {0.6, 1.7};      // mainsail hoist / foretriangle height
+constexpr double kEOverJ[] = {0.3, 3.5};       // mainsail foot / foretriangle base
+constexpr double kPOverE[] = {1.5, 8.0};       // mainsail aspect ratio
+constexpr double kIgOverJ[] = {1.5, 8.0};      // foretriangle aspect ratio
+constexpr double kMastOverLoa[] = {0.6, 2.6};  // (P + BAS) / LOA
+constexpr double kIspOverIg[] = {0.8, 1.4};    // spinnaker halyard / jib halyard
 // Mainsail girths against those of the triangle on P and E (0.75, 0.5,
 // 0.25 E at the quarter, half and three-quarter heights): a hollow leech
 // below the triangle, a square top about twice it at three quarters.
 constexpr double kGirthOverTriangle[] = {0.8, 2.4};
-constexpr double kMaxLpOverJ = 1.8;              // a 180 % genoa
+constexpr double kMaxLpOverJ = 1.8;  // a 180 % genoa
 // Rated areas against triangles of the measured dimensions.
-constexpr double kMainOverTriangle[] = {0.9, 2.0};       // main / (0.5 P E)
-constexpr double kJibOverForetriangle[] = {0.4, 2.2};    // jib / (0.5 IG J)
-constexpr double kSpinnakerOverIspJ[] = {0.6, 4.0};      // spinnaker / (ISP J)
-constexpr double kFlyingOverForetriangle[] = {0.5, 4.0}; // flying headsail / (0.5 IG J)
-constexpr double kMaxFootOverTack = 2.8;         // spinnaker foot / tack distance
+constexpr double kMainOverTriangle[] = {0.9, 2.0};        // main / (0.5 P E)
+constexpr double kJibOverForetriangle[] = {0.4, 2.2};     // jib / (0.5 IG J)
+constexpr double kSpinnakerOverIspJ[] = {0.6, 4.0};       // spinnaker / (ISP J)
+constexpr double kFlyingOverForetriangle[] = {0.5, 4.0};  // flying headsail / (0.5 IG J)
+constexpr double kMaxFootOverTack = 2.8;                  // spinnaker foot / tack distance
 // Crew: declared against the default of eq 4.1 and the light ship.
 constexpr double kMaxCrewOverDefault = 2.0;
 constexpr double kMaxCrewOverDisplacement = 0.6;
 // Light displacement / (rho LSM0^3): ultralights about 0.0015, heavy
 // cruisers 0.012.
 constexpr double kDisplacementLength[] = {0.0006, 0.03};
-constexpr double kMaxInclineSpread = 0.15;       // readings' moment per heel, (max - min) / mean
+constexpr double kMaxInclineSpread = 0.15;  // readings' moment per heel, (max - min) / mean
 constexpr double kMaxGmOverBeam = 1.0;
 // The light ship's G below the water, as a fraction of the draft: a deep
 // bulb keel brings it to about a quarter of the draft.
@@ -104,17 +104,17 @@ std::vector<std::string> RigPlausibility(const orc::v1::Boat& boat, double loa_m
                            " — check P, BAS and the offset file");
     }
   }
-  if (r.has_isp_m()) w.Ratio("rig.isp_m", r.isp_m(), r.ig_m(), "ISP", "IG", kIspOverIg, "ISP and IG");
+  if (r.has_isp_m())
+    w.Ratio("rig.isp_m", r.isp_m(), r.ig_m(), "ISP", "IG", kIspOverIg, "ISP and IG");
 
   const auto& sails = boat.sails();
   for (int i = 0; i < sails.mainsails_size(); ++i) {
     const auto& m = sails.mainsails(i);
     const std::string f = "sails.mainsails[" + std::to_string(i) + "]";
     if (Defaulted(boat, f) || !m.has_mqw_m()) continue;
-    const std::pair<double, const char*> girths[] = {
-        {m.mqw_m() / (0.75 * r.e_m()), "mqw_m"},
-        {m.mhw_m() / (0.5 * r.e_m()), "mhw_m"},
-        {m.mtw_m() / (0.25 * r.e_m()), "mtw_m"}};
+    const std::pair<double, const char*> girths[] = {{m.mqw_m() / (0.75 * r.e_m()), "mqw_m"},
+                                                     {m.mhw_m() / (0.5 * r.e_m()), "mhw_m"},
+                                                     {m.mtw_m() / (0.25 * r.e_m()), "mtw_m"}};
     for (const auto& [ratio, name] : girths) {
       if (ratio >= kGirthOverTriangle[0] && ratio <= kGirthOverTriangle[1]) continue;
       w.Add(f + "." + name, "the girth is " + Rounded(ratio) +
@@ -136,9 +136,8 @@ std::vector<std::string> RigPlausibility(const orc::v1::Boat& boat, double loa_m
   }
   for (int i = 0; i < sails.spinnakers_size(); ++i) {
     const auto& s = sails.spinnakers(i);
-    const double tack = std::max(r.j_m(), s.tack() == orc::v1::SPINNAKER_TACK_CENTRELINE
-                                              ? r.tps_m()
-                                              : r.spl_m());
+    const double tack =
+        std::max(r.j_m(), s.tack() == orc::v1::SPINNAKER_TACK_CENTRELINE ? r.tps_m() : r.spl_m());
     if (tack > 0 && s.sfl_m() > kMaxFootOverTack * tack) {
       w.Add("sails.spinnakers[" + std::to_string(i) + "].sfl_m",
             "SFL " + Rounded(s.sfl_m()) + " m is " + Rounded(s.sfl_m() / tack) +
@@ -149,7 +148,7 @@ std::vector<std::string> RigPlausibility(const orc::v1::Boat& boat, double loa_m
   }
   if (areas != nullptr) {
     auto area = [&](const char* field, double value, double triangle, const char* what,
-                    const char* triangle_name, const double (&band)[2]) {
+                    const char* triangle_name, const double(&band)[2]) {
       if (!(value > 0) || !(triangle > 0)) return;
       const double ratio = value / triangle;
       if (ratio >= band[0] && ratio <= band[1]) return;
@@ -216,7 +215,8 @@ std::vector<std::string> HullPlausibility(const orc::v1::Boat& boat, const HullF
     }
   }
   if (hull.lsm0_m > 0 && light > 0) {
-    const double density = boat.afloat().has_water_density_kgm3() ? boat.afloat().water_density_kgm3() : 1025;
+    const double density =
+        boat.afloat().has_water_density_kgm3() ? boat.afloat().water_density_kgm3() : 1025;
     const double ratio = light / (density * std::pow(hull.lsm0_m, 3));
     if (ratio < kDisplacementLength[0] || ratio > kDisplacementLength[1]) {
       w.Add("afloat", "the freeboards float the hull at " + Rounded(light, 0) + " kg, " +
@@ -230,8 +230,9 @@ std::vector<std::string> HullPlausibility(const orc::v1::Boat& boat, const HullF
   double lo = 1e300, hi = 0, sum = 0;
   int n = 0;
   for (const auto& reading : incline.readings()) {
-    const double tan_heel = reading.has_heel_deg() ? std::tan(units::Radians(reading.heel_deg()))
-                                                   : reading.deflection_m() / reading.pendulum_length_m();
+    const double tan_heel = reading.has_heel_deg()
+                                ? std::tan(units::Radians(reading.heel_deg()))
+                                : reading.deflection_m() / reading.pendulum_length_m();
     if (!(tan_heel > 0)) continue;
     const double per_heel = reading.weight_kg() * reading.arm_m() / tan_heel;
     lo = std::min(lo, per_heel);

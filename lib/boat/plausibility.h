@@ -46,7 +46,8 @@ HullFacts HullFactsOf(const orc::v1::Lpp& lpp);
 // The boat's crew and stability against the hull (lpp): the declared crew
 // against the light displacement and the default crew of eq 4.1, the
 // displacement against the length, the inclining readings against each
-// other, the light ship's G against the hull (too deep, above the deck), GM against the beam, and the limit of positive stability.
+// other, the light ship's G against the hull (too deep, above the deck), GM against the beam, and
+// the limit of positive stability.
 std::vector<std::string> HullPlausibility(const orc::v1::Boat& boat, const HullFacts& hull,
                                           const std::string& boat_path);
 

@@ -129,8 +129,7 @@ class Checker {
             }
             break;
           }
-          default:
-            break;
+          default: break;
         }
       }
     }
@@ -603,8 +602,7 @@ void CheckPropeller(const Checker& c, const Boat& boat) {
       require(p.has_apb_m(), "apb_m", "APB, the aperture width below the shaft (eq 6.34)");
       require(p.has_aph_m(), "aph_m", "APH, the aperture height (eq 6.33)");
       break;
-    default:
-      break;
+    default: break;
   }
   c.Above(p.has_psa_deg(), p.psa_deg(), "propeller.psa_deg", -1, 30, "degrees");
 }

@@ -117,8 +117,8 @@ std::string BlockHtml(const Block& b, const char* cls = "", const std::string& e
 std::string Rows(const Table& t) {
   std::string s = "<table><thead><tr>";
   auto cell = [&](const char* tag, size_t i, const std::string& text) {
-    return std::string("<") + tag + (i < t.text_columns ? " class=\"t\">" : ">") + HtmlEscape(text) +
-           "</" + tag + ">";
+    return std::string("<") + tag + (i < t.text_columns ? " class=\"t\">" : ">") +
+           HtmlEscape(text) + "</" + tag + ">";
   };
   for (size_t i = 0; i < t.header.size(); ++i) s += cell("th", i, t.header[i]);
   s += "</tr></thead><tbody>\n";
@@ -128,8 +128,8 @@ std::string Rows(const Table& t) {
       if (section.row != r || r == 0) continue;
       rule = true;
       if (!section.title.empty()) {
-        s += "<tr class=\"sub\"><td class=\"t\" colspan=\"" + std::to_string(t.header.size()) + "\">" +
-             HtmlEscape(section.title) + "</td></tr>\n";
+        s += "<tr class=\"sub\"><td class=\"t\" colspan=\"" + std::to_string(t.header.size()) +
+             "\">" + HtmlEscape(section.title) + "</td></tr>\n";
         rule = false;
       }
     }
@@ -152,20 +152,22 @@ std::string SplitTableHtml(const Table& t) {
   Table left = t, right = t;
   left.rows.assign(t.rows.begin(), t.rows.begin() + long(half));
   right.rows.assign(t.rows.begin() + long(half), t.rows.end());
-  return "<section class=\"split\"><h2>" + HtmlEscape(t.title) + "</h2><div class=\"two\">" + Rows(left) + Rows(right) +
-         "</div>" + Note(t.note) + "</section>\n";
+  return "<section class=\"split\"><h2>" + HtmlEscape(t.title) + "</h2><div class=\"two\">" +
+         Rows(left) + Rows(right) + "</div>" + Note(t.note) + "</section>\n";
 }
 
 // A table in a box beside the blocks of a row.
 std::string BoxedTable(const Table& t) {
-  return "<div class=\"box\"><h2>" + HtmlEscape(t.title) + "</h2>" + Rows(t) + Note(t.note) + "</div>\n";
+  return "<div class=\"box\"><h2>" + HtmlEscape(t.title) + "</h2>" + Rows(t) + Note(t.note) +
+         "</div>\n";
 }
 
 std::string Header(const CertificateView& v, const orc::v1::Certificate& c, bool first) {
-  std::string s = std::string("<header") + (first ? "" : " class=\"cont\"") + "><div><div class=\"kind\">" +
-                  HtmlEscape(v.title) + " <span class=\"family\">\u00b7 " + HtmlEscape(v.family) +
-                  "</span></div><h1>" + HtmlEscape(v.yacht) + "</h1><div class=\"sub\">" +
-                  HtmlEscape(v.subtitle) + (first ? "" : "  \u00b7  page 2 of 2") + "</div></div><div>";
+  std::string s = std::string("<header") + (first ? "" : " class=\"cont\"") +
+                  "><div><div class=\"kind\">" + HtmlEscape(v.title) +
+                  " <span class=\"family\">\u00b7 " + HtmlEscape(v.family) + "</span></div><h1>" +
+                  HtmlEscape(v.yacht) + "</h1><div class=\"sub\">" + HtmlEscape(v.subtitle) +
+                  (first ? "" : "  \u00b7  page 2 of 2") + "</div></div><div>";
   s += Items(v.validity);
   s += "<div class=\"gph\">GPH <b>" + HtmlEscape(Decimals(c.scoring().gph_s_per_nm(), 1)) +
        "</b> s/NM</div></div></header>\n";
@@ -198,11 +200,13 @@ std::string CertificateHtml(const orc::v1::Certificate& certificate,
   s += "</div>\n";
 
   s += "<div class=\"page\">\n" + Header(v, certificate, false);
-  s += "<div class=\"two\">" + TableHtml(v.single_numbers) + TableHtml(v.triple_numbers) + "</div>\n";
+  s += "<div class=\"two\">" + TableHtml(v.single_numbers) + TableHtml(v.triple_numbers) +
+       "</div>\n";
   s += TableHtml(v.allowances);
   s += "<section><h2>Polar curves</h2><div class=\"plots\"><div class=\"polar\">" +
-       PolarDiagramSvg(v.polar, 540, 560) + "</div><div class=\"speed\">" + SpeedAngleSvg(v.polar, 540, 380) +
-       "</div></div><p class=\"polar-note\">" + HtmlEscape(v.polar_note) + "</p></section>\n";
+       PolarDiagramSvg(v.polar, 540, 560) + "</div><div class=\"speed\">" +
+       SpeedAngleSvg(v.polar, 540, 380) + "</div></div><p class=\"polar-note\">" +
+       HtmlEscape(v.polar_note) + "</p></section>\n";
   s += "<footer>" + HtmlEscape(v.source + ". " + v.units) + "</footer>\n";
   return s + "</div>\n</body></html>\n";
 }

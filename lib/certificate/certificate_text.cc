@@ -66,7 +66,8 @@ std::string RightingText(const RightingCurve& c) {
     const double heel = c.heel_deg[i];
     if (std::abs(heel - 10 * std::round(heel / 10)) > 1e-6) continue;
     s += on_line == 0 ? "  GZ " : "   ";
-    s += Pad(Decimals(heel, 0) + "\u00b0", 4, false) + " " + Pad(Decimals(c.gz_m[i], 3), 6, false) + " m";
+    s += Pad(Decimals(heel, 0) + "\u00b0", 4, false) + " " + Pad(Decimals(c.gz_m[i], 3), 6, false) +
+         " m";
     if (++on_line == 5) {
       s += "\n";
       on_line = 0;
@@ -119,7 +120,8 @@ std::string CertificateText(const orc::v1::Certificate& certificate,
     s += "\n";
     s += Wrapped(v.about, "", "");
   }
-  s += BlockText(v.identity) + BlockText(v.hull) + BlockText(v.stability) + RightingText(v.righting);
+  s +=
+      BlockText(v.identity) + BlockText(v.hull) + BlockText(v.stability) + RightingText(v.righting);
   s += BlockText(v.rig) + BlockText(v.propeller) + TableText(v.sails) + BlockText(v.ratings);
   s += TableText(v.velocities);
   if (!v.national.rows.empty()) s += TableText(v.national);

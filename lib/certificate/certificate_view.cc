@@ -34,7 +34,8 @@ std::vector<std::string> RowOf(const std::string& label, const Row& row, const F
 
 // Whether a certificate's own velocities (certify) match its table's shape.
 bool HasVelocities(const orc::v1::RatedVelocities& v, const TimeAllowances& t) {
-  if (v.wind_speed_kt_size() != t.wind_speed_kt_size() || v.fixed_angles_size() != t.fixed_angles_size()) {
+  if (v.wind_speed_kt_size() != t.wind_speed_kt_size() ||
+      v.fixed_angles_size() != t.fixed_angles_size()) {
     return false;
   }
   const int n = t.wind_speed_kt_size();
@@ -52,7 +53,8 @@ Table Velocities(const Certificate& c) {
   table.rows.push_back(RowOf("Beat angles", t.beat_angle_deg(), Deg));
   const bool own = HasVelocities(c.velocities(), t);
   const orc::v1::RatedVelocities& v = c.velocities();
-  table.rows.push_back(own ? RowOf("Beat VMG", v.beat_vmg_kt(), Kt) : RowOf("Beat VMG", t.beat_s_per_nm(), speed));
+  table.rows.push_back(own ? RowOf("Beat VMG", v.beat_vmg_kt(), Kt)
+                           : RowOf("Beat VMG", t.beat_s_per_nm(), speed));
   table.sections.push_back({table.rows.size(), ""});
   for (int i = 0; i < t.fixed_angles_size(); ++i) {
     const std::string label = Decimals(t.fixed_angles(i).twa_deg(), 0) + "\u00b0";
@@ -60,7 +62,8 @@ Table Velocities(const Certificate& c) {
                              : RowOf(label, t.fixed_angles(i).s_per_nm(), speed));
   }
   table.sections.push_back({table.rows.size(), ""});
-  table.rows.push_back(own ? RowOf("Run VMG", v.run_vmg_kt(), Kt) : RowOf("Run VMG", t.run_s_per_nm(), speed));
+  table.rows.push_back(own ? RowOf("Run VMG", v.run_vmg_kt(), Kt)
+                           : RowOf("Run VMG", t.run_s_per_nm(), speed));
   table.rows.push_back(RowOf("Gybe angles", t.gybe_angle_deg(), Deg));
   if (!own) table.note = "Speeds are 3600 / the published time allowances.";
   return table;
@@ -88,7 +91,8 @@ Table Allowances(const TimeAllowances& t) {
 }
 
 Table SingleNumbers(const orc::v1::Scoring& s) {
-  Table table{"Single number scoring options", {"Course", "Time on Distance", "Time on Time"}, {}, {}, ""};
+  Table table{
+      "Single number scoring options", {"Course", "Time on Distance", "Time on Time"}, {}, {}, ""};
   auto add = [&](const char* name, const orc::v1::SingleNumber& n) {
     table.rows.push_back({name, Decimals(n.tod_s_per_nm(), 1), Decimals(n.tot(), 4)});
   };
@@ -102,7 +106,10 @@ Table SingleNumbers(const orc::v1::Scoring& s) {
 
 Table TripleNumbers(const orc::v1::Scoring& s, const orc::v1::ScoringRules& ranges) {
   Table table{"Triple number",
-              {"Wind range", "Offshore ToD", "Offshore ToT", "Inshore ToD", "Inshore ToT"}, {}, {}, ""};
+              {"Wind range", "Offshore ToD", "Offshore ToT", "Inshore ToD", "Inshore ToT"},
+              {},
+              {},
+              ""};
   auto add = [&](const std::string& name, const orc::v1::SingleNumber& offshore,
                  const orc::v1::SingleNumber& inshore) {
     table.rows.push_back({name, Decimals(offshore.tod_s_per_nm(), 1), Decimals(offshore.tot(), 4),
@@ -127,16 +134,18 @@ std::vector<PlotCurve> Curves(const Certificate& c, const orc::v1::RatingRules& 
     curve.beat_twa_deg = t.beat_angle_deg(i);
     curve.beat_speed_kt = 3600 / t.beat_s_per_nm(i) / std::cos(units::Radians(curve.beat_twa_deg));
     curve.gybe_twa_deg = t.gybe_angle_deg(i);
-    curve.gybe_speed_kt = 3600 / t.run_s_per_nm(i) / std::abs(std::cos(units::Radians(curve.gybe_twa_deg)));
+    curve.gybe_speed_kt =
+        3600 / t.run_s_per_nm(i) / std::abs(std::cos(units::Radians(curve.gybe_twa_deg)));
     for (const auto& p : c.polar()) {
       if (std::abs(p.wind_speed_kt() - curve.wind_speed_kt) > 1e-6) continue;
       curve.twa_deg.assign(p.twa_deg().begin(), p.twa_deg().end());
       curve.speed_kt.assign(p.speed_kt().begin(), p.speed_kt().end());
     }
     if (curve.twa_deg.empty()) {
-      const rating::ContinuousPolar polar = rating::PolarFromAllowances(
-          t, i, units::Radians(rules.continuous_polar_step_deg()));
-      const double from = units::Degrees(polar.min_twa_rad()), to = units::Degrees(polar.max_twa_rad());
+      const rating::ContinuousPolar polar =
+          rating::PolarFromAllowances(t, i, units::Radians(rules.continuous_polar_step_deg()));
+      const double from = units::Degrees(polar.min_twa_rad()),
+                   to = units::Degrees(polar.max_twa_rad());
       for (double a = from; a < to + 1e-9; a += 1) {
         const double twa = std::min(a, to);
         curve.twa_deg.push_back(twa);
@@ -169,31 +178,36 @@ CertificateView ViewOf(const Certificate& c, const orc::v1::RatingRules& rules) 
   const bool feed = c.source() == orc::v1::CERTIFICATE_SOURCE_ORC_FEED;
   CertificateView v;
   const std::string kind = id.cert_type() == "CLUB" ? "ORC Club" : "ORC International";
-  v.title = kind + " Certificate " + std::to_string(id.vpp_year() ? id.vpp_year() : rules.rating_year());
-  v.family = id.family() == "DH"   ? "Double handed"
-             : id.family() == "NS" ? "Non-spinnaker"
+  v.title =
+      kind + " Certificate " + std::to_string(id.vpp_year() ? id.vpp_year() : rules.rating_year());
+  v.family = id.family() == "DH"                           ? "Double handed"
+             : id.family() == "NS"                         ? "Non-spinnaker"
              : id.family() == "ORC" || id.family().empty() ? "Full crew"
                                                            : id.family();
   v.yacht = id.yacht_name();
   v.subtitle = id.sail_no() + (id.class_name().empty() ? "" : "  \u00b7  " + id.class_name());
 
-  auto add = [](std::vector<LabelledValue>* to, const std::string& label, const std::string& value) {
+  auto add = [](std::vector<LabelledValue>* to, const std::string& label,
+                const std::string& value) {
     if (!value.empty()) to->push_back({label, value});
   };
   add(&v.validity, "Reference", id.ref_no());
   add(&v.validity, "Certificate no.", id.cert_no());
   add(&v.validity, "Issued", id.issue_date().empty() ? "-" : PrintedDate(id.issue_date()));
   add(&v.validity, "Valid until",
-      !id.valid_until().empty() ? PrintedDate(id.valid_until()) : feed ? "not in ORC's feed" : "-");
+      !id.valid_until().empty() ? PrintedDate(id.valid_until())
+      : feed                    ? "not in ORC's feed"
+                                : "-");
 
   // A handful of notes keep the first page a page; cert.pb holds them all.
   constexpr int kShownNotes = 6;
   for (int i = 0; i < c.notes_size() && i < kShownNotes - 1; ++i) v.notes.push_back(c.notes(i));
   if (c.notes_size() == kShownNotes) v.notes.push_back(c.notes(kShownNotes - 1));
   if (c.notes_size() > kShownNotes) {
-    v.notes.push_back("And " + std::to_string(c.notes_size() - kShownNotes + 1) +
-                      " more warnings of the input files, all kept in the certificate file (orcdump "
-                      "cert.pb shows them under notes).");
+    v.notes.push_back(
+        "And " + std::to_string(c.notes_size() - kShownNotes + 1) +
+        " more warnings of the input files, all kept in the certificate file (orcdump "
+        "cert.pb shows them under notes).");
   }
   if (feed) {
     v.about =

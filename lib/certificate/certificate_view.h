@@ -31,11 +31,11 @@ struct TableSection {
 
 struct Table {
   std::string title;
-  std::vector<std::string> header;            // first cell is the row label's column
-  std::vector<std::vector<std::string>> rows; // first cell is the row label
+  std::vector<std::string> header;             // first cell is the row label's column
+  std::vector<std::vector<std::string>> rows;  // first cell is the row label
   std::vector<TableSection> sections;
-  std::string note;                           // under the table; "" for none
-  size_t text_columns = 1;                    // leading columns of text, aligned left
+  std::string note;         // under the table; "" for none
+  size_t text_columns = 1;  // leading columns of text, aligned left
 };
 
 // One curve of a polar plot: speed (kt) against true wind angle (deg), and
@@ -57,27 +57,27 @@ struct RightingCurve {
 // with the rated velocities; page 2: the ratings, the time allowances and
 // the polar curves.
 struct CertificateView {
-  std::string title;      // "ORC Club Certificate 2026"
-  std::string family;     // "Full crew", "Double handed", ...
-  std::string yacht;      // yacht name
-  std::string subtitle;   // sail number, class
+  std::string title;                    // "ORC Club Certificate 2026"
+  std::string family;                   // "Full crew", "Double handed", ...
+  std::string yacht;                    // yacht name
+  std::string subtitle;                 // sail number, class
   std::vector<LabelledValue> validity;  // reference, certificate no., issued, valid until
   // Printed before anything else: a prediction not from vpp-solve, hull
   // data not from lpp, input warnings.
   std::vector<std::string> notes;
-  std::string about;      // an imported certificate: what the feed publishes and lacks
+  std::string about;  // an imported certificate: what the feed publishes and lacks
   Block identity, hull, stability, rig, propeller, ratings;
   RightingCurve righting;
   Table sails;
-  Table velocities;       // Table 8.1
-  Table single_numbers;   // Table 8.3
+  Table velocities;      // Table 8.1
+  Table single_numbers;  // Table 8.3
   Table triple_numbers;
-  Table allowances;       // Table 8.2 with the selected courses
-  Table national;         // the national authority's scoring options (feed); no rows when none
+  Table allowances;  // Table 8.2 with the selected courses
+  Table national;    // the national authority's scoring options (feed); no rows when none
   std::vector<PlotCurve> polar;
-  std::string polar_note; // where the plotted curves come from
-  std::string source;     // who computed it
-  std::string units;      // how allowances, ToT and the fixed angles are computed
+  std::string polar_note;  // where the plotted curves come from
+  std::string source;      // who computed it
+  std::string units;       // how allowances, ToT and the fixed angles are computed
 };
 
 // Lays out a certificate. A certificate from certify carries its

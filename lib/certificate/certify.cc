@@ -39,8 +39,10 @@ void RoundTable(const PublicationRounding& r, orc::v1::TimeAllowances* t) {
                     t->mutable_cr_s_per_nm(), t->mutable_oc_s_per_nm()}) {
     RoundRow(row, r.allowance_s_per_nm());
   }
-  for (auto& row : *t->mutable_fixed_angles()) RoundRow(row.mutable_s_per_nm(), r.allowance_s_per_nm());
-  for (auto& row : *t->mutable_straight_line()) RoundRow(row.mutable_s_per_nm(), r.allowance_s_per_nm());
+  for (auto& row : *t->mutable_fixed_angles())
+    RoundRow(row.mutable_s_per_nm(), r.allowance_s_per_nm());
+  for (auto& row : *t->mutable_straight_line())
+    RoundRow(row.mutable_s_per_nm(), r.allowance_s_per_nm());
 }
 
 void RoundNumber(const PublicationRounding& r, orc::v1::SingleNumber* n) {
@@ -104,10 +106,10 @@ std::string CertifyInput::Problem() const {
   Require(loa_m > 0, "loa_m", "not positive — expected LOA in metres", &p);
   Require(imsl_m > 0, "imsl_m", "not positive — expected IMS L in metres", &p);
   for (double v : {draft_m, max_beam_m, displacement_kg, sailing_displacement_kg, crew_weight_kg,
-                   default_crew_weight_kg,
-                   wetted_surface_m2, stability_index, area_main_m2, area_jib_m2,
-                   area_symmetric_m2, area_asymmetric_m2}) {
-    Require(v >= 0 && std::isfinite(v), "data", "a negative or infinite measure — expected >= 0", &p);
+                   default_crew_weight_kg, wetted_surface_m2, stability_index, area_main_m2,
+                   area_jib_m2, area_symmetric_m2, area_asymmetric_m2}) {
+    Require(v >= 0 && std::isfinite(v), "data", "a negative or infinite measure — expected >= 0",
+            &p);
   }
   return p;
 }
@@ -133,7 +135,8 @@ bool CertifyOptions::IsValid(std::string* why) const {
   return true;
 }
 
-RatedCourses UnroundedCourses(const orc::v1::Rated& rated, const orc::v1::RatingRules& rules, double imsl_m) {
+RatedCourses UnroundedCourses(const orc::v1::Rated& rated, const orc::v1::RatingRules& rules,
+                              double imsl_m) {
   const double step = units::Radians(rules.continuous_polar_step_deg());
   RatedCourses out;
   for (double tws : rules.certificate_wind_speeds_kt()) {
@@ -179,7 +182,8 @@ orc::v1::Certificate RunCertify(const CertifyOptions& options, const CertifyInpu
   for (const rating::WindCurve& w : curves) {
     orc::v1::PolarCurve* plot = c.add_polar();
     plot->set_wind_speed_kt(w.tws_kt);
-    const double from = units::Degrees(w.polar.min_twa_rad()), to = units::Degrees(w.polar.max_twa_rad());
+    const double from = units::Degrees(w.polar.min_twa_rad()),
+                 to = units::Degrees(w.polar.max_twa_rad());
     for (double a = from; a < to + 1e-9; a += options.plot_step_deg) {
       const double twa = std::min(a, to);
       plot->add_twa_deg(Round(twa, 0.01));

@@ -18,16 +18,16 @@ struct CertifyInput {
   // boat.txtpb identity.
   std::string yacht_name;
   std::string sail_no;
-  std::string nat_auth;     // national authority, e.g. "GER"
+  std::string nat_auth;  // national authority, e.g. "GER"
   std::string class_name;
   std::string designer;
   std::string builder;
   std::string owner;
   std::string club;
-  std::string cert_type;    // "INTL" or "CLUB"
-  std::string division;     // "C" (Cruiser/Racer), "R" (Racer), "S" (sportboat)
+  std::string cert_type;  // "INTL" or "CLUB"
+  std::string division;   // "C" (Cruiser/Racer), "R" (Racer), "S" (sportboat)
   int age_year = 0;
-  int age_month = 0;        // 0 when not known
+  int age_month = 0;  // 0 when not known
   orc::v1::YearMonth series_date, measurement_date;
   std::string offset_file, measurer;
   // The data block, SI: LOA and draft (lpp, hull), IMS L, displacements and
@@ -102,7 +102,8 @@ struct RatedCourses {
   orc::v1::TimeAllowances table;
   orc::v1::Scoring scoring;
 };
-RatedCourses UnroundedCourses(const orc::v1::Rated& rated, const orc::v1::RatingRules& rules, double imsl_m);
+RatedCourses UnroundedCourses(const orc::v1::Rated& rated, const orc::v1::RatingRules& rules,
+                              double imsl_m);
 
 // The default RefNo of CertifyOptions.
 std::string DefaultRefNo(const CertifyInput& input);

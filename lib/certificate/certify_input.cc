@@ -49,7 +49,8 @@ CertifyInput CertifyInputOf(const orc::v1::Boat& boat, const orc::v1::RigAnalysi
   in.sailing_displacement_kg = hull.sailing_displacement_kg;
   in.crew_weight_declared = boat.crew().has_crew_weight_kg();
   in.default_crew_weight_kg = hull.default_crew_weight_kg;
-  in.crew_weight_kg = in.crew_weight_declared ? boat.crew().crew_weight_kg() : hull.default_crew_weight_kg;
+  in.crew_weight_kg =
+      in.crew_weight_declared ? boat.crew().crew_weight_kg() : hull.default_crew_weight_kg;
   in.wetted_surface_m2 = hull.wetted_surface_m2;
   in.stability_index = hull.stability_index;
   const auto& areas = rig.rated_areas();
@@ -60,9 +61,11 @@ CertifyInput CertifyInputOf(const orc::v1::Boat& boat, const orc::v1::RigAnalysi
   in.measurements = MeasurementsOf(boat, rig, lpp);
   in.hull_from_lpp = lpp != nullptr;
   if (lpp != nullptr) {
-    for (const std::string& w : lpp->provenance().warnings()) in.input_warnings.push_back("lpp.pb: " + w);
+    for (const std::string& w : lpp->provenance().warnings())
+      in.input_warnings.push_back("lpp.pb: " + w);
   }
-  for (const std::string& w : rig.provenance().warnings()) in.input_warnings.push_back("rig.pb: " + w);
+  for (const std::string& w : rig.provenance().warnings())
+    in.input_warnings.push_back("rig.pb: " + w);
   return in;
 }
 

@@ -33,7 +33,8 @@ bool ParseIsoDate(const std::string& text, Date* date) {
     return false;
   }
   if (text.size() > 10 && text[10] != 'T') return false;
-  if (d.year < 1900 || d.month < 1 || d.month > 12 || d.day < 1 || d.day > DaysIn(d.year, d.month)) {
+  if (d.year < 1900 || d.month < 1 || d.month > 12 || d.day < 1 ||
+      d.day > DaysIn(d.year, d.month)) {
     return false;
   }
   *date = d;
@@ -54,7 +55,8 @@ std::string PrintedDate(const std::string& iso) {
 
 std::string PrintedYearMonth(const orc::v1::YearMonth& date) {
   if (!date.has_year() || date.year() <= 0) return "";
-  if (!date.has_month() || date.month() < 1 || date.month() > 12) return std::to_string(date.year());
+  if (!date.has_month() || date.month() < 1 || date.month() > 12)
+    return std::to_string(date.year());
   return std::string(kMonths[date.month() - 1]) + " " + std::to_string(date.year());
 }
 

@@ -50,11 +50,13 @@ orc::v1::CertificateStability StabilityOf(const orc::v1::Lpp& lpp) {
 std::string OrcName(const std::string& field) {
   static const char* kPrinted[] = {"ig", "isp", "j", "p", "e", "bas", "spl", "tps", "wpl"};
   const std::string prefix = "rig.", suffix = "_m";
-  if (field.size() <= prefix.size() + suffix.size() || field.compare(0, prefix.size(), prefix) != 0 ||
+  if (field.size() <= prefix.size() + suffix.size() ||
+      field.compare(0, prefix.size(), prefix) != 0 ||
       field.compare(field.size() - suffix.size(), suffix.size(), suffix) != 0) {
     return "";
   }
-  const std::string name = field.substr(prefix.size(), field.size() - prefix.size() - suffix.size());
+  const std::string name =
+      field.substr(prefix.size(), field.size() - prefix.size() - suffix.size());
   for (const char* p : kPrinted) {
     if (name == p) {
       std::string upper;
@@ -79,7 +81,7 @@ orc::v1::CertificateRig RigOf(const orc::v1::Boat& boat, const orc::v1::RigAnaly
   const orc::v1::Rig& b = boat.rig();
   r.set_mast_material(b.mast_material());
   r.set_boom_material(b.boom_material() != orc::v1::SPAR_MATERIAL_UNSPECIFIED ? b.boom_material()
-                                                                            : b.mast_material());
+                                                                              : b.mast_material());
   r.set_spreader_sets(b.spreader_sets());
   r.set_rotating_mast(b.rotating_mast());
   r.set_rigging_material(b.rigging_material() != orc::v1::RIGGING_MATERIAL_UNSPECIFIED
@@ -126,9 +128,10 @@ void AddSails(const orc::v1::Boat& boat, const orc::v1::RigAnalysis& rig,
   const orc::v1::SailInventory& inv = boat.sails();
   for (const orc::v1::Mainsail& m : inv.mainsails()) {
     const bool rated = m.name() == rig.mainsail().name();
-    const double measured = rated          ? rig.mainsail().measured_area_m2()
-                            : AllGirths(m) ? rig::MainsailMeasuredArea(rig.p_m(), rig.e_m(), rig::GirthsOf(m))
-                                           : 0;
+    const double measured = rated ? rig.mainsail().measured_area_m2()
+                            : AllGirths(m)
+                                ? rig::MainsailMeasuredArea(rig.p_m(), rig.e_m(), rig::GirthsOf(m))
+                                : 0;
     add(m.name(), orc::v1::CERTIFICATE_SAIL_TYPE_MAINSAIL, measured, m.material());
   }
   for (const orc::v1::Headsail& h : inv.headsails()) {
@@ -152,18 +155,20 @@ void AddSails(const orc::v1::Boat& boat, const orc::v1::RigAnalysis& rig,
     CertificateSail* s = add(a.name(), orc::v1::CERTIFICATE_SAIL_TYPE_HEADSAIL_SET_FLYING,
                              a.measured_area_m2(), inv.flying_headsails(i).material());
     const orc::v1::SpinnakerTack tack = inv.flying_headsails(i).tack();
-    s->set_tack(tack == orc::v1::SPINNAKER_TACK_UNSPECIFIED ? orc::v1::SPINNAKER_TACK_CENTRELINE : tack);
+    s->set_tack(tack == orc::v1::SPINNAKER_TACK_UNSPECIFIED ? orc::v1::SPINNAKER_TACK_CENTRELINE
+                                                            : tack);
     s->set_default_area(a.default_used() && s->rated_area_m2() > 0);
   }
   if (rig.has_mizzen()) {
     const orc::v1::MizzenAnalysis& m = rig.mizzen();
     for (const orc::v1::Mainsail& sail : inv.mizzens()) {
-      add(sail.name(), orc::v1::CERTIFICATE_SAIL_TYPE_MIZZEN, sail.name() == m.name() ? m.area_m2() : 0,
-          sail.material());
+      add(sail.name(), orc::v1::CERTIFICATE_SAIL_TYPE_MIZZEN,
+          sail.name() == m.name() ? m.area_m2() : 0, sail.material());
     }
     for (const orc::v1::MizzenStaysail& sail : inv.mizzen_staysails()) {
       add(sail.name(), orc::v1::CERTIFICATE_SAIL_TYPE_MIZZEN_STAYSAIL,
-          sail.name() == m.staysail_name() ? m.staysail_area_m2() : 0, orc::v1::SAIL_MATERIAL_UNSPECIFIED);
+          sail.name() == m.staysail_name() ? m.staysail_area_m2() : 0,
+          orc::v1::SAIL_MATERIAL_UNSPECIFIED);
     }
   }
 }

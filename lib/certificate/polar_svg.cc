@@ -59,8 +59,8 @@ std::string PolarDiagramSvg(const std::vector<PlotCurve>& curves, int width, int
     const double r = radius * k / top;
     s += "<path class=\"grid\" d=\"M" + N(cx) + " " + N(cy - r) + " A" + N(r) + " " + N(r) +
          " 0 0 1 " + N(cx) + " " + N(cy + r) + "\"/>";
-    s += "<text x=\"" + N(cx - 6) + "\" y=\"" + N(cy - r + 4) + "\" class=\"tick\" text-anchor=\"end\">" +
-         std::to_string(k) + "</text>\n";
+    s += "<text x=\"" + N(cx - 6) + "\" y=\"" + N(cy - r + 4) +
+         "\" class=\"tick\" text-anchor=\"end\">" + std::to_string(k) + "</text>\n";
   }
   for (int a = 0; a <= 180; a += 15) {
     s += "<line class=\"grid\" x1=\"" + N(cx) + "\" y1=\"" + N(cy) + "\" x2=\"" + N(x(a, top)) +
@@ -79,9 +79,10 @@ std::string PolarDiagramSvg(const std::vector<PlotCurve>& curves, int width, int
       Point(&points, x(c.twa_deg[k], c.speed_kt[k]), y(c.twa_deg[k], c.speed_kt[k]));
     }
     s += "<polyline class=\"curve\" stroke=\"" + colour + "\" points=\"" + points + "\"/>\n";
-    for (auto [a, v] : {std::pair{c.beat_twa_deg, c.beat_speed_kt}, {c.gybe_twa_deg, c.gybe_speed_kt}}) {
-      s += "<circle cx=\"" + N(x(a, v)) + "\" cy=\"" + N(y(a, v)) + "\" r=\"3.2\" fill=\"" + colour +
-           "\" stroke=\"#fff\" stroke-width=\"1\"/>";
+    for (auto [a, v] :
+         {std::pair{c.beat_twa_deg, c.beat_speed_kt}, {c.gybe_twa_deg, c.gybe_speed_kt}}) {
+      s += "<circle cx=\"" + N(x(a, v)) + "\" cy=\"" + N(y(a, v)) + "\" r=\"3.2\" fill=\"" +
+           colour + "\" stroke=\"#fff\" stroke-width=\"1\"/>";
     }
     s += "\n";
   }
@@ -99,8 +100,8 @@ std::string SpeedAngleSvg(const std::vector<PlotCurve>& curves, int width, int h
     s += "<line class=\"grid\" x1=\"" + N(left) + "\" y1=\"" + N(y(k)) + "\" x2=\"" + N(right) +
          "\" y2=\"" + N(y(k)) + "\"/>";
     if (top <= 12 || k % 2 == 0) {
-      s += "<text x=\"" + N(left - 6) + "\" y=\"" + N(y(k) + 4) + "\" class=\"tick\" text-anchor=\"end\">" +
-           std::to_string(k) + "</text>\n";
+      s += "<text x=\"" + N(left - 6) + "\" y=\"" + N(y(k) + 4) +
+           "\" class=\"tick\" text-anchor=\"end\">" + std::to_string(k) + "</text>\n";
     }
   }
   for (int a = 0; a <= 180; a += 30) {
@@ -117,8 +118,8 @@ std::string SpeedAngleSvg(const std::vector<PlotCurve>& curves, int width, int h
     for (size_t k = 0; k < c.twa_deg.size(); ++k) {
       Point(&points, x(c.twa_deg[k]), y(c.speed_kt[k]));
     }
-    s += "<polyline class=\"curve\" stroke=\"" + WindColour(i, curves.size()) + "\" points=\"" + points +
-         "\"/>\n";
+    s += "<polyline class=\"curve\" stroke=\"" + WindColour(i, curves.size()) + "\" points=\"" +
+         points + "\"/>\n";
   }
   s += Legend(curves, width - 110.0, 30);
   return s + "</svg>\n";

@@ -30,21 +30,22 @@ std::string RightingArmSvg(const RightingCurve& curve, int width, int height) {
   std::string s = SvgOpen(width, height, "Righting arm curve: GZ against heel");
   for (int k = 0; bottom + k * step <= top + 1e-9; ++k) {
     const double gz = bottom + k * step;
-    s += "<line class=\"grid\" x1=\"" + SvgNumber(left) + "\" y1=\"" + SvgNumber(y(gz)) + "\" x2=\"" +
-         SvgNumber(right) + "\" y2=\"" + SvgNumber(y(gz)) + "\"" +
+    s += "<line class=\"grid\" x1=\"" + SvgNumber(left) + "\" y1=\"" + SvgNumber(y(gz)) +
+         "\" x2=\"" + SvgNumber(right) + "\" y2=\"" + SvgNumber(y(gz)) + "\"" +
          (std::abs(gz) < 1e-9 ? " style=\"stroke:#8a96a3\"" : "") + "/><text x=\"" +
-         SvgNumber(left - 4) + "\" y=\"" + SvgNumber(y(gz) + 4) + "\" class=\"tick\" text-anchor=\"end\">" +
-         Decimals(gz, 1) + "</text>\n";
+         SvgNumber(left - 4) + "\" y=\"" + SvgNumber(y(gz) + 4) +
+         "\" class=\"tick\" text-anchor=\"end\">" + Decimals(gz, 1) + "</text>\n";
   }
   for (int a = 0; a <= 180; a += 30) {
-    s += "<line class=\"grid\" x1=\"" + SvgNumber(x(a)) + "\" y1=\"" + SvgNumber(upper) + "\" x2=\"" +
-         SvgNumber(x(a)) + "\" y2=\"" + SvgNumber(lower) + "\"/><text x=\"" + SvgNumber(x(a)) +
-         "\" y=\"" + SvgNumber(lower + 14) + "\" class=\"tick\" text-anchor=\"middle\">" +
-         std::to_string(a) + "\u00b0</text>\n";
+    s += "<line class=\"grid\" x1=\"" + SvgNumber(x(a)) + "\" y1=\"" + SvgNumber(upper) +
+         "\" x2=\"" + SvgNumber(x(a)) + "\" y2=\"" + SvgNumber(lower) + "\"/><text x=\"" +
+         SvgNumber(x(a)) + "\" y=\"" + SvgNumber(lower + 14) +
+         "\" class=\"tick\" text-anchor=\"middle\">" + std::to_string(a) + "\u00b0</text>\n";
   }
   s += "<text x=\"" + SvgNumber(left - 34) + "\" y=\"" + SvgNumber(upper + 4) +
        "\" class=\"tick\">m</text><text x=\"" + SvgNumber((left + right) / 2) + "\" y=\"" +
-       SvgNumber(height - 2.0) + "\" class=\"tick\" text-anchor=\"middle\">heel, righting arm GZ</text>\n";
+       SvgNumber(height - 2.0) +
+       "\" class=\"tick\" text-anchor=\"middle\">heel, righting arm GZ</text>\n";
   std::string points;
   for (size_t i = 0; i < n; ++i) SvgPoint(&points, x(curve.heel_deg[i]), y(curve.gz_m[i]));
   s += "<polyline class=\"curve\" stroke=\"#123b63\" points=\"" + points + "\"/>\n";
@@ -53,11 +54,12 @@ std::string RightingArmSvg(const RightingCurve& curve, int width, int height) {
     // Left of the LPS the curve is above zero: the label goes under it when
     // the plot reaches below zero, over the curve's top otherwise.
     const double label_y = bottom < -step / 2 ? lower - 4 : upper + 12;
-    s += "<line x1=\"" + SvgNumber(lx) + "\" y1=\"" + SvgNumber(upper) + "\" x2=\"" + SvgNumber(lx) +
-         "\" y2=\"" + SvgNumber(lower) + "\" stroke=\"#b8222f\" stroke-dasharray=\"4 3\"/><text x=\"" +
-         SvgNumber(lx - 4) + "\" y=\"" + SvgNumber(label_y) +
-         "\" class=\"tick\" text-anchor=\"end\" style=\"fill:#b8222f\">LPS " + Decimals(curve.lps_deg, 1) +
-         "\u00b0</text>\n";
+    s += "<line x1=\"" + SvgNumber(lx) + "\" y1=\"" + SvgNumber(upper) + "\" x2=\"" +
+         SvgNumber(lx) + "\" y2=\"" + SvgNumber(lower) +
+         "\" stroke=\"#b8222f\" stroke-dasharray=\"4 3\"/><text x=\"" + SvgNumber(lx - 4) +
+         "\" y=\"" + SvgNumber(label_y) +
+         "\" class=\"tick\" text-anchor=\"end\" style=\"fill:#b8222f\">LPS " +
+         Decimals(curve.lps_deg, 1) + "\u00b0</text>\n";
   }
   return s + "</svg>\n";
 }

@@ -90,7 +90,8 @@ std::string SailTypeName(const orc::v1::CertificateSail& s) {
 }
 
 // "On board: 1 mainsail, 2 jibs, 3 spinnakers." (the inventory ORC counts).
-std::string InventoryCount(const google::protobuf::RepeatedPtrField<orc::v1::CertificateSail>& sails) {
+std::string InventoryCount(
+    const google::protobuf::RepeatedPtrField<orc::v1::CertificateSail>& sails) {
   int mains = 0, jibs = 0, spinnakers = 0, flying = 0, mizzen = 0;
   for (const auto& s : sails) {
     switch (s.type()) {
@@ -204,16 +205,21 @@ Block StabilityBlock(const Certificate& c, RightingCurve* curve) {
   if (d.crew_weight_source() == orc::v1::CREW_WEIGHT_SOURCE_DECLARED) crew += ", declared";
   if (d.crew_weight_source() == orc::v1::CREW_WEIGHT_SOURCE_DEFAULT) crew += ", default (eq 4.1)";
   Add(&b, "Crew weight", crew);
-  if (d.crew_weight_source() == orc::v1::CREW_WEIGHT_SOURCE_DECLARED && d.default_crew_weight_kg() > 0) {
+  if (d.crew_weight_source() == orc::v1::CREW_WEIGHT_SOURCE_DECLARED &&
+      d.default_crew_weight_kg() > 0) {
     Add(&b, "Default crew weight", WithUnit(d.default_crew_weight_kg(), 0, "kg"));
   }
   if (feed) {
     b.note = NotInFeed({"the limit of positive stability", "the righting moments and curve",
                         "how the crew weight was set"});
   } else if (!c.measurements().has_stability()) {
-    b.note = "Limit of positive stability and righting moments: not given (hull quantities not from lpp).";
+    b.note =
+        "Limit of positive stability and righting moments: not given (hull quantities not from "
+        "lpp).";
   } else if (d.stability_index() <= 0) {
-    b.note = "The stability index is defined in ORC's rules, not in the VPP documentation; lpp does not compute it.";
+    b.note =
+        "The stability index is defined in ORC's rules, not in the VPP documentation; lpp does not "
+        "compute it.";
   }
   return b;
 }
@@ -251,7 +257,8 @@ Block RigBlock(const Certificate& c) {
 Block PropellerBlock(const Certificate& c) {
   Block b{"Propeller", {}, ""};
   if (!c.measurements().has_propeller()) {
-    b.note = FromFeed(c) ? NotInFeed({"the propeller and its installation"}) : "No propeller recorded.";
+    b.note =
+        FromFeed(c) ? NotInFeed({"the propeller and its installation"}) : "No propeller recorded.";
     return b;
   }
   const auto& p = c.measurements().propeller();
@@ -275,15 +282,16 @@ Table SailsTable(const Certificate& c) {
     add("Jib / genoa", d.area_jib_m2());
     add("Symmetric spinnaker", d.area_symmetric_m2());
     add("Asymmetric spinnaker", d.area_asymmetric_m2());
-    t.note = FromFeed(c) ? "Areas as ORC's feed publishes them. " + NotInFeed({"the sail inventory",
-                                                                               "the sails' measurements"})
+    t.note = FromFeed(c) ? "Areas as ORC's feed publishes them. " +
+                               NotInFeed({"the sail inventory", "the sails' measurements"})
                          : "The largest sail of each type; no inventory recorded.";
     return t;
   }
   Table t{"Sails", {"Sail", "Type", "Measured", "Rated"}, {}, {}, "", 2};
   bool any_default = false, any_flying = false;
   for (const auto& s : c.measurements().sails()) {
-    std::string rated = s.rated_area_m2() > 0 ? WithUnit(s.rated_area_m2(), 2, "m\u00b2") : "not run";
+    std::string rated =
+        s.rated_area_m2() > 0 ? WithUnit(s.rated_area_m2(), 2, "m\u00b2") : "not run";
     if (s.default_area()) {
       rated += " *";
       any_default = true;
@@ -292,7 +300,8 @@ Table SailsTable(const Certificate& c) {
       rated += " \u2020";
       any_flying = true;
     }
-    t.rows.push_back({s.name(), SailTypeName(s), WithUnit(s.measured_area_m2(), 2, "m\u00b2"), rated});
+    t.rows.push_back(
+        {s.name(), SailTypeName(s), WithUnit(s.measured_area_m2(), 2, "m\u00b2"), rated});
   }
   t.note = InventoryCount(c.measurements().sails()) +
            " Rated: the area the VPP runs the sail with; smaller sails of a type are not run.";
@@ -304,7 +313,11 @@ Table SailsTable(const Certificate& c) {
 Table NationalTable(const Certificate& c) {
   const std::string& nat = c.identity().nat_auth();
   Table t{"Scoring options of " + (nat.empty() ? std::string("the national authority") : nat),
-          {"Option", "ToD", "ToT"}, {}, {}, "", 1};
+          {"Option", "ToD", "ToT"},
+          {},
+          {},
+          "",
+          1};
   if (nat.empty()) return t;
   const std::string prefix = nat + "_";
   for (const auto& n : c.national_scores()) {
@@ -315,7 +328,8 @@ Table NationalTable(const Certificate& c) {
     if (name.empty()) {
       name = n.field().substr(prefix.size());
       const std::string kind = "_" + n.kind();
-      if (name.size() > kind.size() && name.compare(name.size() - kind.size(), kind.size(), kind) == 0) {
+      if (name.size() > kind.size() &&
+          name.compare(name.size() - kind.size(), kind.size(), kind) == 0) {
         name.resize(name.size() - kind.size());
       }
     }

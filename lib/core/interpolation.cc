@@ -10,11 +10,11 @@ namespace orc {
 
 void CheckTable(std::span<const double> xs, size_t ny, const char* what) {
   Check(!xs.empty(), std::string(what) + ": empty table");
-  Check(xs.size() == ny, std::string(what) + ": " + std::to_string(xs.size()) +
-                             " abscissae but " + std::to_string(ny) + " values");
+  Check(xs.size() == ny, std::string(what) + ": " + std::to_string(xs.size()) + " abscissae but " +
+                             std::to_string(ny) + " values");
   for (size_t i = 1; i < xs.size(); ++i) {
-    Check(xs[i] > xs[i - 1], std::string(what) + ": abscissae not strictly increasing at " +
-                                 std::to_string(i));
+    Check(xs[i] > xs[i - 1],
+          std::string(what) + ": abscissae not strictly increasing at " + std::to_string(i));
   }
 }
 
@@ -43,7 +43,9 @@ namespace {
 struct Hermite {
   double h00, h10, h01, h11;
   explicit Hermite(double t)
-      : h00((2 * t - 3) * t * t + 1), h10(((t - 2) * t + 1) * t), h01((3 - 2 * t) * t * t),
+      : h00((2 * t - 3) * t * t + 1),
+        h10(((t - 2) * t + 1) * t),
+        h01((3 - 2 * t) * t * t),
         h11((t - 1) * t * t) {}
 };
 
@@ -83,7 +85,8 @@ Table1D::Table1D(std::vector<double> xs, std::vector<double> ys, Extrapolation o
                  Interpolation between)
     : xs_(std::move(xs)), ys_(std::move(ys)), outside_(outside) {
   CheckTable(xs_, ys_.size(), "Table1D");
-  if (between == Interpolation::kMonotoneCubic && xs_.size() > 2) slopes_ = MonotoneSlopes(xs_, ys_);
+  if (between == Interpolation::kMonotoneCubic && xs_.size() > 2)
+    slopes_ = MonotoneSlopes(xs_, ys_);
 }
 
 double Table1D::operator()(double x) const {

@@ -8,7 +8,7 @@ namespace orc {
 
 struct Root1D {
   double x = 0;
-  double f = 0;          // f(x)
+  double f = 0;  // f(x)
   int evaluations = 0;
   bool converged = false;  // |interval| <= tolerance, or f(x) == 0
 };

@@ -1,9 +1,9 @@
 #include "lib/core/text.h"
 
 #include <cerrno>
-#include <cstdarg>
 #include <charconv>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <cstring>
 #include <fstream>

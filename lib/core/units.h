@@ -5,11 +5,11 @@
 namespace orc::units {
 
 inline constexpr double kPi = 3.14159265358979323846;
-inline constexpr double kFoot = 0.3048;                // m per international foot
-inline constexpr double kKnot = 1852.0 / 3600.0;       // m/s per knot (exact)
-inline constexpr double kNauticalMile = 1852.0;        // m
-inline constexpr double kGravity = 9.81;               // m/s^2, as the ORC text uses
-inline constexpr double kSeaWaterDensity = 1025.0;     // kg/m^3, ORC standard sea water
+inline constexpr double kFoot = 0.3048;             // m per international foot
+inline constexpr double kKnot = 1852.0 / 3600.0;    // m/s per knot (exact)
+inline constexpr double kNauticalMile = 1852.0;     // m
+inline constexpr double kGravity = 9.81;            // m/s^2, as the ORC text uses
+inline constexpr double kSeaWaterDensity = 1025.0;  // kg/m^3, ORC standard sea water
 
 inline constexpr double Radians(double degrees) { return degrees * kPi / 180.0; }
 inline constexpr double Degrees(double radians) { return radians * 180.0 / kPi; }

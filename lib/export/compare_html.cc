@@ -54,21 +54,21 @@ nav a { display: inline-block; padding: 4px 7px; margin: 2px 1px; background: #f
 // A short line in a boat's colour and dash, for legends.
 std::string Swatch(size_t i) {
   const std::string dash = BoatDash(i);
-  return "<svg width=\"30\" height=\"10\" viewBox=\"0 0 30 10\" aria-hidden=\"true\"><line x1=\"1\" y1=\"5\" "
-         "x2=\"29\" y2=\"5\" stroke=\"" + BoatColour(i) + "\" stroke-width=\"3\"" +
+  return "<svg width=\"30\" height=\"10\" viewBox=\"0 0 30 10\" aria-hidden=\"true\"><line "
+         "x1=\"1\" y1=\"5\" "
+         "x2=\"29\" y2=\"5\" stroke=\"" +
+         BoatColour(i) + "\" stroke-width=\"3\"" +
          (dash.empty() ? "" : " stroke-dasharray=\"" + dash + "\"") + "/></svg>";
 }
 
 // Boats go by letter in the tables, so that they fit a phone's width.
-std::string Key(size_t i) {
-  return i < 26 ? std::string(1, char('A' + i)) : std::to_string(i + 1);
-}
+std::string Key(size_t i) { return i < 26 ? std::string(1, char('A' + i)) : std::to_string(i + 1); }
 
 std::string Header(const Comparison& c, const char* first) {
   std::string s = "<thead><tr><th>" + std::string(first) + "</th>";
   for (size_t i = 0; i < c.labels.size(); ++i) {
-    s += "<th title=\"" + HtmlEscape(c.labels[i]) + "\"><i style=\"background:" + BoatColour(i) + "\"></i>" +
-         Key(i) + "</th>";
+    s += "<th title=\"" + HtmlEscape(c.labels[i]) + "\"><i style=\"background:" + BoatColour(i) +
+         "\"></i>" + Key(i) + "</th>";
   }
   return s + "</tr></thead>";
 }
@@ -97,7 +97,8 @@ std::string Row(const SideBySide& r, int decimals) {
 std::string Table(const Comparison& c, const char* first, const std::vector<SideBySide>& rows,
                   const std::vector<int>& decimals) {
   std::string s = "<div class=\"scroll\"><table>" + Header(c, first) + "<tbody>\n";
-  for (size_t r = 0; r < rows.size(); ++r) s += Row(rows[r], decimals[std::min(r, decimals.size() - 1)]);
+  for (size_t r = 0; r < rows.size(); ++r)
+    s += Row(rows[r], decimals[std::min(r, decimals.size() - 1)]);
   return s + "</tbody></table></div>\n";
 }
 
@@ -109,22 +110,26 @@ std::string ComparisonHtml(const Comparison& c) {
   std::string s =
       "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>Polars: " +
-      HtmlEscape(title) + "</title>\n<style>" + kStyle + "</style></head>\n<body><main>\n<h1>Polar comparison</h1>\n";
+      HtmlEscape(title) + "</title>\n<style>" + kStyle +
+      "</style></head>\n<body><main>\n<h1>Polar comparison</h1>\n";
   s += "<section><h2>Boats</h2><ul class=\"boats\">\n";
   for (size_t i = 0; i < c.labels.size(); ++i) {
-    s += "<li>" + Swatch(i) + "<div><b>" + Key(i) + " \u00b7 " + HtmlEscape(c.labels[i]) + "</b><span>" +
-         HtmlEscape(c.descriptions[i]) + "</span></div></li>\n";
+    s += "<li>" + Swatch(i) + "<div><b>" + Key(i) + " \u00b7 " + HtmlEscape(c.labels[i]) +
+         "</b><span>" + HtmlEscape(c.descriptions[i]) + "</span></div></li>\n";
   }
-  s += "</ul><p class=\"note\">The tables name the boats by letter. Differences (small figures) are each "
+  s += "</ul><p class=\"note\">The tables name the boats by letter. Differences (small figures) "
+       "are each "
        "boat's value less A's: a positive speed is faster, a positive time slower.</p></section>\n";
 
-  s += "<section><h2>Single numbers, s/NM</h2>" + Table(c, "Time on Distance", c.single_numbers, {1}) + "</section>\n";
+  s += "<section><h2>Single numbers, s/NM</h2>" +
+       Table(c, "Time on Distance", c.single_numbers, {1}) + "</section>\n";
   if (!c.course_winds_kt.empty()) {
     s += "<section><h2>Selected courses, s/NM</h2><div class=\"courses\">\n";
     for (const auto& [name, rows] : c.courses) {
       s += "<div><h3>" + HtmlEscape(name) + "</h3>" + Table(c, "TWS", rows, {1}) + "</div>\n";
     }
-    s += "</div><p class=\"note\">Time allowances: seconds per nautical mile of the course at each true wind "
+    s += "</div><p class=\"note\">Time allowances: seconds per nautical mile of the course at each "
+         "true wind "
          "speed (TA = 3600 / v in knots); lower is faster.</p></section>\n";
   }
 
@@ -141,10 +146,11 @@ std::string ComparisonHtml(const Comparison& c) {
     decimals.push_back(2);
     decimals.push_back(1);
     const std::string kt = Decimals(units::MsToKnots(w.tws_ms), 0);
-    s += "<div class=\"card\" id=\"tws-" + kt + "\"><h2>True wind " + kt + " kt</h2>" + OverlaySvg(w) +
-         Table(c, "Boat speed, kt", w.speeds, decimals) + "</div>\n";
+    s += "<div class=\"card\" id=\"tws-" + kt + "\"><h2>True wind " + kt + " kt</h2>" +
+         OverlaySvg(w) + Table(c, "Boat speed, kt", w.speeds, decimals) + "</div>\n";
   }
-  s += "</div>\n<p class=\"note\">Boat speed in knots at each true wind angle where the boat's source has one; "
+  s += "</div>\n<p class=\"note\">Boat speed in knots at each true wind angle where the boat's "
+       "source has one; "
        "dots on the curves mark the optimum beat and run angles.</p>\n";
   return s + "</main></body></html>\n";
 }

@@ -23,8 +23,10 @@ std::string Px(double v) {
 // The curve where the boat's source has data: every degree between its
 // first and last point, with both ends and the optima.
 std::vector<std::pair<double, double>> Samples(const WindCurve& w) {
-  std::vector<double> angles = {w.first_twa_rad(), w.last_twa_rad(), w.beat().twa_rad, w.run().twa_rad};
-  for (double d = std::ceil(units::Degrees(w.first_twa_rad())); Radians(d) < w.last_twa_rad(); d += 1) {
+  std::vector<double> angles = {w.first_twa_rad(), w.last_twa_rad(), w.beat().twa_rad,
+                                w.run().twa_rad};
+  for (double d = std::ceil(units::Degrees(w.first_twa_rad())); Radians(d) < w.last_twa_rad();
+       d += 1) {
     angles.push_back(Radians(d));
   }
   std::sort(angles.begin(), angles.end());
@@ -39,8 +41,8 @@ std::vector<std::pair<double, double>> Samples(const WindCurve& w) {
 }  // namespace
 
 std::string BoatColour(size_t i) {
-  static const char* kColours[] = {"#1c5fb8", "#d9480f", "#2b8a3e", "#862e9c", "#c2255c", "#0b7285",
-                                   "#5c940d", "#e67700"};
+  static const char* kColours[] = {"#1c5fb8", "#d9480f", "#2b8a3e", "#862e9c",
+                                   "#c2255c", "#0b7285", "#5c940d", "#e67700"};
   return kColours[i % 8];
 }
 
@@ -63,22 +65,23 @@ std::string OverlaySvg(const WindComparison& wind) {
   auto y = [&](double a, double kt) { return cy - radius * kt / top * std::cos(a); };
   const std::string tws = certificate::HtmlEscape(
       std::to_string(static_cast<int>(std::lround(MsToKnots(wind.tws_ms)))) + " kt");
-  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " + std::to_string(width) + " " +
-                  std::to_string(height) + "\" role=\"img\" aria-label=\"Polars at " + tws +
+  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " +
+                  std::to_string(width) + " " + std::to_string(height) +
+                  "\" role=\"img\" aria-label=\"Polars at " + tws +
                   " true wind\">\n<style>.g{stroke:#d5dbe3;stroke-width:1;fill:none}"
                   ".t{font:11px 'DejaVu Sans',Arial,sans-serif;fill:#555}"
                   ".c{fill:none;stroke-width:2.2;stroke-linejoin:round}</style>\n";
   const int step = top > 10 ? 2 : 1;
   for (int k = step; k <= int(top); k += step) {
     const double r = radius * k / top;
-    s += "<path class=\"g\" d=\"M" + Px(cx) + " " + Px(cy - r) + " A" + Px(r) + " " + Px(r) + " 0 0 1 " +
-         Px(cx) + " " + Px(cy + r) + "\"/><text class=\"t\" x=\"" + Px(cx - 5) + "\" y=\"" + Px(cy - r + 4) +
-         "\" text-anchor=\"end\">" + std::to_string(k) + "</text>\n";
+    s += "<path class=\"g\" d=\"M" + Px(cx) + " " + Px(cy - r) + " A" + Px(r) + " " + Px(r) +
+         " 0 0 1 " + Px(cx) + " " + Px(cy + r) + "\"/><text class=\"t\" x=\"" + Px(cx - 5) +
+         "\" y=\"" + Px(cy - r + 4) + "\" text-anchor=\"end\">" + std::to_string(k) + "</text>\n";
   }
   for (int d = 0; d <= 180; d += 30) {
     const double a = Radians(d);
-    s += "<line class=\"g\" x1=\"" + Px(cx) + "\" y1=\"" + Px(cy) + "\" x2=\"" + Px(x(a, top)) + "\" y2=\"" +
-         Px(y(a, top)) + "\"/>";
+    s += "<line class=\"g\" x1=\"" + Px(cx) + "\" y1=\"" + Px(cy) + "\" x2=\"" + Px(x(a, top)) +
+         "\" y2=\"" + Px(y(a, top)) + "\"/>";
     if (d > 0 && d < 180) {
       s += "<text class=\"t\" x=\"" + Px(x(a, top * 1.08)) + "\" y=\"" + Px(y(a, top * 1.08) + 4) +
            "\" text-anchor=\"middle\">" + std::to_string(d) + "\u00b0</text>";
@@ -86,8 +89,10 @@ std::string OverlaySvg(const WindComparison& wind) {
     s += "\n";
   }
   s += "<text class=\"t\" x=\"" + Px(cx + 6) + "\" y=\"14\">kt</text>";
-  s += "<text x=\"" + Px(width - 6.0) + "\" y=\"18\" text-anchor=\"end\" "
-       "style=\"font:bold 15px 'DejaVu Sans',Arial,sans-serif;fill:#123b63\">TWS " + tws + "</text>\n";
+  s += "<text x=\"" + Px(width - 6.0) +
+       "\" y=\"18\" text-anchor=\"end\" "
+       "style=\"font:bold 15px 'DejaVu Sans',Arial,sans-serif;fill:#123b63\">TWS " +
+       tws + "</text>\n";
   for (size_t i = 0; i < curves.size(); ++i) {
     std::string points;
     for (const auto& [a, kt] : curves[i]) {
@@ -98,11 +103,12 @@ std::string OverlaySvg(const WindComparison& wind) {
     }
     const std::string dash = BoatDash(i);
     s += "<polyline class=\"c\" stroke=\"" + BoatColour(i) + "\"" +
-         (dash.empty() ? "" : " stroke-dasharray=\"" + dash + "\"") + " points=\"" + points + "\"/>\n";
+         (dash.empty() ? "" : " stroke-dasharray=\"" + dash + "\"") + " points=\"" + points +
+         "\"/>\n";
     for (const VmgPoint& o : {wind.curves[i]->beat(), wind.curves[i]->run()}) {
       const double kt = MsToKnots(o.speed_ms);
-      s += "<circle cx=\"" + Px(x(o.twa_rad, kt)) + "\" cy=\"" + Px(y(o.twa_rad, kt)) + "\" r=\"3.4\" fill=\"" +
-           BoatColour(i) + "\" stroke=\"#fff\" stroke-width=\"1\"/>";
+      s += "<circle cx=\"" + Px(x(o.twa_rad, kt)) + "\" cy=\"" + Px(y(o.twa_rad, kt)) +
+           "\" r=\"3.4\" fill=\"" + BoatColour(i) + "\" stroke=\"#fff\" stroke-width=\"1\"/>";
     }
     s += "\n";
   }

@@ -42,7 +42,8 @@ std::string CsvPolar(const SailingPolar& polar, const std::vector<double>& angle
   for (size_t r = 0; r < grid.twa_rad.size(); ++r) {
     std::vector<std::string> cells;
     for (const GridCell& c : grid.cells[r]) {
-      cells.push_back(c.basis == Basis::kData ? Trimmed(MsToKnots(c.speed_ms), kSpeedDecimals) : "");
+      cells.push_back(c.basis == Basis::kData ? Trimmed(MsToKnots(c.speed_ms), kSpeedDecimals)
+                                              : "");
     }
     out += Row(Trimmed(Degrees(grid.twa_rad[r]), kAngleDecimals), cells);
   }

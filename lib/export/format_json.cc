@@ -60,7 +60,8 @@ const char* SourceName(PolarSource s) {
 
 // Appends the rendered items, separated.
 template <class T, class F>
-void AppendList(std::string* out, const std::vector<T>& items, const F& render, const char* separator) {
+void AppendList(std::string* out, const std::vector<T>& items, const F& render,
+                const char* separator) {
   for (size_t i = 0; i < items.size(); ++i) {
     if (i) *out += separator;
     *out += render(items[i]);
@@ -80,7 +81,8 @@ std::string JsonPolar(const SailingPolar& polar, const std::vector<double>& angl
   out += JsonString(polar.description);
   out += ",\n  \"efficiency\": ";
   out += Trimmed(efficiency, 6);
-  out += ",\n  \"units\": {\"tws\": \"kt\", \"twa\": \"deg\", \"speed\": \"kt\", \"vmg\": \"kt\"},\n";
+  out +=
+      ",\n  \"units\": {\"tws\": \"kt\", \"twa\": \"deg\", \"speed\": \"kt\", \"vmg\": \"kt\"},\n";
   out += "  \"tws\": [";
   AppendList(&out, grid.tws_ms, Speed, ", ");
   out += "],\n  \"twa\": [";
@@ -88,11 +90,12 @@ std::string JsonPolar(const SailingPolar& polar, const std::vector<double>& angl
   out += "],\n  \"speed\": [\n";
   for (size_t r = 0; r < grid.cells.size(); ++r) {
     out += "    [";
-    AppendList(&out, grid.cells[r],
-               [](const GridCell& c) {
-                 return c.basis == Basis::kData ? Speed(c.speed_ms) : std::string("null");
-               },
-               ", ");
+    AppendList(
+        &out, grid.cells[r],
+        [](const GridCell& c) {
+          return c.basis == Basis::kData ? Speed(c.speed_ms) : std::string("null");
+        },
+        ", ");
     out += r + 1 < grid.cells.size() ? "],\n" : "]\n";
   }
   out += "  ],\n  \"winds\": [\n";

@@ -33,24 +33,30 @@ const WindCurve* WindOf(const SailingPolar& p, double tws_ms) {
   return nullptr;
 }
 
-std::vector<SideBySide> Speeds(const std::vector<const WindCurve*>& curves, const CompareOptions& options) {
+std::vector<SideBySide> Speeds(const std::vector<const WindCurve*>& curves,
+                               const CompareOptions& options) {
   auto row = [&](const std::string& label, auto value) {
     SideBySide r{label, {}};
     for (const WindCurve* w : curves) r.values.push_back(value(*w));
     return r;
   };
   std::vector<SideBySide> rows;
-  rows.push_back(row("Beat VMG", [](const WindCurve& w) { return Positive(MsToKnots(w.beat().vmg_ms())); }));
-  rows.push_back(row("Beat angle", [](const WindCurve& w) { return Positive(units::Degrees(w.beat().twa_rad)); }));
+  rows.push_back(
+      row("Beat VMG", [](const WindCurve& w) { return Positive(MsToKnots(w.beat().vmg_ms())); }));
+  rows.push_back(row(
+      "Beat angle", [](const WindCurve& w) { return Positive(units::Degrees(w.beat().twa_rad)); }));
   for (double a : options.angles_deg) {
-    rows.push_back(row(FormatNumber(a) + "\u00b0", [&](const WindCurve& w) -> std::optional<double> {
-      const SpeedSample s = w.Speed(Radians(a));
-      if (s.basis != Basis::kData) return std::nullopt;
-      return MsToKnots(s.speed_ms);
-    }));
+    rows.push_back(
+        row(FormatNumber(a) + "\u00b0", [&](const WindCurve& w) -> std::optional<double> {
+          const SpeedSample s = w.Speed(Radians(a));
+          if (s.basis != Basis::kData) return std::nullopt;
+          return MsToKnots(s.speed_ms);
+        }));
   }
-  rows.push_back(row("Run VMG", [](const WindCurve& w) { return Positive(MsToKnots(w.run().vmg_ms())); }));
-  rows.push_back(row("Gybe angle", [](const WindCurve& w) { return Positive(units::Degrees(w.run().twa_rad)); }));
+  rows.push_back(
+      row("Run VMG", [](const WindCurve& w) { return Positive(MsToKnots(w.run().vmg_ms())); }));
+  rows.push_back(row("Gybe angle",
+                     [](const WindCurve& w) { return Positive(units::Degrees(w.run().twa_rad)); }));
   return rows;
 }
 
@@ -68,7 +74,8 @@ bool CompareOptions::IsValid(std::string* why) const {
 Comparison CompareOf(const std::vector<SailingPolar>& polars, const CompareOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("polar-compare options: " + why);
-  if (polars.size() < 2) throw InputError("polar-compare: one polar — expected two or more to compare");
+  if (polars.size() < 2)
+    throw InputError("polar-compare: one polar — expected two or more to compare");
   Comparison c;
   for (const SailingPolar& p : polars) {
     c.labels.push_back(p.label);
@@ -94,9 +101,12 @@ Comparison CompareOf(const std::vector<SailingPolar>& polars, const CompareOptio
   };
   number("GPH", [](const orc::v1::Scoring& s) { return s.gph_s_per_nm(); });
   number("All purpose", [](const orc::v1::Scoring& s) { return s.all_purpose().tod_s_per_nm(); });
-  number("Windward / Leeward", [](const orc::v1::Scoring& s) { return s.windward_leeward().tod_s_per_nm(); });
-  number("Coastal / Long distance", [](const orc::v1::Scoring& s) { return s.coastal().tod_s_per_nm(); });
-  number("Predominantly upwind", [](const orc::v1::Scoring& s) { return s.predominantly_upwind().tod_s_per_nm(); });
+  number("Windward / Leeward",
+         [](const orc::v1::Scoring& s) { return s.windward_leeward().tod_s_per_nm(); });
+  number("Coastal / Long distance",
+         [](const orc::v1::Scoring& s) { return s.coastal().tod_s_per_nm(); });
+  number("Predominantly upwind",
+         [](const orc::v1::Scoring& s) { return s.predominantly_upwind().tod_s_per_nm(); });
   number("Predominantly downwind",
          [](const orc::v1::Scoring& s) { return s.predominantly_downwind().tod_s_per_nm(); });
 

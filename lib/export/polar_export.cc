@@ -57,7 +57,8 @@ ExportOptions::ExportOptions() : angles_deg(DefaultAngles()) {}
 bool ExportOptions::IsValid(std::string* why) const {
   std::string problem;
   if (!(efficiency > 0 && efficiency <= 1.5)) {
-    problem = "efficiency " + FormatNumber(efficiency) + " — expected a factor in (0, 1.5], e.g. 0.9";
+    problem =
+        "efficiency " + FormatNumber(efficiency) + " — expected a factor in (0, 1.5], e.g. 0.9";
   } else if (angles_deg.empty()) {
     problem = "no angles — expected at least one true wind angle";
   } else {

@@ -39,7 +39,8 @@ void CheckPoints(const std::vector<SpeedPoint>& points, const std::string& path,
   Require(points.size() >= 2, path, tws_ms, "fewer than two polar points — expected a curve");
   for (size_t i = 0; i < points.size(); ++i) {
     const SpeedPoint& p = points[i];
-    Require(std::isfinite(p.twa_rad) && p.twa_rad > 0 && p.twa_rad <= units::kPi + 1e-9, path, tws_ms,
+    Require(std::isfinite(p.twa_rad) && p.twa_rad > 0 && p.twa_rad <= units::kPi + 1e-9, path,
+            tws_ms,
             "true wind angle " + FormatNumber(Degrees(p.twa_rad)) + " deg — expected (0, 180]");
     Require(std::isfinite(p.speed_ms) && p.speed_ms > 0, path, tws_ms,
             "boat speed " + FormatNumber(units::MsToKnots(p.speed_ms)) + " kt at " +
@@ -63,7 +64,8 @@ std::vector<SpeedPoint> WithOptima(std::vector<SpeedPoint> points, const VmgPoin
                                    const VmgPoint& run, const std::string& beat_sails,
                                    const std::string& run_sails) {
   std::erase_if(points, [&](const SpeedPoint& p) {
-    return std::abs(p.twa_rad - beat.twa_rad) < kYieldRad || std::abs(p.twa_rad - run.twa_rad) < kYieldRad;
+    return std::abs(p.twa_rad - beat.twa_rad) < kYieldRad ||
+           std::abs(p.twa_rad - run.twa_rad) < kYieldRad;
   });
   points.push_back({beat.twa_rad, beat.speed_ms, beat_sails});
   points.push_back({run.twa_rad, run.speed_ms, run_sails});
@@ -73,9 +75,9 @@ std::vector<SpeedPoint> WithOptima(std::vector<SpeedPoint> points, const VmgPoin
 }
 
 // Checks one wind's optima and points, puts the optima in, adds the wind.
-void AddWind(SailingPolar* out, const std::string& path, double tws_ms, std::vector<SpeedPoint> points,
-             const VmgPoint& beat, const VmgPoint& run, const std::string& beat_sails = "",
-             const std::string& run_sails = "") {
+void AddWind(SailingPolar* out, const std::string& path, double tws_ms,
+             std::vector<SpeedPoint> points, const VmgPoint& beat, const VmgPoint& run,
+             const std::string& beat_sails = "", const std::string& run_sails = "") {
   CheckOptimum(beat, "beat", path, tws_ms);
   CheckOptimum(run, "run", path, tws_ms);
   points = WithOptima(std::move(points), beat, run, beat_sails, run_sails);
@@ -220,11 +222,13 @@ SailingPolar SailingPolarOf(const orc::v1::Polar& polar, const orc::v1::RatingRu
   SailingPolar out;
   out.label = FolderName(path) + " (VPP)";
   out.source = PolarSource::kVelocityPrediction;
-  out.description = "velocity prediction (polar.pb): the best speed of every sail configuration, "
-                    "before Dynamic Allowance, non-manual power and RS";
+  out.description =
+      "velocity prediction (polar.pb): the best speed of every sail configuration, "
+      "before Dynamic Allowance, non-manual power and RS";
   for (const auto& wind : polar.winds()) {
-    AddWind(&out, path, wind.tws_ms(), VppPoints(polar, wind), OptimumOf(wind.beat()), OptimumOf(wind.run()),
-            SailsOf(polar, wind.beat().configuration()), SailsOf(polar, wind.run().configuration()));
+    AddWind(&out, path, wind.tws_ms(), VppPoints(polar, wind), OptimumOf(wind.beat()),
+            OptimumOf(wind.run()), SailsOf(polar, wind.beat().configuration()),
+            SailsOf(polar, wind.run().configuration()));
   }
   if (out.winds.empty()) throw InputError(path + ": no winds — expected a solved polar");
   CoursesOf(rules, &out);
@@ -236,19 +240,21 @@ SailingPolar SailingPolarOf(const orc::v1::Rated& rated, const orc::v1::RatingRu
   SailingPolar out;
   out.label = FolderName(path) + " (rated)";
   out.source = PolarSource::kRated;
-  out.description = "rated polar (rated.pb): the VPP's speeds after Dynamic Allowance, "
-                    "non-manual power and RS";
+  out.description =
+      "rated polar (rated.pb): the VPP's speeds after Dynamic Allowance, "
+      "non-manual power and RS";
   for (const auto& wind : rated.winds()) {
     std::vector<SpeedPoint> points;
     for (int i = 0; i < wind.twa_rad_size() && i < wind.speed_ms_size(); ++i) {
       points.push_back({wind.twa_rad(i), wind.speed_ms(i), ""});
     }
-    AddWind(&out, path, wind.tws_ms(), std::move(points), {wind.beat_twa_rad(), wind.beat_speed_ms()},
-            {wind.run_twa_rad(), wind.run_speed_ms()});
+    AddWind(&out, path, wind.tws_ms(), std::move(points),
+            {wind.beat_twa_rad(), wind.beat_speed_ms()}, {wind.run_twa_rad(), wind.run_speed_ms()});
   }
   if (out.winds.empty()) throw InputError(path + ": no winds — expected a rated polar");
   CoursesOf(rules, &out);
-  if (out.allowances.wind_speed_kt_size()) out.scoring.set_gph_s_per_nm(rating::GphOfRated(rules, rated));
+  if (out.allowances.wind_speed_kt_size())
+    out.scoring.set_gph_s_per_nm(rating::GphOfRated(rules, rated));
   return out;
 }
 
@@ -272,8 +278,8 @@ SailingPolar SailingPolarOf(const orc::v1::Certificate& c, const std::string& pa
   const orc::v1::TimeAllowances& t = c.allowances();
   for (int i = 0; i < t.wind_speed_kt_size(); ++i) {
     const double tws_ms = units::KnotsToMs(t.wind_speed_kt(i));
-    Require(i < t.beat_angle_deg_size() && i < t.beat_s_per_nm_size() && i < t.gybe_angle_deg_size() &&
-                i < t.run_s_per_nm_size(),
+    Require(i < t.beat_angle_deg_size() && i < t.beat_s_per_nm_size() &&
+                i < t.gybe_angle_deg_size() && i < t.run_s_per_nm_size(),
             path, tws_ms, "the table lacks this wind's beat or run — expected one per wind speed");
     std::vector<SpeedPoint> points;
     const orc::v1::PolarCurve* curve = nullptr;
@@ -289,26 +295,33 @@ SailingPolar SailingPolarOf(const orc::v1::Certificate& c, const std::string& pa
       const double last = points.empty() ? 0 : points.back().twa_rad;
       for (const SpeedPoint& p : PublishedPoints(t, i)) {
         if (p.twa_rad < last - kYieldRad) continue;
-        std::erase_if(points,
-                      [&](const SpeedPoint& q) { return std::abs(q.twa_rad - p.twa_rad) < kYieldRad; });
+        std::erase_if(points, [&](const SpeedPoint& q) {
+          return std::abs(q.twa_rad - p.twa_rad) < kYieldRad;
+        });
         points.push_back(p);
       }
     } else {
       points = PublishedPoints(t, i);
     }
-    AddWind(&out, path, tws_ms, std::move(points), TableOptimum(t.beat_angle_deg(i), t.beat_s_per_nm(i)),
+    AddWind(&out, path, tws_ms, std::move(points),
+            TableOptimum(t.beat_angle_deg(i), t.beat_s_per_nm(i)),
             TableOptimum(t.gybe_angle_deg(i), t.run_s_per_nm(i)));
   }
-  if (out.winds.empty()) throw InputError(path + ": no wind speeds — expected a table of time allowances");
+  if (out.winds.empty())
+    throw InputError(path + ": no wind speeds — expected a table of time allowances");
   return out;
 }
 
 SailingPolar ReadSailingPolar(const std::string& path, const orc::v1::RatingRules& rules) {
-  const std::unique_ptr<google::protobuf::Message> file = io::ReadStageOf(
-      path, {orc::v1::Certificate::descriptor(), orc::v1::Rated::descriptor(), orc::v1::Polar::descriptor()});
-  if (const auto* c = dynamic_cast<const orc::v1::Certificate*>(file.get())) return SailingPolarOf(*c, path);
-  if (const auto* r = dynamic_cast<const orc::v1::Rated*>(file.get())) return SailingPolarOf(*r, rules, path);
-  if (const auto* p = dynamic_cast<const orc::v1::Polar*>(file.get())) return SailingPolarOf(*p, rules, path);
+  const std::unique_ptr<google::protobuf::Message> file =
+      io::ReadStageOf(path, {orc::v1::Certificate::descriptor(), orc::v1::Rated::descriptor(),
+                             orc::v1::Polar::descriptor()});
+  if (const auto* c = dynamic_cast<const orc::v1::Certificate*>(file.get()))
+    return SailingPolarOf(*c, path);
+  if (const auto* r = dynamic_cast<const orc::v1::Rated*>(file.get()))
+    return SailingPolarOf(*r, rules, path);
+  if (const auto* p = dynamic_cast<const orc::v1::Polar*>(file.get()))
+    return SailingPolarOf(*p, rules, path);
   throw InternalError("ReadStageOf returned " + std::string(file->GetDescriptor()->full_name()));
 }
 

@@ -86,9 +86,9 @@ enum class PolarSource {
 };
 
 struct SailingPolar {
-  std::string label;      // the yacht's name and sail number, or the folder's name
+  std::string label;  // the yacht's name and sail number, or the folder's name
   PolarSource source = PolarSource::kVelocityPrediction;
-  std::string description;  // one line: what the speeds are and where they are from
+  std::string description;       // one line: what the speeds are and where they are from
   std::vector<WindCurve> winds;  // increasing wind speed
   // Table 8.2 at the certificate's wind speeds: the certificate's own, or
   // computed from the polar with the rules' courses (polar.pb, rated.pb;

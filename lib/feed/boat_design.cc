@@ -59,9 +59,10 @@ void DesignRig(const BoatTargets& t, Division division, int age_year, orc::v1::B
   // measured area (footnote 6 of 5.2.1) is P E (1 + 2 MQW + 2 MHW + 1.5 MTW
   // + MUW + 0.5 MHB) / 8 with the girths in units of E.
   const double aspect = division == orc::v1::DIVISION_SPORTBOAT ? 2.8 : racing ? 3.1 : 2.9;
-  const std::array<double, 5> g = racing && modern ? std::array<double, 5>{0.88, 0.71, 0.50, 0.32, 0.14}
-                                  : modern         ? std::array<double, 5>{0.87, 0.68, 0.44, 0.26, 0.08}
-                                                   : std::array<double, 5>{0.86, 0.66, 0.40, 0.22, 0.04};
+  const std::array<double, 5> g = racing && modern
+                                      ? std::array<double, 5>{0.88, 0.71, 0.50, 0.32, 0.14}
+                                  : modern ? std::array<double, 5>{0.87, 0.68, 0.44, 0.26, 0.08}
+                                           : std::array<double, 5>{0.86, 0.66, 0.40, 0.22, 0.04};
   const double k = (1 + 2 * g[0] + 2 * g[1] + 1.5 * g[2] + g[3] + 0.5 * g[4]) / 8;
   const double p = std::sqrt(t.area_main_m2 * aspect / k), e = p / aspect;
   const double bas = (racing ? 0.075 : 0.09) * p;
@@ -81,7 +82,9 @@ void DesignRig(const BoatTargets& t, Division division, int age_year, orc::v1::B
   // Foretriangle: masthead on older cruiser-racers, fractional otherwise.
   const bool masthead = cruiser && age_year < 1990;
   const double ig = (masthead ? 1.03 : 0.87) * (p + bas);
-  const double isp = t.area_asymmetric_m2 > 0 ? std::max(ig, 0.99 * (p + bas)) : masthead ? ig : 1.04 * ig;
+  const double isp = t.area_asymmetric_m2 > 0 ? std::max(ig, 0.99 * (p + bas))
+                     : masthead               ? ig
+                                              : 1.04 * ig;
   // Jib: girths as fractions of HLP (HQW 3/4, HHW 1/2, HTW 1/4, HUW 1/8, HHB
   // 1/50), so that eq 5.8 gives 0.1125 HLU HLP 4.455; genoas of 145 % on
   // older cruiser-racers, jibs of 100 % otherwise; J within 22-45 % of IG.
@@ -229,9 +232,10 @@ BoatDesign DesignFromCertificate(const orc::v1::Certificate& c) {
                       " m — expected 60 % to 105 % of LOA");
   }
   if (!(t.draft_m > 0.06 * t.loa_m && t.draft_m < 0.4 * t.loa_m)) {
-    throw RecordError("draft " + FormatNumber(t.draft_m) + " m with LOA " + FormatNumber(t.loa_m) +
-                      " m — a centreboard or lifting keel the feed has no data for (expected 6 % to "
-                      "40 % of LOA for a fixed keel)");
+    throw RecordError(
+        "draft " + FormatNumber(t.draft_m) + " m with LOA " + FormatNumber(t.loa_m) +
+        " m — a centreboard or lifting keel the feed has no data for (expected 6 % to "
+        "40 % of LOA for a fixed keel)");
   }
 
   const Division division = DivisionOf(id.division(), &d.notes);
@@ -282,8 +286,8 @@ BoatDesign DesignFromCertificate(const orc::v1::Certificate& c) {
   bi->set_offset_file("boat.off");
   b.mutable_afloat()->set_water_density_kgm3(units::kSeaWaterDensity);
   const double index = c.data().stability_index();
-  t.lps_rad = units::Radians(index > 0 ? std::clamp(index, 95.0, 150.0)
-                             : division == orc::v1::DIVISION_RACER     ? 116.0
+  t.lps_rad = units::Radians(index > 0                             ? std::clamp(index, 95.0, 150.0)
+                             : division == orc::v1::DIVISION_RACER ? 116.0
                              : division == orc::v1::DIVISION_SPORTBOAT ? 105.0
                                                                        : 120.0);
   SetIncliningTest(t, TypicalGm(t, division), &b);

@@ -16,8 +16,8 @@ struct BoatTargets {
   double imsl_m = 0;
   double max_beam_m = 0;
   double draft_m = 0;
-  double displacement_kg = 0;     // measurement trim
-  double wetted_surface_m2 = 0;   // hull and appendages, sailing trim
+  double displacement_kg = 0;    // measurement trim
+  double wetted_surface_m2 = 0;  // hull and appendages, sailing trim
   double area_main_m2 = 0;
   double area_jib_m2 = 0;
   double area_symmetric_m2 = 0;   // 0: none

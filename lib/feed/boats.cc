@@ -53,27 +53,29 @@ struct Measured {
   BoatTargets values;
   orc::v1::Lpp lpp;
   std::vector<std::string> warnings;  // lpp's and riganal's on the boat as written
-  double mdl_max_m = 0;  // eq 5.31: a larger mast section adds to the mainsail girths
+  double mdl_max_m = 0;               // eq 5.31: a larger mast section adds to the mainsail girths
 };
 
 // The boat file as written: the design, its freeboards on the hull built,
 // where it came from, and a header saying so.
 std::string BoatText(const orc::v1::Boat& boat, const MadeBoat& made, const std::string& name) {
-  std::string text = "# " + name + ": derived from ORC certificate RefNo " + made.ref_no + " of " +
-                     BaseName(made.source) + " (line " + std::to_string(made.line) +
-                     ") by orcfeed boats.\n"
-                     "# Not measured: the hull (boat.off) is hullgen's and the rig and sails are\n"
-                     "# chosen so that lpp and riganal reproduce the certificate's published data\n"
-                     "# (published.pb beside this file). Field meanings: pipelines/example-boat.txtpb.\n";
+  std::string text =
+      "# " + name + ": derived from ORC certificate RefNo " + made.ref_no + " of " +
+      BaseName(made.source) + " (line " + std::to_string(made.line) +
+      ") by orcfeed boats.\n"
+      "# Not measured: the hull (boat.off) is hullgen's and the rig and sails are\n"
+      "# chosen so that lpp and riganal reproduce the certificate's published data\n"
+      "# (published.pb beside this file). Field meanings: pipelines/example-boat.txtpb.\n";
   for (const std::string& note : made.notes) text += "# Note: " + note + "\n";
   return text + io::Serialize(boat, io::Format::kText);
 }
 
-Measured Measure(const orc::v1::Hull& hull, const std::string& boat_path, const rules::LoadedRules& rules,
-                 const lpp::LppOptions& options) {
+Measured Measure(const orc::v1::Hull& hull, const std::string& boat_path,
+                 const rules::LoadedRules& rules, const lpp::LppOptions& options) {
   const boat::LoadedBoat loaded = boat::ReadBoat(boat_path, rules.rules);
   const lpp::SailAreas areas = rig::InventoryAreasOf(loaded.boat, rules.rules.rig());
-  const lpp::LppInputs inputs = lpp::InputsFromBoat(loaded.boat, areas, boat_path, rules.rules.lpp());
+  const lpp::LppInputs inputs =
+      lpp::InputsFromBoat(loaded.boat, areas, boat_path, rules.rules.lpp());
   Measured m;
   lpp::LppResult lpp_result = lpp::RunLpp(hull, "boat.off", inputs, options, rules.rules.lpp());
   m.lpp = std::move(lpp_result.lpp);
@@ -84,11 +86,11 @@ Measured Measure(const orc::v1::Hull& hull, const std::string& boat_path, const 
   v.imsl_m = m.lpp.sailing_trim().lengths().imsl_m();
   v.draft_m = m.lpp.measurement_trim().tmax_m();
   v.displacement_kg = m.lpp.measurement_trim().displacement_kg();
-  v.wetted_surface_m2 =
-      m.lpp.sailing_trim().wetted_area_canoe_m2() + m.lpp.sailing_trim().wetted_area_appendages_m2();
+  v.wetted_surface_m2 = m.lpp.sailing_trim().wetted_area_canoe_m2() +
+                        m.lpp.sailing_trim().wetted_area_appendages_m2();
   v.lps_rad = m.lpp.stability().lps_rad();
-  const rig::RiganalResult r =
-      rig::RunRiganal(rig::RiganalOptions(), loaded.boat, rig::HullInputsFromLpp(m.lpp), rules.rules.rig());
+  const rig::RiganalResult r = rig::RunRiganal(rig::RiganalOptions(), loaded.boat,
+                                               rig::HullInputsFromLpp(m.lpp), rules.rules.rig());
   m.mdl_max_m = r.rig.mainsail().mdl_max_m();
   m.warnings.insert(m.warnings.end(), r.warnings.begin(), r.warnings.end());
   const auto& rated = r.rig.rated_areas();
@@ -112,7 +114,6 @@ bool SameBytes(const std::string& path, const std::string& bytes) {
   return old == bytes;
 }
 
-
 }  // namespace
 
 bool BoatsOptions::IsValid(std::string* why) const {
@@ -129,8 +130,8 @@ bool BoatsOptions::IsValid(std::string* why) const {
   return problem.empty();
 }
 
-MadeBoat MakeBoat(const FeedCertificate& c, const BoatsOptions& options, const rules::LoadedRules& rules,
-                  const std::string& work_dir) {
+MadeBoat MakeBoat(const FeedCertificate& c, const BoatsOptions& options,
+                  const rules::LoadedRules& rules, const std::string& work_dir) {
   MadeBoat made;
   made.ref_no = c.certificate.identity().ref_no();
   made.source = c.source;
@@ -182,7 +183,8 @@ MadeBoat MakeBoat(const FeedCertificate& c, const BoatsOptions& options, const r
     o.wetted_surface_m2 = wetted;
     if (o.keel != offsets::KeelType::kNone) {
       o.keel_root_chord_m = std::min(0.45 * o.lwl_m, keel_scale * *typical.keel_root_chord_m);
-      o.keel_tip_chord_m = *o.keel_root_chord_m * (*typical.keel_tip_chord_m / *typical.keel_root_chord_m);
+      o.keel_tip_chord_m =
+          *o.keel_root_chord_m * (*typical.keel_tip_chord_m / *typical.keel_root_chord_m);
       o.keel_x_m.reset();
     }
     std::string why;
@@ -209,7 +211,8 @@ MadeBoat MakeBoat(const FeedCertificate& c, const BoatsOptions& options, const r
       throw RecordError(std::string("lpp or riganal rejects the synthesized boat: ") + e.what());
     }
     const BoatTargets& a = m.values;
-    const double e_l = Relative(a.imsl_m, t.imsl_m), e_d = Relative(a.displacement_kg, t.displacement_kg),
+    const double e_l = Relative(a.imsl_m, t.imsl_m),
+                 e_d = Relative(a.displacement_kg, t.displacement_kg),
                  e_w = Relative(a.wetted_surface_m2, t.wetted_surface_m2);
     // A mast section beyond eq 5.31's limit would enlarge the rated
     // mainsail: keep it just inside (the limit grows with RM@25, so it is
@@ -225,7 +228,8 @@ MadeBoat MakeBoat(const FeedCertificate& c, const BoatsOptions& options, const r
       rig->set_mdt2_m(std::round(rig->mdt2_m() * scale * 1000) / 1000);
     }
     const double e_s = a.lps_rad - t.lps_rad;
-    const bool done = mast_fits && std::fabs(e_s) < units::Radians(2) && std::fabs(e_l) < options.length_tolerance &&
+    const bool done = mast_fits && std::fabs(e_s) < units::Radians(2) &&
+                      std::fabs(e_l) < options.length_tolerance &&
                       std::fabs(e_d) < options.displacement_tolerance &&
                       std::fabs(e_w) < options.wetted_surface_tolerance;
     if (done || made.iterations >= options.max_iterations) break;
@@ -254,8 +258,8 @@ MadeBoat MakeBoat(const FeedCertificate& c, const BoatsOptions& options, const r
       // difference (its wetted surface is about twice its lateral area).
       const double appendages = m.lpp.sailing_trim().wetted_area_appendages_m2();
       const double keel_share = std::max(0.5 * appendages, 0.05 * t.wetted_surface_m2);
-      keel_scale = std::clamp(keel_scale * (1 + (t.wetted_surface_m2 - a.wetted_surface_m2) / keel_share),
-                              0.4, 3.0);
+      keel_scale = std::clamp(
+          keel_scale * (1 + (t.wetted_surface_m2 - a.wetted_surface_m2) / keel_share), 0.4, 3.0);
     }
   }
   std::remove(boat_path.c_str());
@@ -268,14 +272,18 @@ MadeBoat MakeBoat(const FeedCertificate& c, const BoatsOptions& options, const r
   }
   const bool warned = !m.warnings.empty();
   if (made.iterations >= options.max_iterations) {
-    made.notes.push_back("fit stopped after " + std::to_string(made.iterations) + " hulls: IMS L " +
-                         FormatNumber(std::round(1e4 * Relative(made.achieved.imsl_m, t.imsl_m)) / 100) +
-                         " %, displacement " +
-                         FormatNumber(std::round(1e4 * Relative(made.achieved.displacement_kg, t.displacement_kg)) / 100) +
-                         " %, wetted surface " +
-                         FormatNumber(std::round(1e4 * Relative(made.achieved.wetted_surface_m2, t.wetted_surface_m2)) / 100) +
-                         " % off the certificate, LPS " +
-                         FormatFixed(units::Degrees(made.achieved.lps_rad - t.lps_rad), 1) + " deg off its target");
+    made.notes.push_back(
+        "fit stopped after " + std::to_string(made.iterations) + " hulls: IMS L " +
+        FormatNumber(std::round(1e4 * Relative(made.achieved.imsl_m, t.imsl_m)) / 100) +
+        " %, displacement " +
+        FormatNumber(std::round(1e4 * Relative(made.achieved.displacement_kg, t.displacement_kg)) /
+                     100) +
+        " %, wetted surface " +
+        FormatNumber(
+            std::round(1e4 * Relative(made.achieved.wetted_surface_m2, t.wetted_surface_m2)) /
+            100) +
+        " % off the certificate, LPS " +
+        FormatFixed(units::Degrees(made.achieved.lps_rad - t.lps_rad), 1) + " deg off its target");
     made.boat_text = BoatText(boat, made, boat.identity().name());
   } else if (!hull_note.empty() || warned) {
     made.boat_text = BoatText(boat, made, boat.identity().name());
@@ -343,7 +351,8 @@ BoatsResult RunBoats(const std::vector<std::string>& feeds, const BoatsOptions& 
     }
   };
   std::vector<std::thread> threads;
-  for (int j = 1; j < std::min<int>(options.jobs, int(chosen.size())); ++j) threads.emplace_back(work);
+  for (int j = 1; j < std::min<int>(options.jobs, int(chosen.size())); ++j)
+    threads.emplace_back(work);
   work();
   for (auto& th : threads) th.join();
   for (size_t i = 0; i < chosen.size(); ++i) {
@@ -363,16 +372,22 @@ std::string FitTable(const std::vector<MadeBoat>& boats) {
       "ref_no,feed,line,iterations,"
       "loa_m,loa_fit_m,imsl_m,imsl_fit_m,mb_m,mb_fit_m,draft_m,draft_fit_m,"
       "displacement_kg,displacement_fit_kg,wss_m2,wss_fit_m2,"
-      "main_m2,main_fit_m2,jib_m2,jib_fit_m2,sym_m2,sym_fit_m2,asym_m2,asym_fit_m2,lps_deg,lps_fit_deg\n";
+      "main_m2,main_fit_m2,jib_m2,jib_fit_m2,sym_m2,sym_fit_m2,asym_m2,asym_fit_m2,lps_deg,lps_fit_"
+      "deg\n";
   for (const MadeBoat& b : boats) {
     const BoatTargets &t = b.target, &a = b.achieved;
     out += b.ref_no + "," + BaseName(b.source) + "," + std::to_string(b.line) + "," +
            std::to_string(b.iterations);
     for (auto [target, achieved, decimals] :
-         {std::tuple{t.loa_m, a.loa_m, 4}, {t.imsl_m, a.imsl_m, 4}, {t.max_beam_m, a.max_beam_m, 4},
-          {t.draft_m, a.draft_m, 4}, {t.displacement_kg, a.displacement_kg, 1},
-          {t.wetted_surface_m2, a.wetted_surface_m2, 3}, {t.area_main_m2, a.area_main_m2, 3},
-          {t.area_jib_m2, a.area_jib_m2, 3}, {t.area_symmetric_m2, a.area_symmetric_m2, 3},
+         {std::tuple{t.loa_m, a.loa_m, 4},
+          {t.imsl_m, a.imsl_m, 4},
+          {t.max_beam_m, a.max_beam_m, 4},
+          {t.draft_m, a.draft_m, 4},
+          {t.displacement_kg, a.displacement_kg, 1},
+          {t.wetted_surface_m2, a.wetted_surface_m2, 3},
+          {t.area_main_m2, a.area_main_m2, 3},
+          {t.area_jib_m2, a.area_jib_m2, 3},
+          {t.area_symmetric_m2, a.area_symmetric_m2, 3},
           {t.area_asymmetric_m2, a.area_asymmetric_m2, 3},
           {units::Degrees(t.lps_rad), units::Degrees(a.lps_rad), 1}}) {
       for (double v : {target, achieved}) {
@@ -408,7 +423,8 @@ void WriteFleet(const BoatsResult& result, const std::string& fleet_dir) {
     }
   }
   const std::string table = FitTable(result.boats);
-  if (!SameBytes(fleet_dir + "/boats.csv", table)) io::WriteFileAtomic(fleet_dir + "/boats.csv", table);
+  if (!SameBytes(fleet_dir + "/boats.csv", table))
+    io::WriteFileAtomic(fleet_dir + "/boats.csv", table);
   std::string left;
   for (const BadRecord& b : result.left_out) left += b.Describe() + "\n";
   const std::string left_path = fleet_dir + "/left-out.txt";

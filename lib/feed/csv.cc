@@ -50,8 +50,9 @@ std::vector<CsvRow> ParseCsv(std::string_view text, const std::string& path) {
       ++line;
       row.line = line;
     } else if (after_quote) {
-      throw InputError(path, line, "text after a closing quote in a CSV field — expected a comma "
-                                   "or the end of the line");
+      throw InputError(path, line,
+                       "text after a closing quote in a CSV field — expected a comma "
+                       "or the end of the line");
     } else if (c == '"' && field.empty()) {
       quoted = true;
       any = true;

@@ -21,15 +21,14 @@ using orc::v1::Certificate;
 const std::set<std::string> kIgnored = {"ADRS1", "ADRS2"};
 
 struct AllowanceColumns {
-  std::string prefix;       // CSV header before the wind speed
-  std::string field;        // the row it fills, by feed name
+  std::string prefix;  // CSV header before the wind speed
+  std::string field;   // the row it fills, by feed name
 };
 
 // The allowance rows in CSV, by header prefix; angles come from the rules.
 std::vector<AllowanceColumns> Columns(const orc::v1::RatingRules& rules) {
-  std::vector<AllowanceColumns> columns = {{"UP", "Beat"},      {"UA", "BeatAngle"},
-                                           {"D", "Run"},        {"DA", "GybeAngle"},
-                                           {"WL", "WL"},        {"CR", "CR"},
+  std::vector<AllowanceColumns> columns = {{"UP", "Beat"},      {"UA", "BeatAngle"}, {"D", "Run"},
+                                           {"DA", "GybeAngle"}, {"WL", "WL"},        {"CR", "CR"},
                                            {"OC", "OC"}};
   for (double a : rules.fixed_angles_deg()) {
     columns.push_back({rating::NameWithNumber("R", a), rating::NameWithNumber("R", a)});
@@ -43,8 +42,9 @@ class Header {
     for (size_t i = 0; i < row.fields.size(); ++i) {
       const std::string name(Trim(row.fields[i]));
       if (!index_.emplace(name, i).second) {
-        throw InputError(path, row.line, "CSV header " + Quote(name) +
-                                             " appears twice — expected unique column names");
+        throw InputError(
+            path, row.line,
+            "CSV header " + Quote(name) + " appears twice — expected unique column names");
       }
       names_.push_back(name);
     }
@@ -132,7 +132,8 @@ FeedContents ReadCsvFeed(const io::LoadedFile& file, const orc::v1::RatingRules&
     }
   }
   if (!header.Find("ReferenceNo")) {
-    throw InputError(file.path, rows[0].line, "no column \"ReferenceNo\" — expected ORC's CSV feed");
+    throw InputError(file.path, rows[0].line,
+                     "no column \"ReferenceNo\" — expected ORC's CSV feed");
   }
   FeedContents contents;
   for (size_t r = 1; r < rows.size(); ++r) {

@@ -37,18 +37,27 @@ std::string IsoDate(const std::string& text) {
   return text;
 }
 
-#define TEXT(json, csv, need, field) \
-  {json, csv, Type::kText, Need::need, \
-   [](Certificate& c, const std::string& v) { c.mutable_identity()->set_##field(v); }, nullptr}
-#define WHOLE(json, csv, need, field) \
-  {json, csv, Type::kWhole, Need::need, nullptr, \
-   [](Certificate& c, double v) { c.mutable_identity()->set_##field(int(v)); }}
-#define DATA(json, csv, need, field) \
-  {json, csv, Type::kNumber, Need::need, nullptr, \
-   [](Certificate& c, double v) { c.mutable_data()->set_##field(v); }}
-#define SCORE(json, csv, path) \
-  {json, csv, Type::kNumber, Need::kRequired, nullptr, \
-   [](Certificate& c, double v) { c.mutable_scoring()->path(v); }}
+#define TEXT(json, csv, need, field)                                                        \
+  {                                                                                         \
+    json, csv, Type::kText, Need::need,                                                     \
+        [](Certificate& c, const std::string& v) { c.mutable_identity()->set_##field(v); }, \
+        nullptr                                                                             \
+  }
+#define WHOLE(json, csv, need, field)                                               \
+  {                                                                                 \
+    json, csv, Type::kWhole, Need::need, nullptr,                                   \
+        [](Certificate& c, double v) { c.mutable_identity()->set_##field(int(v)); } \
+  }
+#define DATA(json, csv, need, field)                                       \
+  {                                                                        \
+    json, csv, Type::kNumber, Need::need, nullptr,                         \
+        [](Certificate& c, double v) { c.mutable_data()->set_##field(v); } \
+  }
+#define SCORE(json, csv, path)                                         \
+  {                                                                    \
+    json, csv, Type::kNumber, Need::kRequired, nullptr,                \
+        [](Certificate& c, double v) { c.mutable_scoring()->path(v); } \
+  }
 
 const Scalar kScalars[] = {
     TEXT("RefNo", "ReferenceNo", kRequired, ref_no),
@@ -102,7 +111,8 @@ const Scalar kScalars[] = {
     SCORE("TND_Offshore_Low", "OTDLOW", mutable_triple_offshore()->mutable_low()->set_tod_s_per_nm),
     SCORE("TND_Offshore_Medium", "OTDMED",
           mutable_triple_offshore()->mutable_medium()->set_tod_s_per_nm),
-    SCORE("TND_Offshore_High", "OTDHIG", mutable_triple_offshore()->mutable_high()->set_tod_s_per_nm),
+    SCORE("TND_Offshore_High", "OTDHIG",
+          mutable_triple_offshore()->mutable_high()->set_tod_s_per_nm),
     SCORE("TN_Offshore_Low", "OTNLOW", mutable_triple_offshore()->mutable_low()->set_tot),
     SCORE("TN_Offshore_Medium", "OTNMED", mutable_triple_offshore()->mutable_medium()->set_tot),
     SCORE("TN_Offshore_High", "OTNHIG", mutable_triple_offshore()->mutable_high()->set_tot),
@@ -163,11 +173,10 @@ void FillScalars(FeedFormat format, const Lookup& lookup, Certificate* certifica
                        (value.kind == FeedValue::Kind::kText && Trim(value.text).empty());
     if (empty) {
       if (s.need == Need::kRequired) {
-        throw RecordError("field " + std::string(name) + ": " +
-                          (value.kind == FeedValue::Kind::kText ? std::string("empty")
-                                                                : DescribeValue(value)) +
-                          " — expected " +
-                          (s.type == Type::kText ? "text" : "a number"));
+        throw RecordError(
+            "field " + std::string(name) + ": " +
+            (value.kind == FeedValue::Kind::kText ? std::string("empty") : DescribeValue(value)) +
+            " — expected " + (s.type == Type::kText ? "text" : "a number"));
       }
       continue;
     }

@@ -60,8 +60,7 @@ std::vector<int> RmsRecordLines(std::string_view text) {
         if (!stack.empty()) stack.pop_back();
         if (rms_depth != 0 && stack.size() < rms_depth) rms_depth = 0;
         break;
-      default:
-        break;
+      default: break;
     }
   }
   return lines;
@@ -171,15 +170,16 @@ std::map<std::string, OptionInfo> ScoringOptions(const pb::Struct& root) {
 Certificate ReadRecord(const pb::Struct& record, const orc::v1::RatingRules& rules,
                        const std::map<std::string, OptionInfo>& options) {
   const pb::Value* metric_value = Field(record, "metric");
-  if (metric_value != nullptr && !(metric_value->kind_case() == pb::Value::kBoolValue &&
-                                   metric_value->bool_value())) {
-    throw RecordError("field metric: not true — expected a metric record (lengths in m, "
-                      "areas in m2, masses in kg)");
+  if (metric_value != nullptr &&
+      !(metric_value->kind_case() == pb::Value::kBoolValue && metric_value->bool_value())) {
+    throw RecordError(
+        "field metric: not true — expected a metric record (lengths in m, "
+        "areas in m2, masses in kg)");
   }
   Certificate c;
   c.set_source(orc::v1::CERTIFICATE_SOURCE_ORC_FEED);
-  FillScalars(FeedFormat::kJson, [&](std::string_view name) { return ValueOf(Field(record, name)); },
-              &c);
+  FillScalars(
+      FeedFormat::kJson, [&](std::string_view name) { return ValueOf(Field(record, name)); }, &c);
   ReadAllowances(record, rules, &c);
   // Every other numeric field is a national scoring option, kept in name order.
   std::vector<std::string> names;
@@ -213,8 +213,9 @@ FeedContents ReadJsonFeed(const io::LoadedFile& file, const orc::v1::RatingRules
   }
   const pb::Value* rms = Field(root, "rms");
   if (rms == nullptr || rms->kind_case() != pb::Value::kListValue) {
-    throw InputError(file.path, 1, "no rms array — expected ORC's rating-data feed (an object "
-                                   "whose rms array holds one object per certificate)");
+    throw InputError(file.path, 1,
+                     "no rms array — expected ORC's rating-data feed (an object "
+                     "whose rms array holds one object per certificate)");
   }
   std::vector<int> lines = RmsRecordLines(file.bytes);
   const auto options = ScoringOptions(root);
@@ -225,8 +226,7 @@ FeedContents ReadJsonFeed(const io::LoadedFile& file, const orc::v1::RatingRules
     std::string ref_no;
     try {
       if (records[i].kind_case() != pb::Value::kStructValue) {
-        throw RecordError("is " + DescribeValue(ValueOf(&records[i])) +
-                          " — expected an object");
+        throw RecordError("is " + DescribeValue(ValueOf(&records[i])) + " — expected an object");
       }
       FeedValue ref = ValueOf(Field(records[i].struct_value(), "RefNo"));
       if (ref.kind == FeedValue::Kind::kText) ref_no = ref.text;

@@ -28,9 +28,10 @@ constexpr double kSlack = 1e-9;  // floating-point noise on top of the rounding 
 double InputHalfWidth(const RatingRules& rules, const rating::Column& column, double tws_kt) {
   const double half = rules.rounding().allowance_s_per_nm() / 2;
   using Kind = rating::Column::Kind;
-  const orc::v1::CourseRule* course = column.kind == Kind::kWindwardLeeward ? &rules.windward_leeward()
-                                      : column.kind == Kind::kCoastal      ? &rules.coastal()
-                                                                           : nullptr;
+  const orc::v1::CourseRule* course = column.kind == Kind::kWindwardLeeward
+                                          ? &rules.windward_leeward()
+                                      : column.kind == Kind::kCoastal ? &rules.coastal()
+                                                                      : nullptr;
   if (course == nullptr) return half;
   double sum = 0;
   for (const auto& at : course->at()) {
@@ -40,7 +41,8 @@ double InputHalfWidth(const RatingRules& rules, const rating::Column& column, do
   return sum;
 }
 
-double TermsHalfWidth(const RatingRules& rules, const pb::RepeatedPtrField<orc::v1::AllowanceTerm>& terms) {
+double TermsHalfWidth(const RatingRules& rules,
+                      const pb::RepeatedPtrField<orc::v1::AllowanceTerm>& terms) {
   double sum = 0;
   for (const auto& term : terms) {
     sum += std::abs(term.weight()) *
@@ -62,9 +64,9 @@ void AddNumber(const RatingRules& rules, const std::string& tod_field, const std
   out->push_back(ScalarComparison(tod_field, published.tod_s_per_nm(), tod,
                                   u + rules.rounding().allowance_s_per_nm() / 2 + kSlack));
   // ToT is published from the unrounded ToD: only the inputs' rounding carries.
-  out->push_back(ScalarComparison(tot_field, published.tot(), computed.tot(),
-                                  rules.tot_numerator_s_per_nm() / (tod * tod) * u +
-                                      rules.rounding().tot() / 2 + kSlack));
+  out->push_back(ScalarComparison(
+      tot_field, published.tot(), computed.tot(),
+      rules.tot_numerator_s_per_nm() / (tod * tod) * u + rules.rounding().tot() / 2 + kSlack));
 }
 
 void AddTriple(const RatingRules& rules, const std::string& where,
@@ -172,7 +174,8 @@ CertificateComparison Recompute(const RatingRules& rules, const Certificate& cer
             p.predominantly_upwind(), s.predominantly_upwind(), &f);
   AddNumber(rules, "Pred_Down_TOD", "Pred_Down_TOT", rules.predominantly_downwind(),
             p.predominantly_downwind(), s.predominantly_downwind(), &f);
-  AddTriple(rules, "Offshore", rules.triple_offshore(), p.triple_offshore(), s.triple_offshore(), &f);
+  AddTriple(rules, "Offshore", rules.triple_offshore(), p.triple_offshore(), s.triple_offshore(),
+            &f);
   AddTriple(rules, "Inshore", rules.triple_inshore(), p.triple_inshore(), s.triple_inshore(), &f);
 
   // CDL: d RL / d Beat = -2 RL / Beat; IMSL is published to the CDL's rounding.
@@ -180,8 +183,8 @@ CertificateComparison Recompute(const RatingRules& rules, const Certificate& cer
                                    rules.cdl().wind_speed_kt());
   const double rl = 2 * s.cdl_m() - certificate.data().imsl_m();
   const double half = rules.rounding().cdl_m() / 2;
-  const double cdl_bound = 0.5 * (half + 2 * rl / beat12 * rules.rounding().allowance_s_per_nm() / 2) +
-                           half + kSlack;
+  const double cdl_bound =
+      0.5 * (half + 2 * rl / beat12 * rules.rounding().allowance_s_per_nm() / 2) + half + kSlack;
   f.push_back(ScalarComparison("CDL", p.cdl_m(), s.cdl_m(), cdl_bound));
   return out;
 }

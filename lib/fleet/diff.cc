@@ -27,7 +27,8 @@ void Rank(std::vector<BoatChange>* boats, bool b_run) {
       const double gx = b_run ? x->b.gph : x->a.gph, gy = b_run ? y->b.gph : y->a.gph;
       return gx < gy;
     });
-    for (size_t i = 0; i < list.size(); ++i) (b_run ? list[i]->rank_b : list[i]->rank_a) = int(i) + 1;
+    for (size_t i = 0; i < list.size(); ++i)
+      (b_run ? list[i]->rank_b : list[i]->rank_a) = int(i) + 1;
   }
 }
 
@@ -65,7 +66,8 @@ FleetDiff BuildDiff(const FleetRun& a, const FleetRun& b) {
         c.change_percent.push_back(PercentChange(q.of(c.b), q.of(c.a)));
       }
       const SpeedGrid grid = SpeedsOf(*ra->computed);
-      WorstCell(grid, SpeedDeltas(grid, SpeedsOf(*rb->computed)), &c.worst_speed_percent, &c.worst_speed_at);
+      WorstCell(grid, SpeedDeltas(grid, SpeedsOf(*rb->computed)), &c.worst_speed_percent,
+                &c.worst_speed_at);
     }
     d.boats.push_back(std::move(c));
   }
@@ -78,7 +80,8 @@ FleetDiff BuildDiff(const FleetRun& a, const FleetRun& b) {
     ++d.in_both;
     d.changed += Changed(c);
     d.rank_changes += c.rank_a != c.rank_b;
-    for (size_t q = 0; q < quantities.size(); ++q) labelled[q].push_back({c.change_percent[q], c.name});
+    for (size_t q = 0; q < quantities.size(); ++q)
+      labelled[q].push_back({c.change_percent[q], c.name});
     speeds.push_back({c.worst_speed_percent, c.name + " " + c.worst_speed_at});
   }
   for (size_t q = 0; q < quantities.size(); ++q) {
@@ -99,28 +102,33 @@ std::string DiffHtml(const FleetDiff& d) {
     only_a += c.in_a && !c.in_b;
     only_b += c.in_b && !c.in_a;
   }
-  h += "<h1>Fleet diff</h1>\n<p class=\"meta\">A " + HtmlEscape(d.a_dir) + ", B " + HtmlEscape(d.b_dir) + ". " +
-       std::to_string(d.in_both) + " boats rated in both runs, " + std::to_string(d.changed) + " of them changed, " +
-       std::to_string(d.rank_changes) + " with another rank in their division; " + std::to_string(only_a) +
-       " rated only in A, " + std::to_string(only_b) + " only in B.</p>\n";
+  h += "<h1>Fleet diff</h1>\n<p class=\"meta\">A " + HtmlEscape(d.a_dir) + ", B " +
+       HtmlEscape(d.b_dir) + ". " + std::to_string(d.in_both) + " boats rated in both runs, " +
+       std::to_string(d.changed) + " of them changed, " + std::to_string(d.rank_changes) +
+       " with another rank in their division; " + std::to_string(only_a) + " rated only in A, " +
+       std::to_string(only_b) + " only in B.</p>\n";
   h += "<h2>How much the fleet moved</h2>\n<p>Change B against A in percent of A; of the absolute "
        "values the median, the 90th percentile and the largest with its boat.</p>\n<table>\n"
-       "<tr><th class=\"l\">quantity</th><th>boats</th><th>median |&Delta;| %</th><th>90th percentile %</th>"
+       "<tr><th class=\"l\">quantity</th><th>boats</th><th>median |&Delta;| %</th><th>90th "
+       "percentile %</th>"
        "<th class=\"l\">largest % (boat)</th></tr>\n";
   for (size_t q = 0; q < quantities.size(); ++q) {
-    h += "<tr><td class=\"l\">" + std::string(quantities[q].name) + "</td>" + DistributionCells(d.quantity[q]) +
-         "</tr>\n";
+    h += "<tr><td class=\"l\">" + std::string(quantities[q].name) + "</td>" +
+         DistributionCells(d.quantity[q]) + "</tr>\n";
   }
-  h += "<tr><td class=\"l\">largest boat speed change</td>" + DistributionCells(d.speeds) + "</tr>\n</table>\n";
+  h += "<tr><td class=\"l\">largest boat speed change</td>" + DistributionCells(d.speeds) +
+       "</tr>\n</table>\n";
   h += "<div class=\"plots\">\n" +
        HistogramSvg(d.quantity_changes[0], {"GPH change, B against A", "GPH change, %"}) +
-       HistogramSvg(d.quantity_changes[1], {"ILCWA change, B against A", "ILCWA change, %"}) + "</div>\n";
+       HistogramSvg(d.quantity_changes[1], {"ILCWA change, B against A", "ILCWA change, %"}) +
+       "</div>\n";
 
   h += "<h2 id=\"ranks\">Ranks in the division</h2>\n";
   if (d.rank_changes == 0) {
     h += "<p>No boat changed rank (by GPH) in its division.</p>\n";
   } else {
-    h += "<table>\n<tr><th class=\"l\">boat</th><th class=\"l\">yacht</th><th>division</th><th>rank A</th>"
+    h += "<table>\n<tr><th class=\"l\">boat</th><th "
+         "class=\"l\">yacht</th><th>division</th><th>rank A</th>"
          "<th>rank B</th><th>GPH A</th><th>GPH B</th></tr>\n";
     // By division, then by the new rank.
     std::vector<const BoatChange*> moved;
@@ -132,30 +140,36 @@ std::string DiffHtml(const FleetDiff& d) {
     });
     for (const BoatChange* m : moved) {
       const BoatChange& c = *m;
-      h += "<tr><td class=\"l\">" + HtmlEscape(c.name) + "</td><td class=\"l\">" + HtmlEscape(c.yacht) +
-           "</td><td>" + HtmlEscape(c.division) + "</td><td>" + std::to_string(c.rank_a) + "</td><td>" +
-           std::to_string(c.rank_b) + "</td>" + Cell(c.a.gph, 1) + Cell(c.b.gph, 1) + "</tr>\n";
+      h += "<tr><td class=\"l\">" + HtmlEscape(c.name) + "</td><td class=\"l\">" +
+           HtmlEscape(c.yacht) + "</td><td>" + HtmlEscape(c.division) + "</td><td>" +
+           std::to_string(c.rank_a) + "</td><td>" + std::to_string(c.rank_b) + "</td>" +
+           Cell(c.a.gph, 1) + Cell(c.b.gph, 1) + "</tr>\n";
     }
     h += "</table>\n";
   }
 
-  h += "<h2 id=\"boats\">Boats that changed</h2>\n<div class=\"wide\"><table>\n<tr><th class=\"l\">boat</th><th class=\"l\">yacht</th><th>div</th>";
-  for (const auto& q : quantities) h += "<th>" + std::string(q.name) + " A</th><th>B</th><th>&Delta; %</th>";
+  h += "<h2 id=\"boats\">Boats that changed</h2>\n<div class=\"wide\"><table>\n<tr><th "
+       "class=\"l\">boat</th><th class=\"l\">yacht</th><th>div</th>";
+  for (const auto& q : quantities)
+    h += "<th>" + std::string(q.name) + " A</th><th>B</th><th>&Delta; %</th>";
   h += "<th class=\"l\">largest speed &Delta; %</th></tr>\n";
   for (const auto& c : d.boats) {
     if (c.in_a && c.in_b && !Changed(c)) continue;
-    h += "<tr><td class=\"l\">" + HtmlEscape(c.name) + "</td><td class=\"l\">" + HtmlEscape(c.yacht) + "</td><td>" +
-         HtmlEscape(c.division) + "</td>";
+    h += "<tr><td class=\"l\">" + HtmlEscape(c.name) + "</td><td class=\"l\">" +
+         HtmlEscape(c.yacht) + "</td><td>" + HtmlEscape(c.division) + "</td>";
     for (size_t q = 0; q < quantities.size(); ++q) {
       const int decimals = std::string(quantities[q].name) == "CDL" ? 3 : 1;
-      h += c.in_a ? Cell(quantities[q].of(c.a), decimals) : Cell(std::numeric_limits<double>::quiet_NaN(), 0);
-      h += c.in_b ? Cell(quantities[q].of(c.b), decimals) : Cell(std::numeric_limits<double>::quiet_NaN(), 0);
-      h += PercentCell(c.change_percent.empty() ? 0 : c.change_percent[q], !c.change_percent.empty());
+      h += c.in_a ? Cell(quantities[q].of(c.a), decimals)
+                  : Cell(std::numeric_limits<double>::quiet_NaN(), 0);
+      h += c.in_b ? Cell(quantities[q].of(c.b), decimals)
+                  : Cell(std::numeric_limits<double>::quiet_NaN(), 0);
+      h += PercentCell(c.change_percent.empty() ? 0 : c.change_percent[q],
+                       !c.change_percent.empty());
     }
     h += c.in_a && c.in_b ? "<td class=\"l\">" + FormatFixed(c.worst_speed_percent, 2) + " (" +
                                 HtmlEscape(c.worst_speed_at) + ")</td>"
-                          : std::string("<td class=\"l\">") + (c.in_a ? "rated only in A" : "rated only in B") +
-                                "</td>";
+                          : std::string("<td class=\"l\">") +
+                                (c.in_a ? "rated only in A" : "rated only in B") + "</td>";
     h += "</tr>\n";
   }
   h += "</table></div>\n";
@@ -175,8 +189,14 @@ std::string DiffCsv(const FleetDiff& d) {
   for (const auto& c : d.boats) {
     const bool both = c.in_a && c.in_b;
     CsvLine line;
-    auto num = [&](bool present, double v, int decimals) { present ? line.Number(v, decimals) : line.Blank(); };
-    line.Text(c.name).Text(c.yacht).Text(c.division).Text(c.in_a ? "1" : "0").Text(c.in_b ? "1" : "0");
+    auto num = [&](bool present, double v, int decimals) {
+      present ? line.Number(v, decimals) : line.Blank();
+    };
+    line.Text(c.name)
+        .Text(c.yacht)
+        .Text(c.division)
+        .Text(c.in_a ? "1" : "0")
+        .Text(c.in_b ? "1" : "0");
     for (size_t q = 0; q < quantities.size(); ++q) {
       const int decimals = std::string(quantities[q].name) == "CDL" ? 4 : 2;
       num(c.in_a, quantities[q].of(c.a), decimals);

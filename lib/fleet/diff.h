@@ -33,8 +33,8 @@ struct FleetDiff {
   std::string a_dir, b_dir;
   std::vector<BoatChange> boats;  // every boat of either run, in name order
   int in_both = 0;
-  int changed = 0;       // in both, with any quantity or speed changed
-  int rank_changes = 0;  // in both, with another rank in the division
+  int changed = 0;                     // in both, with any quantity or speed changed
+  int rank_changes = 0;                // in both, with another rank in the division
   std::vector<Distribution> quantity;  // per Quantities(), of the change in percent
   std::vector<std::vector<double>> quantity_changes;
   Distribution speeds;  // of the largest speed change of each boat

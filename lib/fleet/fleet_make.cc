@@ -35,9 +35,17 @@ std::string FirstLines(const std::string& text, size_t lines) {
 
 }  // namespace
 
-int MakeTargets(const FleetMake& run, const std::vector<std::string>& targets, const std::string& log_path) {
-  std::vector<std::string> args = {"make", "-f", run.makefile, "-k", "-j", std::to_string(run.jobs),
-                                   "FLEET=" + run.fleet, "OUT=" + run.out, "BIN=" + run.bin,
+int MakeTargets(const FleetMake& run, const std::vector<std::string>& targets,
+                const std::string& log_path) {
+  std::vector<std::string> args = {"make",
+                                   "-f",
+                                   run.makefile,
+                                   "-k",
+                                   "-j",
+                                   std::to_string(run.jobs),
+                                   "FLEET=" + run.fleet,
+                                   "OUT=" + run.out,
+                                   "BIN=" + run.bin,
                                    "BUILD=" + fs::path(run.bin).parent_path().string()};
   if (!run.rules.empty()) args.push_back("RULES=" + run.rules);
   args.insert(args.end(), targets.begin(), targets.end());
@@ -47,7 +55,8 @@ int MakeTargets(const FleetMake& run, const std::vector<std::string>& targets, c
 
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 1, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   pid_t pid = 0;
@@ -69,7 +78,8 @@ std::string FailureOf(const FleetMake& run, const std::string& boat, const std::
   for (const char* stage : {"hull.pb", "lpp.pb", "rig.pb", "polar.pb", "rated.pb", "cert.pb"}) {
     const fs::path out = fs::path(run.out) / boat / stage;
     const fs::path log = out.string() + ".log";
-    if (!fs::exists(out) && fs::exists(log)) return std::string(stage) + ": " + FirstLines(ReadFileBytes(log), 3);
+    if (!fs::exists(out) && fs::exists(log))
+      return std::string(stage) + ": " + FirstLines(ReadFileBytes(log), 3);
   }
   std::string tail;
   if (fs::exists(log_path)) {

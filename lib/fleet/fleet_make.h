@@ -18,7 +18,8 @@ struct FleetMake {
 // Makes the given targets (paths under out) with make -k, its output to
 // log_path; returns make's exit code. InputError when make cannot be
 // started.
-int MakeTargets(const FleetMake& run, const std::vector<std::string>& targets, const std::string& log_path);
+int MakeTargets(const FleetMake& run, const std::vector<std::string>& targets,
+                const std::string& log_path);
 
 // Why a boat of the run has no target file: the first failed stage's log
 // (pipeline order), its first lines; or the end of the make log.

@@ -28,7 +28,8 @@ std::optional<orc::v1::Certificate> ReadCertificate(const fs::path& path, std::s
 
 FleetRun ReadFleetRun(const std::string& out_dir, const std::string& fleet_dir) {
   if (!fs::is_directory(out_dir)) {
-    throw InputError(out_dir + ": not a folder — expected the OUT folder of a fleet run (Makefile.fleet)");
+    throw InputError(out_dir +
+                     ": not a folder — expected the OUT folder of a fleet run (Makefile.fleet)");
   }
   FleetRun run;
   run.out_dir = out_dir;
@@ -36,7 +37,8 @@ FleetRun ReadFleetRun(const std::string& out_dir, const std::string& fleet_dir) 
   const fs::path recorded = fs::path(out_dir) / ".make" / "fleet";
   if (run.fleet_dir.empty() && fs::exists(recorded)) {
     run.fleet_dir = ReadFileBytes(recorded.string());
-    while (!run.fleet_dir.empty() && (run.fleet_dir.back() == '\n' || run.fleet_dir.back() == '\r')) {
+    while (!run.fleet_dir.empty() &&
+           (run.fleet_dir.back() == '\n' || run.fleet_dir.back() == '\r')) {
       run.fleet_dir.pop_back();
     }
   }
@@ -54,13 +56,15 @@ FleetRun ReadFleetRun(const std::string& out_dir, const std::string& fleet_dir) 
     if (!b.computed && problem.empty()) problem = "no cert.pb (see summary.txt)";
     std::string published_problem;
     if (!run.fleet_dir.empty()) {
-      b.published = ReadCertificate(fs::path(run.fleet_dir) / name / "published.pb", &published_problem);
+      b.published =
+          ReadCertificate(fs::path(run.fleet_dir) / name / "published.pb", &published_problem);
     }
     if (!b.published && published_problem.empty()) {
       b.published = ReadCertificate(fs::path(out_dir) / name / "published.pb", &published_problem);
     }
-    b.problem = problem.empty() ? published_problem
-                                : published_problem.empty() ? problem : problem + "; " + published_problem;
+    b.problem = problem.empty()             ? published_problem
+                : published_problem.empty() ? problem
+                                            : problem + "; " + published_problem;
     run.boats.push_back(std::move(b));
   }
   return run;

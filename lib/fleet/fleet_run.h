@@ -22,7 +22,7 @@ struct BoatRun {
 
 struct FleetRun {
   std::string out_dir;
-  std::string fleet_dir;  // empty when the published certificates were not looked for
+  std::string fleet_dir;       // empty when the published certificates were not looked for
   std::vector<BoatRun> boats;  // in name order
 };
 

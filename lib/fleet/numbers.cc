@@ -66,7 +66,9 @@ SpeedGrid SpeedsOf(const orc::v1::Certificate& c) {
 }
 
 std::vector<std::vector<double>> SpeedDeltas(const SpeedGrid& a, const SpeedGrid& b) {
-  std::vector<std::vector<double>> d(a.courses.size(), std::vector<double>(a.wind_speed_kt.size(), std::numeric_limits<double>::quiet_NaN()));
+  std::vector<std::vector<double>> d(
+      a.courses.size(),
+      std::vector<double>(a.wind_speed_kt.size(), std::numeric_limits<double>::quiet_NaN()));
   for (size_t c = 0; c < a.courses.size(); ++c) {
     size_t cb = 0;
     while (cb < b.courses.size() && b.courses[cb] != a.courses[c]) ++cb;

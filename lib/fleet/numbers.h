@@ -12,9 +12,9 @@ namespace orc::fleet {
 struct RatingNumbers {
   double gph = 0;
   double cdl = 0;
-  double ilcwa = 0;   // Windward/Leeward ToD
-  double aphd = 0;    // All Purpose ToD
-  double osn = 0;     // Coastal/Long Distance ToD
+  double ilcwa = 0;                       // Windward/Leeward ToD
+  double aphd = 0;                        // All Purpose ToD
+  double osn = 0;                         // Coastal/Long Distance ToD
   double triple_offshore[3] = {0, 0, 0};  // low, medium, high ToD
   double triple_inshore[3] = {0, 0, 0};
 };
@@ -33,8 +33,8 @@ const std::vector<Quantity>& Quantities();  // GPH, ILCWA, APHD, OSN, CDL
 // speed.
 struct SpeedGrid {
   std::vector<double> wind_speed_kt;
-  std::vector<std::string> courses;      // "beat", "52°", ..., "run"
-  std::vector<std::vector<double>> kt;   // [course][wind]; 0 where absent
+  std::vector<std::string> courses;     // "beat", "52°", ..., "run"
+  std::vector<std::vector<double>> kt;  // [course][wind]; 0 where absent
 };
 SpeedGrid SpeedsOf(const orc::v1::Certificate& certificate);
 

@@ -11,13 +11,17 @@ namespace orc::fleet {
 using certificate::HtmlEscape;
 
 std::string PageOpen(const std::string& title) {
-  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + HtmlEscape(title) +
+  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
+         HtmlEscape(title) +
          "</title>\n<style>\n"
-         "body{font:14px/1.45 'DejaVu Sans',Arial,sans-serif;color:#222;margin:24px;max-width:1180px}\n"
-         "h1{font-size:22px;margin:0 0 4px}h2{font-size:17px;margin:26px 0 8px;border-bottom:1px solid #ccd}\n"
+         "body{font:14px/1.45 'DejaVu "
+         "Sans',Arial,sans-serif;color:#222;margin:24px;max-width:1180px}\n"
+         "h1{font-size:22px;margin:0 0 4px}h2{font-size:17px;margin:26px 0 8px;border-bottom:1px "
+         "solid #ccd}\n"
          "p.meta{color:#555;margin:0 0 12px}\n"
          "table{border-collapse:collapse;margin:6px 0 14px}\n"
-         "th,td{padding:3px 8px;border-bottom:1px solid #e3e6ea;text-align:right;white-space:nowrap}\n"
+         "th,td{padding:3px 8px;border-bottom:1px solid "
+         "#e3e6ea;text-align:right;white-space:nowrap}\n"
          "th{background:#f1f3f6;font-weight:600}td.l,th.l{text-align:left}\n"
          "td.ok{color:#1e7e34}td.warn{color:#b36b00}td.bad{color:#b02a1a;font-weight:600}\n"
          "td.na{color:#999}\n"
@@ -44,7 +48,9 @@ std::string PercentCell(double percent, bool present) {
 }
 
 std::string DistributionCells(const Distribution& d) {
-  if (d.count == 0) return "<td class=\"na\">0</td><td class=\"na\">\u2013</td><td class=\"na\">\u2013</td><td class=\"na\">\u2013</td>";
+  if (d.count == 0)
+    return "<td class=\"na\">0</td><td class=\"na\">\u2013</td><td class=\"na\">\u2013</td><td "
+           "class=\"na\">\u2013</td>";
   return "<td>" + std::to_string(d.count) + "</td><td>" + FormatFixed(d.median, 2) + "</td><td>" +
          FormatFixed(d.p90, 2) + "</td><td class=\"l\">" + FormatFixed(d.worst, 2) + " (" +
          HtmlEscape(d.worst_label) + ")</td>";

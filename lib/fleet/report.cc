@@ -30,7 +30,9 @@ FleetReport BuildReport(const FleetRun& run) {
     c.problem = b.problem;
     c.has_computed = b.computed.has_value();
     c.has_published = b.published.has_value();
-    const orc::v1::Certificate* any = c.has_computed ? &*b.computed : c.has_published ? &*b.published : nullptr;
+    const orc::v1::Certificate* any = c.has_computed    ? &*b.computed
+                                      : c.has_published ? &*b.published
+                                                        : nullptr;
     if (any) {
       c.yacht = any->identity().yacht_name();
       c.division = any->identity().division();
@@ -97,30 +99,39 @@ std::string ReportHtml(const FleetReport& r) {
 
   if (r.compared > 0) {
     h += "<h2>Computed against published</h2>\n<p>Differences in percent, computed minus published "
-         "(for the speeds, computed boat speed against published over every course and wind speed of "
-         "the time-allowance table); of their absolute values the median, the 90th percentile, and the "
+         "(for the speeds, computed boat speed against published over every course and wind speed "
+         "of "
+         "the time-allowance table); of their absolute values the median, the 90th percentile, and "
+         "the "
          "worst with its boat.</p>\n<table>\n<tr><th class=\"l\">quantity</th><th>boats</th>"
-         "<th>median |&Delta;| %</th><th>90th percentile %</th><th class=\"l\">worst % (boat)</th></tr>\n";
+         "<th>median |&Delta;| %</th><th>90th percentile %</th><th class=\"l\">worst % "
+         "(boat)</th></tr>\n";
     for (size_t q = 0; q < quantities.size(); ++q) {
-      h += "<tr><td class=\"l\">" + std::string(quantities[q].name) + "</td>" + DistributionCells(r.quantity[q]) +
-           "</tr>\n";
+      h += "<tr><td class=\"l\">" + std::string(quantities[q].name) + "</td>" +
+           DistributionCells(r.quantity[q]) + "</tr>\n";
     }
-    h += "<tr><td class=\"l\">boat speeds (cells)</td>" + DistributionCells(r.speeds) + "</tr>\n</table>\n";
+    h += "<tr><td class=\"l\">boat speeds (cells)</td>" + DistributionCells(r.speeds) +
+         "</tr>\n</table>\n";
     h += "<div class=\"plots\">\n";
     for (size_t q = 0; q < quantities.size(); ++q) {
-      h += HistogramSvg(r.quantity_deltas[q], {std::string(quantities[q].name) + ": computed against published",
-                                               std::string(quantities[q].name) + " difference, %"});
+      h += HistogramSvg(r.quantity_deltas[q],
+                        {std::string(quantities[q].name) + ": computed against published",
+                         std::string(quantities[q].name) + " difference, %"});
     }
-    h += HistogramSvg(r.speed_deltas, {"Boat speeds: computed against published", "speed difference, %"});
+    h += HistogramSvg(r.speed_deltas,
+                      {"Boat speeds: computed against published", "speed difference, %"});
     std::vector<ScatterPoint> gph;
     for (const auto& b : r.boats) {
-      if (b.has_computed && b.has_published) gph.push_back({b.published.gph, b.computed.gph, b.name});
+      if (b.has_computed && b.has_published)
+        gph.push_back({b.published.gph, b.computed.gph, b.name});
     }
     h += ScatterSvg(gph, {"GPH", "published GPH, s/NM", "computed GPH, s/NM"});
     h += "</div>\n";
 
-    h += "<h2>Boat speeds by course and wind speed</h2>\n<p>Median |&Delta;| of boat speed, percent, "
-         "over the compared boats (90th percentile on hover).</p>\n<table>\n<tr><th class=\"l\">course</th>";
+    h += "<h2>Boat speeds by course and wind speed</h2>\n<p>Median |&Delta;| of boat speed, "
+         "percent, "
+         "over the compared boats (90th percentile on hover).</p>\n<table>\n<tr><th "
+         "class=\"l\">course</th>";
     for (double w : r.wind_speed_kt) h += "<th>" + FormatNumber(w) + " kt</th>";
     h += "</tr>\n";
     for (size_t c = 0; c < r.courses.size(); ++c) {
@@ -131,9 +142,9 @@ std::string ReportHtml(const FleetReport& r) {
           continue;
         }
         const char* cls = d.median < 1 ? "ok" : d.median < 3 ? "warn" : "bad";
-        h += std::string("<td class=\"") + cls + "\" title=\"90th percentile " + FormatFixed(d.p90, 2) +
-             ", worst " + FormatFixed(d.worst, 2) + " (" + HtmlEscape(d.worst_label) + ")\">" +
-             FormatFixed(d.median, 2) + "</td>";
+        h += std::string("<td class=\"") + cls + "\" title=\"90th percentile " +
+             FormatFixed(d.p90, 2) + ", worst " + FormatFixed(d.worst, 2) + " (" +
+             HtmlEscape(d.worst_label) + ")\">" + FormatFixed(d.median, 2) + "</td>";
       }
       h += "</tr>\n";
     }
@@ -148,20 +159,22 @@ std::string ReportHtml(const FleetReport& r) {
          HistogramSvg(gph, {"GPH of the fleet", "GPH, s/NM", 30, 0.0}) + "</div>\n";
   }
 
-  h += "<h2 id=\"boats\">Every boat</h2>\n<div class=\"wide\"><table>\n<tr><th class=\"l\">boat</th><th class=\"l\">yacht</th><th>div</th>";
+  h += "<h2 id=\"boats\">Every boat</h2>\n<div class=\"wide\"><table>\n<tr><th "
+       "class=\"l\">boat</th><th class=\"l\">yacht</th><th>div</th>";
   for (const auto& q : quantities) {
     h += "<th>" + std::string(q.name) + "</th><th>published</th><th>&Delta; %</th>";
   }
   h += "<th>Offshore L/M/H</th><th>Inshore L/M/H</th><th class=\"l\">worst speed &Delta; %</th>"
        "<th class=\"l\">problem</th></tr>\n";
   for (const auto& b : r.boats) {
-    h += "<tr><td class=\"l\">" + HtmlEscape(b.name) + "</td><td class=\"l\">" + HtmlEscape(b.yacht) +
-         "</td><td>" + HtmlEscape(b.division) + "</td>";
+    h += "<tr><td class=\"l\">" + HtmlEscape(b.name) + "</td><td class=\"l\">" +
+         HtmlEscape(b.yacht) + "</td><td>" + HtmlEscape(b.division) + "</td>";
     for (size_t q = 0; q < quantities.size(); ++q) {
       const int decimals = std::string(quantities[q].name) == "CDL" ? 3 : 1;
       h += b.has_computed ? Cell(quantities[q].of(b.computed), decimals) : Cell(kNaN, 0);
       h += b.has_published ? Cell(quantities[q].of(b.published), decimals) : Cell(kNaN, 0);
-      h += PercentCell(b.delta_percent.empty() ? kNaN : b.delta_percent[q], !b.delta_percent.empty());
+      h += PercentCell(b.delta_percent.empty() ? kNaN : b.delta_percent[q],
+                       !b.delta_percent.empty());
     }
     for (const double* t : {b.computed.triple_offshore, b.computed.triple_inshore}) {
       h += b.has_computed ? "<td>" + FormatFixed(t[0], 1) + " / " + FormatFixed(t[1], 1) + " / " +
@@ -169,8 +182,8 @@ std::string ReportHtml(const FleetReport& r) {
                           : Cell(kNaN, 0);
     }
     h += b.worst_speed_at.empty() ? Cell(kNaN, 0)
-                                  : "<td class=\"l\">" + FormatFixed(b.worst_speed_percent, 2) + " (" +
-                                        HtmlEscape(b.worst_speed_at) + ")</td>";
+                                  : "<td class=\"l\">" + FormatFixed(b.worst_speed_percent, 2) +
+                                        " (" + HtmlEscape(b.worst_speed_at) + ")</td>";
     h += "<td class=\"l\">" + HtmlEscape(b.problem) + "</td></tr>\n";
   }
   h += "</table></div>\n";
@@ -185,14 +198,17 @@ std::string ReportCsv(const FleetReport& r) {
     const std::string n = q.name;
     header.Text(n).Text(n + "_published").Text(n + "_delta_pct");
   }
-  for (const char* h : {"offshore_low", "offshore_medium", "offshore_high", "inshore_low", "inshore_medium",
-                        "inshore_high", "worst_speed_delta_pct", "worst_speed_at", "problem"}) {
+  for (const char* h :
+       {"offshore_low", "offshore_medium", "offshore_high", "inshore_low", "inshore_medium",
+        "inshore_high", "worst_speed_delta_pct", "worst_speed_at", "problem"}) {
     header.Text(h);
   }
   std::string out = header.End();
   for (const auto& b : r.boats) {
     CsvLine line;
-    auto num = [&](bool present, double v, int decimals) { present ? line.Number(v, decimals) : line.Blank(); };
+    auto num = [&](bool present, double v, int decimals) {
+      present ? line.Number(v, decimals) : line.Blank();
+    };
     line.Text(b.name).Text(b.yacht).Text(b.division);
     for (size_t q = 0; q < quantities.size(); ++q) {
       const int decimals = std::string(quantities[q].name) == "CDL" ? 4 : 2;

@@ -29,7 +29,8 @@ namespace fs = std::filesystem;
 
 // Unrounded, as certify computes them before publication: the rounding to
 // 0.1 s/NM would hide the effect of a small change.
-std::array<double, kRatings> RatingsOf(const fs::path& rated_path, const orc::v1::RatingRules& rules) {
+std::array<double, kRatings> RatingsOf(const fs::path& rated_path,
+                                       const orc::v1::RatingRules& rules) {
   const auto rated = io::ReadStage<orc::v1::Rated>(rated_path.string());
   const orc::v1::Scoring s = certificate::UnroundedCourses(rated, rules, 0).scoring;
   return {s.gph_s_per_nm(), s.windward_leeward().tod_s_per_nm(), s.all_purpose().tod_s_per_nm(),
@@ -81,7 +82,8 @@ std::string FolderName(size_t index, const std::string& measurement) {
   return name;
 }
 
-BaseBoat ReadBase(const SensitivityOptions& options, const orc::v1::Rules& rules, const fs::path& lpp_path) {
+BaseBoat ReadBase(const SensitivityOptions& options, const orc::v1::Rules& rules,
+                  const fs::path& lpp_path) {
   const fs::path dir = options.boat_dir;
   const fs::path boat_path = dir / "boat.txtpb", off_path = dir / "boat.off";
   BaseBoat base;
@@ -113,8 +115,10 @@ bool SensitivityOptions::IsValid(std::string* why) const {
   if (problem.empty() && !fs::is_regular_file(makefile)) {
     problem = makefile + ": no Makefile.fleet there — expected the pipeline's Makefile.fleet";
   }
-  if (problem.empty() && !fs::is_directory(bin_dir)) problem = bin_dir + ": no folder of stage binaries";
-  if (problem.empty() && !(jobs >= 1 && jobs <= 256)) problem = "jobs " + std::to_string(jobs) + " — expected 1 to 256";
+  if (problem.empty() && !fs::is_directory(bin_dir))
+    problem = bin_dir + ": no folder of stage binaries";
+  if (problem.empty() && !(jobs >= 1 && jobs <= 256))
+    problem = "jobs " + std::to_string(jobs) + " — expected 1 to 256";
   if (why) *why = problem;
   return problem.empty();
 }
@@ -131,9 +135,12 @@ SensitivityResult RunSensitivity(const SensitivityOptions& options) {
 
   WorkDir work(options.work_dir);
   const fs::path fleet = work.path() / "fleet", out = work.path() / "out";
-  FleetMake make{fs::absolute(options.makefile).string(), fleet.string(), out.string(),
+  FleetMake make{fs::absolute(options.makefile).string(),
+                 fleet.string(),
+                 out.string(),
                  fs::absolute(options.bin_dir).string(),
-                 options.rules.empty() ? "" : fs::absolute(options.rules).string(), options.jobs};
+                 options.rules.empty() ? "" : fs::absolute(options.rules).string(),
+                 options.jobs};
   const fs::path log = work.path() / "make.log";
 
   // The base boat, as it is.
@@ -143,14 +150,15 @@ SensitivityResult RunSensitivity(const SensitivityOptions& options) {
   tell("the base boat through the pipeline");
   MakeTargets(make, {(out / "base" / "cert.pb").string()}, log.string());
   if (!fs::exists(out / "base" / "cert.pb")) {
-    throw InputError("rating-sensitivity: the boat of " + options.boat_dir + " has no certificate: " +
-                     FailureOf(make, "base", log.string()));
+    throw InputError("rating-sensitivity: the boat of " + options.boat_dir +
+                     " has no certificate: " + FailureOf(make, "base", log.string()));
   }
   const BaseBoat base = ReadBase(options, rules.rules, out / "base" / "lpp.pb");
 
   SensitivityResult result;
-  result.boat = base.raw.identity().name() +
-                (base.raw.identity().sail_number().empty() ? "" : " " + base.raw.identity().sail_number());
+  result.boat =
+      base.raw.identity().name() +
+      (base.raw.identity().sail_number().empty() ? "" : " " + base.raw.identity().sail_number());
   result.boat_dir = options.boat_dir;
   result.base = RatingsOf(out / "base" / "rated.pb", rules.rules.rating());
 
@@ -165,9 +173,11 @@ SensitivityResult RunSensitivity(const SensitivityOptions& options) {
     const bool new_offsets = WriteIfChanged(fleet / name / "boat.off", variants[i].off_bytes);
     WriteIfChanged(fleet / name / "boat.txtpb", io::Serialize(variants[i].boat, io::Format::kText));
     // Offsets as the base's: its hull.pb, made after them, saves off2hull.
-    if (variants[i].off_bytes == base.off_bytes && (new_offsets || !fs::exists(out / name / "hull.pb"))) {
+    if (variants[i].off_bytes == base.off_bytes &&
+        (new_offsets || !fs::exists(out / name / "hull.pb"))) {
       fs::create_directories(out / name);
-      io::WriteFileAtomic((out / name / "hull.pb").string(), ReadFileBytes((out / "base" / "hull.pb").string()));
+      io::WriteFileAtomic((out / name / "hull.pb").string(),
+                          ReadFileBytes((out / "base" / "hull.pb").string()));
     }
   }
   tell(std::to_string(variants.size()) + " variants through the pipeline");
@@ -206,10 +216,11 @@ SensitivityResult RunSensitivity(const SensitivityOptions& options) {
     if (!row.ok) ++result.failed;
     result.rows.push_back(row);
   }
-  std::stable_sort(result.rows.begin(), result.rows.end(), [](const SensitivityRow& a, const SensitivityRow& b) {
-    if (a.ok != b.ok) return a.ok;
-    return std::abs(a.per_percent[0]) > std::abs(b.per_percent[0]);
-  });
+  std::stable_sort(result.rows.begin(), result.rows.end(),
+                   [](const SensitivityRow& a, const SensitivityRow& b) {
+                     if (a.ok != b.ok) return a.ok;
+                     return std::abs(a.per_percent[0]) > std::abs(b.per_percent[0]);
+                   });
   return result;
 }
 

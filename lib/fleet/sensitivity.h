@@ -39,7 +39,7 @@ struct SensitivityRow {
   double base_value = 0;
   double delta = 0;  // as realised: lpp's for displacement and draft, else as written
   bool ok = false;
-  std::string failure;  // when !ok: the stage that failed and its message
+  std::string failure;                         // when !ok: the stage that failed and its message
   std::array<double, kRatings> rating{};       // the variant's, s/NM
   std::array<double, kRatings> change{};       // variant less base, s/NM
   std::array<double, kRatings> per_unit{};     // s/NM per m or kg
@@ -47,7 +47,7 @@ struct SensitivityRow {
 };
 
 struct SensitivityResult {
-  std::string boat;      // name and sail number
+  std::string boat;  // name and sail number
   std::string boat_dir;
   std::array<double, kRatings> base{};  // the base boat's ratings
   std::vector<SensitivityRow> rows;     // by |GPH per %|, largest first; failures last

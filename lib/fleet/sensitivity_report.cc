@@ -32,7 +32,9 @@ std::string Signed(double v, int decimals) {
 
 // The value of a measurement in its unit: lengths to the centimetre's
 // tenth, weights to the kilogram.
-std::string ValueText(double v, const std::string& unit) { return Decimals(v, unit == "kg" ? 0 : 3); }
+std::string ValueText(double v, const std::string& unit) {
+  return Decimals(v, unit == "kg" ? 0 : 3);
+}
 
 std::string Csv(double v) {
   char buf[32];
@@ -73,11 +75,14 @@ td.r { border-left: 2px solid #edf0f3; }
 std::string SensitivityHtml(const SensitivityResult& r) {
   std::string s =
       "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
-      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>Rating sensitivity: " +
-      HtmlEscape(r.boat) + "</title>\n<style>" + kStyle + "</style></head>\n<body><main>\n<h1>Rating sensitivity</h1>\n" +
-      "<p class=\"sub\">" + HtmlEscape(r.boat) + " \u00b7 " + HtmlEscape(r.boat_dir) + "</p>\n";
+      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>Rating "
+      "sensitivity: " +
+      HtmlEscape(r.boat) + "</title>\n<style>" + kStyle +
+      "</style></head>\n<body><main>\n<h1>Rating sensitivity</h1>\n" + "<p class=\"sub\">" +
+      HtmlEscape(r.boat) + " \u00b7 " + HtmlEscape(r.boat_dir) + "</p>\n";
 
-  s += "<section><h2>The boat as measured, s/NM</h2><div class=\"scroll\"><table><thead><tr><th></th>";
+  s += "<section><h2>The boat as measured, s/NM</h2><div "
+       "class=\"scroll\"><table><thead><tr><th></th>";
   for (const char* name : kRatingNames) s += std::string("<th>") + name + "</th>";
   s += "</tr></thead><tbody><tr><td>Base</td>";
   for (double v : r.base) s += "<td>" + Decimals(v, 1) + "</td>";
@@ -88,16 +93,18 @@ std::string SensitivityHtml(const SensitivityResult& r) {
     s += std::string("<section><h2>") +
          (per_percent ? "Change of rating per 1 % of the measurement, s/NM"
                       : "Change of rating per metre or kilogram, s/NM") +
-         "</h2><div class=\"scroll\"><table><thead><tr><th>Measurement</th><th class=\"v\">Value</th><th>Change</th>";
+         "</h2><div class=\"scroll\"><table><thead><tr><th>Measurement</th><th "
+         "class=\"v\">Value</th><th>Change</th>";
     for (const char* name : kRatingNames) s += std::string("<th class=\"r\">") + name + "</th>";
     s += "</tr></thead><tbody>\n";
     for (const SensitivityRow& row : r.rows) {
       s += "<tr><td>" + HtmlEscape(row.measurement) + "<small>" + HtmlEscape(row.description) +
-           "</small></td><td class=\"v\">" + ValueText(row.base_value, row.unit) + " " + HtmlEscape(row.unit) + "</td><td>" +
-           Signed(row.delta, row.unit == "kg" ? 1 : 3) + "</td>";
+           "</small></td><td class=\"v\">" + ValueText(row.base_value, row.unit) + " " +
+           HtmlEscape(row.unit) + "</td><td>" + Signed(row.delta, row.unit == "kg" ? 1 : 3) +
+           "</td>";
       if (!row.ok) {
-        s += "<td class=\"fail\" colspan=\"" + std::to_string(kRatings) + "\">failed: " +
-             HtmlEscape(row.failure) + "</td></tr>\n";
+        s += "<td class=\"fail\" colspan=\"" + std::to_string(kRatings) +
+             "\">failed: " + HtmlEscape(row.failure) + "</td></tr>\n";
         continue;
       }
       for (int k = 0; k < kRatings; ++k) {
@@ -110,11 +117,16 @@ std::string SensitivityHtml(const SensitivityResult& r) {
     }
     s += "</tbody></table></div>\n";
     if (per_percent) {
-      s += "<p class=\"note\">Each row is the boat rerun through the pipeline with one measurement changed by "
-           "the amount shown; the effect is the change of the rating divided by it. Negative (green): the boat "
-           "rates faster, fewer seconds per mile; positive: slower. Sorted by the effect on GPH. Ratings "
-           "unrounded (the certificate rounds to 0.1 s/NM). Displacement is changed through the freeboards and "
-           "the inclining readings, draft through the keel in the offsets; their change is the one lpp finds. "
+      s += "<p class=\"note\">Each row is the boat rerun through the pipeline with one measurement "
+           "changed by "
+           "the amount shown; the effect is the change of the rating divided by it. Negative "
+           "(green): the boat "
+           "rates faster, fewer seconds per mile; positive: slower. Sorted by the effect on GPH. "
+           "Ratings "
+           "unrounded (the certificate rounds to 0.1 s/NM). Displacement is changed through the "
+           "freeboards and "
+           "the inclining readings, draft through the keel in the offsets; their change is the one "
+           "lpp finds. "
            "Effects of a few hundredths are within the velocity prediction's convergence.</p>";
     }
     s += "</section>\n";
@@ -139,8 +151,8 @@ std::string SensitivityCsv(const SensitivityResult& r) {
   }
   s += "\n";
   for (const SensitivityRow& row : r.rows) {
-    s += CsvField(row.measurement) + "," + row.unit + "," + Csv(row.base_value) + "," + Csv(row.delta) + "," +
-         (row.ok ? std::string("ok") : CsvField("failed: " + row.failure));
+    s += CsvField(row.measurement) + "," + row.unit + "," + Csv(row.base_value) + "," +
+         Csv(row.delta) + "," + (row.ok ? std::string("ok") : CsvField("failed: " + row.failure));
     for (int k = 0; k < kRatings; ++k) {
       if (row.ok) {
         for (double v : {row.rating[k], row.change[k], row.per_unit[k], row.per_percent[k]}) {

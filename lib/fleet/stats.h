@@ -13,7 +13,7 @@ struct Distribution {
   int count = 0;
   double median = 0;
   double p90 = 0;
-  double worst = 0;         // signed: the difference of largest magnitude
+  double worst = 0;  // signed: the difference of largest magnitude
   std::string worst_label;
 };
 Distribution DistributionOf(const std::vector<std::pair<double, std::string>>& labelled);

@@ -32,7 +32,8 @@ std::string Open(const std::string& title) {
          std::to_string(kHeight) + "\" width=\"" + std::to_string(kWidth) + "\" height=\"" +
          std::to_string(kHeight) + "\" role=\"img\" aria-label=\"" + HtmlEscape(title) +
          "\" font-family=\"DejaVu Sans,Arial,sans-serif\">\n<text x=\"" + N(kWidth / 2.0) +
-         "\" y=\"18\" text-anchor=\"middle\" font-size=\"14\" fill=\"#222\">" + HtmlEscape(title) + "</text>\n";
+         "\" y=\"18\" text-anchor=\"middle\" font-size=\"14\" fill=\"#222\">" + HtmlEscape(title) +
+         "</text>\n";
 }
 
 // A linear map from [lo, hi] to [a, b].
@@ -41,27 +42,31 @@ struct Scale {
   double operator()(double v) const { return a + (v - lo) / (hi - lo) * (b - a); }
 };
 
-std::string Axes(const Scale& x, const Scale& y, const std::vector<double>& xt, const std::vector<double>& yt,
-                 const std::string& x_label, const std::string& y_label) {
+std::string Axes(const Scale& x, const Scale& y, const std::vector<double>& xt,
+                 const std::vector<double>& yt, const std::string& x_label,
+                 const std::string& y_label) {
   std::string s;
   for (double t : yt) {
-    s += "<line x1=\"" + N(kLeft) + "\" y1=\"" + N(y(t)) + "\" x2=\"" + N(kWidth - kRight) + "\" y2=\"" +
-         N(y(t)) + "\" stroke=\"#e1e5ea\"/>\n<text x=\"" + N(kLeft - 6) + "\" y=\"" + N(y(t) + 4) +
-         "\" text-anchor=\"end\" font-size=\"11\" fill=\"#555\">" + Tick(t) + "</text>\n";
+    s += "<line x1=\"" + N(kLeft) + "\" y1=\"" + N(y(t)) + "\" x2=\"" + N(kWidth - kRight) +
+         "\" y2=\"" + N(y(t)) + "\" stroke=\"#e1e5ea\"/>\n<text x=\"" + N(kLeft - 6) + "\" y=\"" +
+         N(y(t) + 4) + "\" text-anchor=\"end\" font-size=\"11\" fill=\"#555\">" + Tick(t) +
+         "</text>\n";
   }
   for (double t : xt) {
-    s += "<line x1=\"" + N(x(t)) + "\" y1=\"" + N(kHeight - kBottom) + "\" x2=\"" + N(x(t)) + "\" y2=\"" +
-         N(kHeight - kBottom + 5) + "\" stroke=\"#555\"/>\n<text x=\"" + N(x(t)) + "\" y=\"" +
-         N(kHeight - kBottom + 18) + "\" text-anchor=\"middle\" font-size=\"11\" fill=\"#555\">" + Tick(t) +
-         "</text>\n";
+    s += "<line x1=\"" + N(x(t)) + "\" y1=\"" + N(kHeight - kBottom) + "\" x2=\"" + N(x(t)) +
+         "\" y2=\"" + N(kHeight - kBottom + 5) + "\" stroke=\"#555\"/>\n<text x=\"" + N(x(t)) +
+         "\" y=\"" + N(kHeight - kBottom + 18) +
+         "\" text-anchor=\"middle\" font-size=\"11\" fill=\"#555\">" + Tick(t) + "</text>\n";
   }
   s += "<rect x=\"" + N(kLeft) + "\" y=\"" + N(kTop) + "\" width=\"" + N(kWidth - kLeft - kRight) +
        "\" height=\"" + N(kHeight - kTop - kBottom) + "\" fill=\"none\" stroke=\"#888\"/>\n";
   s += "<text x=\"" + N((kLeft + kWidth - kRight) / 2) + "\" y=\"" + N(kHeight - 8) +
-       "\" text-anchor=\"middle\" font-size=\"12\" fill=\"#333\">" + HtmlEscape(x_label) + "</text>\n";
+       "\" text-anchor=\"middle\" font-size=\"12\" fill=\"#333\">" + HtmlEscape(x_label) +
+       "</text>\n";
   s += "<text x=\"14\" y=\"" + N((kTop + kHeight - kBottom) / 2) + "\" transform=\"rotate(-90 14 " +
-       N((kTop + kHeight - kBottom) / 2) + ")\" text-anchor=\"middle\" font-size=\"12\" fill=\"#333\">" +
-       HtmlEscape(y_label) + "</text>\n";
+       N((kTop + kHeight - kBottom) / 2) +
+       ")\" text-anchor=\"middle\" font-size=\"12\" fill=\"#333\">" + HtmlEscape(y_label) +
+       "</text>\n";
   return s;
 }
 
@@ -124,8 +129,8 @@ std::string HistogramSvg(const std::vector<double>& values, const HistogramSpec&
     const double x0 = x(lo + b * width), x1 = x(lo + (b + 1) * width);
     s += "<rect x=\"" + N(x0 + 0.5) + "\" y=\"" + N(y(count[size_t(b)])) + "\" width=\"" +
          N(std::max(0.5, x1 - x0 - 1)) + "\" height=\"" + N(y(0) - y(count[size_t(b)])) +
-         "\" fill=\"#3f7fbf\"><title>" + Tick(lo + b * width) + " to " + Tick(lo + (b + 1) * width) + ": " +
-         std::to_string(count[size_t(b)]) + "</title></rect>\n";
+         "\" fill=\"#3f7fbf\"><title>" + Tick(lo + b * width) + " to " +
+         Tick(lo + (b + 1) * width) + ": " + std::to_string(count[size_t(b)]) + "</title></rect>\n";
   }
   if (lo < 0 && hi > 0) {
     s += "<line x1=\"" + N(x(0)) + "\" y1=\"" + N(kTop) + "\" x2=\"" + N(x(0)) + "\" y2=\"" +
@@ -170,12 +175,13 @@ std::string ScatterSvg(const std::vector<ScatterPoint>& points, const ScatterSpe
   const Scale y{lo_y, hi_y, kHeight - kBottom, kTop};
   s += Axes(x, y, NiceTicks(lo_x, hi_x, 6), NiceTicks(lo_y, hi_y, 5), spec.x_label, spec.y_label);
   if (spec.identity_line) {
-    s += "<line x1=\"" + N(x(lo_x)) + "\" y1=\"" + N(y(lo_x)) + "\" x2=\"" + N(x(hi_x)) + "\" y2=\"" +
-         N(y(hi_x)) + "\" stroke=\"#c0392b\" stroke-dasharray=\"4 3\"/>\n";
+    s += "<line x1=\"" + N(x(lo_x)) + "\" y1=\"" + N(y(lo_x)) + "\" x2=\"" + N(x(hi_x)) +
+         "\" y2=\"" + N(y(hi_x)) + "\" stroke=\"#c0392b\" stroke-dasharray=\"4 3\"/>\n";
   }
   for (const auto& p : points) {
     s += "<circle cx=\"" + N(x(p.x)) + "\" cy=\"" + N(y(p.y)) +
-         "\" r=\"2.6\" fill=\"#3f7fbf\" fill-opacity=\"0.7\"><title>" + HtmlEscape(p.label) + "</title></circle>\n";
+         "\" r=\"2.6\" fill=\"#3f7fbf\" fill-opacity=\"0.7\"><title>" + HtmlEscape(p.label) +
+         "</title></circle>\n";
   }
   return s + "</svg>\n";
 }

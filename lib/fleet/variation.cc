@@ -36,14 +36,19 @@ using RigHas = bool (orc::v1::Rig::*)() const;
 using RigGet = double (orc::v1::Rig::*)() const;
 using RigSet = void (orc::v1::Rig::*)(double);
 
-Measurement RigField(const std::string& name, const std::string& description, RigHas has, RigGet get,
-                     RigSet set) {
-  return {name, {}, description, "m",
+Measurement RigField(const std::string& name, const std::string& description, RigHas has,
+                     RigGet get, RigSet set) {
+  return {name,
+          {},
+          description,
+          "m",
           [=](const BaseBoat& b) -> std::optional<double> {
             const orc::v1::Rig& rig = b.defaulted.rig();
             return (rig.*has)() ? std::optional<double>((rig.*get)()) : std::nullopt;
           },
-          [=](const BaseBoat&, double, double target, Variant* v) { (v->boat.mutable_rig()->*set)(target); }};
+          [=](const BaseBoat&, double, double target, Variant* v) {
+            (v->boat.mutable_rig()->*set)(target);
+          }};
 }
 
 // Every sail of a kind scaled in proportion: the given lengths of each, as
@@ -53,11 +58,15 @@ template <class Sail>
 using Sails = google::protobuf::RepeatedPtrField<Sail>;
 
 template <class Sail>
-Measurement SailLengths(const std::string& name, std::vector<std::string> aliases, const std::string& description,
-                        const Sails<Sail>& (orc::v1::SailInventory::*sails)() const,
-                        Sails<Sail>* (orc::v1::SailInventory::*mutable_sails)(),
-                        std::vector<std::pair<double (Sail::*)() const, void (Sail::*)(double)>> lengths) {
-  return {name, std::move(aliases), description, "m",
+Measurement SailLengths(
+    const std::string& name, std::vector<std::string> aliases, const std::string& description,
+    const Sails<Sail>& (orc::v1::SailInventory::*sails)() const,
+    Sails<Sail>* (orc::v1::SailInventory::*mutable_sails)(),
+    std::vector<std::pair<double (Sail::*)() const, void (Sail::*)(double)>> lengths) {
+  return {name,
+          std::move(aliases),
+          description,
+          "m",
           [=](const BaseBoat& b) -> std::optional<double> {
             const Sails<Sail>& all = (b.defaulted.sails().*sails)();
             if (all.empty()) return std::nullopt;
@@ -84,7 +93,9 @@ Measurement SailLengths(const std::string& name, std::vector<std::string> aliase
 void AddDisplacement(const BaseBoat& b, double base, double target, Variant* v) {
   const orc::v1::Hydrostatics& h = b.lpp.measurement_trim();
   if (!(h.waterplane_area_m2() > 0 && h.water_density_kgm3() > 0)) {
-    throw InputError("displacement: the base boat's lpp.pb has no waterplane area — expected lpp's measurement trim");
+    throw InputError(
+        "displacement: the base boat's lpp.pb has no waterplane area — expected lpp's measurement "
+        "trim");
   }
   const double sinkage = (target - base) / (h.water_density_kgm3() * h.waterplane_area_m2());
   orc::v1::AfloatMeasurement* afloat = v->boat.mutable_afloat();
@@ -98,7 +109,8 @@ void AddDisplacement(const BaseBoat& b, double base, double target, Variant* v) 
   const double k = base / target;  // heel per inclining moment
   orc::v1::IncliningTest* test = afloat->mutable_inclining();
   for (orc::v1::InclineReading& r : *test->mutable_readings()) {
-    if (r.has_heel_deg()) r.set_heel_deg(std::atan(std::tan(r.heel_deg() * M_PI / 180) * k) * 180 / M_PI);
+    if (r.has_heel_deg())
+      r.set_heel_deg(std::atan(std::tan(r.heel_deg() * M_PI / 180) * k) * 180 / M_PI);
     if (r.has_deflection_m()) r.set_deflection_m(r.deflection_m() * k);
   }
   if (test->has_measured_rm1_nm()) test->set_measured_rm1_nm(test->measured_rm1_nm() / k);
@@ -154,7 +166,8 @@ const std::vector<Measurement>& Measurements() {
       RigField("ISP", "spinnaker halyard height", &Rig::has_isp_m, &Rig::isp_m, &Rig::set_isp_m),
       RigField("BAS", "boom above the sheer", &Rig::has_bas_m, &Rig::bas_m, &Rig::set_bas_m),
       RigField("SPL", "spinnaker pole", &Rig::has_spl_m, &Rig::spl_m, &Rig::set_spl_m),
-      RigField("TPS", "asymmetric spinnaker tack point", &Rig::has_tps_m, &Rig::tps_m, &Rig::set_tps_m),
+      RigField("TPS", "asymmetric spinnaker tack point", &Rig::has_tps_m, &Rig::tps_m,
+               &Rig::set_tps_m),
       SailLengths<Mainsail>("main-girths", {"mgirths", "mhw"},
                             "mainsail girths MHB to MQW in proportion to MHW",
                             &SailInventory::mainsails, &SailInventory::mutable_mainsails,
@@ -172,27 +185,42 @@ const std::vector<Measurement>& Measurements() {
                              {&Headsail::htw_m, &Headsail::set_htw_m},
                              {&Headsail::hqw_m, &Headsail::set_hqw_m}}),
       SailLengths<Headsail>("HLP", {}, "every headsail's LP", &SailInventory::headsails,
-                            &SailInventory::mutable_headsails, {{&Headsail::hlp_m, &Headsail::set_hlp_m}}),
+                            &SailInventory::mutable_headsails,
+                            {{&Headsail::hlp_m, &Headsail::set_hlp_m}}),
       SailLengths<Headsail>("HLU", {}, "every headsail's luff", &SailInventory::headsails,
-                            &SailInventory::mutable_headsails, {{&Headsail::hlu_m, &Headsail::set_hlu_m}}),
+                            &SailInventory::mutable_headsails,
+                            {{&Headsail::hlu_m, &Headsail::set_hlu_m}}),
       SailLengths<Spinnaker>("SHW", {}, "every spinnaker's half width", &SailInventory::spinnakers,
-                             &SailInventory::mutable_spinnakers, {{&Spinnaker::shw_m, &Spinnaker::set_shw_m}}),
+                             &SailInventory::mutable_spinnakers,
+                             {{&Spinnaker::shw_m, &Spinnaker::set_shw_m}}),
       SailLengths<Spinnaker>("SFL", {}, "every spinnaker's foot", &SailInventory::spinnakers,
-                             &SailInventory::mutable_spinnakers, {{&Spinnaker::sfl_m, &Spinnaker::set_sfl_m}}),
-      {"crew", {"crew_weight_kg", "crew-weight"}, "crew weight (declared, else the default)", "kg",
+                             &SailInventory::mutable_spinnakers,
+                             {{&Spinnaker::sfl_m, &Spinnaker::set_sfl_m}}),
+      {"crew",
+       {"crew_weight_kg", "crew-weight"},
+       "crew weight (declared, else the default)",
+       "kg",
        [](const BaseBoat& b) -> std::optional<double> {
          if (b.raw.crew().has_crew_weight_kg()) return b.raw.crew().crew_weight_kg();
          const double crew = b.lpp.sailing_trim_weights().crew_default_kg();
          return crew > 0 ? std::optional<double>(crew) : std::nullopt;
        },
-       [](const BaseBoat&, double, double target, Variant* v) { v->boat.mutable_crew()->set_crew_weight_kg(target); }},
-      {"displacement", {"dspl"}, "DSPL, through freeboards and inclining", "kg",
+       [](const BaseBoat&, double, double target, Variant* v) {
+         v->boat.mutable_crew()->set_crew_weight_kg(target);
+       }},
+      {"displacement",
+       {"dspl"},
+       "DSPL, through freeboards and inclining",
+       "kg",
        [](const BaseBoat& b) -> std::optional<double> {
          const double d = b.lpp.measurement_trim().displacement_kg();
          return d > 0 ? std::optional<double>(d) : std::nullopt;
        },
        AddDisplacement},
-      {"draft", {"tmax"}, "Tmax, through the keel in the offsets", "m",
+      {"draft",
+       {"tmax"},
+       "Tmax, through the keel in the offsets",
+       "m",
        [](const BaseBoat& b) -> std::optional<double> {
          const double t = b.lpp.measurement_trim().tmax_m();
          return t > 0 ? std::optional<double>(t) : std::nullopt;
@@ -238,8 +266,8 @@ VariationSpec ParseVariation(const std::string& text) {
   if (!value) throw InputError("--vary " + Quote(text) + ": the change is not a number" + expected);
   if (*value == 0) throw InputError("--vary " + Quote(text) + ": a change of zero" + expected);
   if (!Find(spec.field)) {
-    throw InputError("--vary " + Quote(text) + ": no measurement " + Quote(spec.field) + " — expected one of " +
-                     Names());
+    throw InputError("--vary " + Quote(text) + ": no measurement " + Quote(spec.field) +
+                     " — expected one of " + Names());
   }
   spec.delta = *value;
   return spec;
@@ -247,8 +275,8 @@ VariationSpec ParseVariation(const std::string& text) {
 
 std::vector<VariationSpec> DefaultVariations() {
   std::vector<VariationSpec> specs;
-  for (const char* text : {"P=2%", "E=2%", "J=2%", "IG=2%", "main-girths=2%", "headsail-girths=2%", "crew=5%",
-                           "displacement=2%", "draft=2%"}) {
+  for (const char* text : {"P=2%", "E=2%", "J=2%", "IG=2%", "main-girths=2%", "headsail-girths=2%",
+                           "crew=5%", "displacement=2%", "draft=2%"}) {
     specs.push_back(ParseVariation(text));
   }
   return specs;
@@ -259,8 +287,8 @@ Variant MakeVariant(const VariationSpec& spec, const BaseBoat& base) {
   if (!m) throw InputError("--vary " + Quote(spec.text) + ": no measurement " + Quote(spec.field));
   const std::optional<double> value = m->value(base);
   if (!value || !(*value > 0)) {
-    throw InputError("--vary " + Quote(spec.text) + ": the boat has no " + m->name + " (" + m->description +
-                     ") — expected a boat that has one");
+    throw InputError("--vary " + Quote(spec.text) + ": the boat has no " + m->name + " (" +
+                     m->description + ") — expected a boat that has one");
   }
   Variant v;
   v.measurement = m->name;
@@ -270,8 +298,9 @@ Variant MakeVariant(const VariationSpec& spec, const BaseBoat& base) {
   v.delta = spec.percent ? *value * spec.delta / 100 : spec.delta;
   const double target = *value + v.delta;
   if (!(target > 0)) {
-    throw InputError("--vary " + Quote(spec.text) + ": " + m->name + " would be " + FormatNumber(target) + " " +
-                     m->unit + " — expected a change that leaves it above zero");
+    throw InputError("--vary " + Quote(spec.text) + ": " + m->name + " would be " +
+                     FormatNumber(target) + " " + m->unit +
+                     " — expected a change that leaves it above zero");
   }
   v.boat = base.raw;
   v.off_bytes = base.off_bytes;
@@ -287,7 +316,8 @@ std::optional<double> MeasuredByLpp(const std::string& measurement, const orc::v
 
 std::string MeasurementsHelp() {
   std::string help;
-  for (const Measurement& m : Measurements()) help += "  " + m.name + " (" + m.unit + "): " + m.description + "\n";
+  for (const Measurement& m : Measurements())
+    help += "  " + m.name + " (" + m.unit + "): " + m.description + "\n";
   return help;
 }
 

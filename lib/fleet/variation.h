@@ -15,7 +15,7 @@ struct VariationSpec {
   std::string field;  // a name of Measurements(), any case
   double delta = 0;
   bool percent = false;
-  std::string text;   // as written, for the messages
+  std::string text;  // as written, for the messages
 };
 
 // Parses "P=0.1", "crew=+20", "E=-2%"; InputError naming the text and what
@@ -41,11 +41,11 @@ struct BaseBoat {
 struct Variant {
   std::string measurement;  // the canonical name ("P", "main-girths", ...)
   std::string description;
-  std::string unit;         // of base_value and delta
+  std::string unit;  // of base_value and delta
   double base_value = 0;
-  double delta = 0;         // asked for, in unit
-  orc::v1::Boat boat;       // the boat file to write
-  std::string off_bytes;    // boat.off to write (the base's unless changed)
+  double delta = 0;       // asked for, in unit
+  orc::v1::Boat boat;     // the boat file to write
+  std::string off_bytes;  // boat.off to write (the base's unless changed)
 };
 
 // Makes the variant a spec asks for; InputError when the field is unknown,

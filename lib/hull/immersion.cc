@@ -96,7 +96,8 @@ void SegmentPoints(const std::vector<Node>& nodes, size_t first, size_t last, si
   std::vector<Node> seg;
   seg.push_back(nodes[first]);
   if (kf > first) {
-    for (Node& z : Zone(nodes[first], nodes[kf], nodes[kf < last ? kf + 1 : kf], plane)) seg.push_back(z);
+    for (Node& z : Zone(nodes[first], nodes[kf], nodes[kf < last ? kf + 1 : kf], plane))
+      seg.push_back(z);
   }
   for (size_t i = std::max(kf, first + 1); i <= kb && i < last; ++i) seg.push_back(nodes[i]);
   if (kb < last) {
@@ -221,15 +222,15 @@ Immersion ImmerseBody(const HullGeometry& geometry, int body, const Waterplane& 
     };
     const bool front = lastn > first + 1 && nodes[first].m.area == 0;
     const bool back = lastn > first + 1 && nodes[lastn].m.area == 0;
-    const std::vector<Choice> fz =
-        front ? zones(first, first + 1, std::min(first + 2, lastn - 1)) : std::vector<Choice>{{first, 1.0}};
-    const std::vector<Choice> bz =
-        back ? zones(lastn, lastn - 1, std::max(lastn - 2, first + 1)) : std::vector<Choice>{{lastn, 1.0}};
+    const std::vector<Choice> fz = front ? zones(first, first + 1, std::min(first + 2, lastn - 1))
+                                         : std::vector<Choice>{{first, 1.0}};
+    const std::vector<Choice> bz = back ? zones(lastn, lastn - 1, std::max(lastn - 2, first + 1))
+                                        : std::vector<Choice>{{lastn, 1.0}};
     for (const Choice& f : fz) {
       for (const Choice& b : bz) {
         if (f.share * b.share <= 0) continue;
-        SegmentPoints(nodes, first, lastn, f.k, std::max(b.k, f.k), plane, f.share * b.share, &im.points,
-                      &im.weights);
+        SegmentPoints(nodes, first, lastn, f.k, std::max(b.k, f.k), plane, f.share * b.share,
+                      &im.points, &im.weights);
       }
     }
   }

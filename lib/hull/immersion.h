@@ -35,20 +35,20 @@ struct Immersion {
   std::vector<Node> points;
   std::vector<double> weights;
 
-  double volume = 0;          // m3
-  Point3 moment;              // integral of (x, y, z) dV, m4
-  double waterplane_area = 0; // integral of the waterline chord, m2
-  double waterplane_x = 0;    // integral of chord x, m3
-  double waterplane_xx = 0;   // integral of chord x^2, m4
-  double waterplane_eta = 0;  // integral of the chord's eta moment, m3
-  double x_forward = 0;       // forward end of the waterline (m from the stem)
-  double x_aft = 0;           // aft end of the waterline
-  double max_chord = 0;       // widest waterline of a measured station, m
-  double max_area = 0;        // largest immersed section of a measured station, m2
+  double volume = 0;           // m3
+  Point3 moment;               // integral of (x, y, z) dV, m4
+  double waterplane_area = 0;  // integral of the waterline chord, m2
+  double waterplane_x = 0;     // integral of chord x, m3
+  double waterplane_xx = 0;    // integral of chord x^2, m4
+  double waterplane_eta = 0;   // integral of the chord's eta moment, m3
+  double x_forward = 0;        // forward end of the waterline (m from the stem)
+  double x_aft = 0;            // aft end of the waterline
+  double max_chord = 0;        // widest waterline of a measured station, m
+  double max_area = 0;         // largest immersed section of a measured station, m2
   double x_max_area = 0;
-  double max_depth = 0;       // deepest point below the waterline, m (0 when dry)
+  double max_depth = 0;  // deepest point below the waterline, m (0 when dry)
   bool immersed = false;
-  ImmersionOptions options;   // what the attenuated integrals were computed with
+  ImmersionOptions options;  // what the attenuated integrals were computed with
 
   Point3 Centroid() const;  // centre of the immersed volume (body frame)
   double Lcf() const;       // x of the waterplane centroid

@@ -62,7 +62,8 @@ SectionMoments ImmersedMoments(std::span<const Point2> contour, const SectionFra
     m.max_depth = std::max(m.max_depth, local[i].v);
   }
   if (contour.size() < 3 || m.max_depth <= 0) return m;
-  ClipPositive(local, &clipped, [](const Uv& p) { return p.v; }, true);
+  ClipPositive(
+      local, &clipped, [](const Uv& p) { return p.v; }, true);
   const size_t n = clipped.size();
   if (n < 3) return m;
   double a2 = 0, su = 0, sv = 0, chord = 0, chord_u = 0, aw = 0, uw = 0, u2w = 0;
@@ -132,7 +133,8 @@ Point2 ContourCentroid(std::span<const Point2> contour) {
 std::vector<Point2> ClipContour(std::span<const Point2> contour, double a, double b, double c) {
   std::vector<Uv> in(contour.size()), out;
   for (size_t i = 0; i < contour.size(); ++i) in[i] = {contour[i].y, contour[i].z};
-  ClipPositive(in, &out, [&](const Uv& p) { return c - (a * p.u + b * p.v); }, false);
+  ClipPositive(
+      in, &out, [&](const Uv& p) { return c - (a * p.u + b * p.v); }, false);
   std::vector<Point2> result(out.size());
   for (size_t i = 0; i < out.size(); ++i) result[i] = {out[i].u, out[i].v};
   return result;

@@ -13,16 +13,16 @@ namespace orc::hull {
 // it). Exact for the polygon, by Green's theorem; the attenuated integrals
 // (weight w = exp(-k zeta)) by 3-point Gauss-Legendre along each edge.
 struct SectionMoments {
-  double area = 0;      // immersed area, m2
-  double eta = 0;       // integral of eta dA, m3
-  double zeta = 0;      // integral of zeta dA, m3
-  double chord = 0;     // length of the waterline inside the contour, m
-  double chord_eta = 0; // integral of eta along that waterline, m2
+  double area = 0;       // immersed area, m2
+  double eta = 0;        // integral of eta dA, m3
+  double zeta = 0;       // integral of zeta dA, m3
+  double chord = 0;      // length of the waterline inside the contour, m
+  double chord_eta = 0;  // integral of eta along that waterline, m2
   // Depth of the deepest vertex below the waterline (negative when dry).
   double max_depth = -std::numeric_limits<double>::infinity();
-  double area_w = 0;    // integral of w dA, m2
-  double eta_w = 0;     // integral of eta w dA, m3
-  double eta2_w = 0;    // integral of eta^2 w dA, m4
+  double area_w = 0;  // integral of w dA, m2
+  double eta_w = 0;   // integral of eta w dA, m3
+  double eta2_w = 0;  // integral of eta^2 w dA, m4
 
   SectionMoments& operator+=(const SectionMoments& o);
 };

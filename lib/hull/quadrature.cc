@@ -53,8 +53,7 @@ void Run(std::span<const double> x, size_t first, size_t last, std::vector<doubl
 
 }  // namespace
 
-std::vector<double> QuadratureWeights(std::span<const double> x,
-                                      std::span<const char> run_start) {
+std::vector<double> QuadratureWeights(std::span<const double> x, std::span<const char> run_start) {
   Check(run_start.empty() || run_start.size() == x.size(),
         "QuadratureWeights: run_start does not match the nodes");
   std::vector<double> w(x.size(), 0.0);

@@ -15,7 +15,6 @@ namespace orc::hull {
 // an odd last interval with the quadratic through the last three nodes; a
 // pair whose intervals differ by more than a factor of 4, and a run of two
 // nodes, use the trapezoid, whose weights never turn negative.
-std::vector<double> QuadratureWeights(std::span<const double> x,
-                                      std::span<const char> run_start);
+std::vector<double> QuadratureWeights(std::span<const double> x, std::span<const char> run_start);
 
 }  // namespace orc::hull

@@ -16,10 +16,10 @@ namespace {
 using orc::v1::OffsetPoint;
 using orc::v1::Station;
 
-constexpr double kSameX = 1e-6;        // stations closer than this pair up (m)
-constexpr double kOverlapZ = 0.01;     // pieces overlapping by this join a body (m)
-constexpr double kMinPieceArea = 1e-8; // a stripped piece smaller than this is a line (m2)
-constexpr double kZeroBreadth = 1e-4;  // a station narrower than this is a profile line (m)
+constexpr double kSameX = 1e-6;         // stations closer than this pair up (m)
+constexpr double kOverlapZ = 0.01;      // pieces overlapping by this join a body (m)
+constexpr double kMinPieceArea = 1e-8;  // a stripped piece smaller than this is a line (m2)
+constexpr double kZeroBreadth = 1e-4;   // a station narrower than this is a profile line (m)
 
 struct HalfPoint {
   Point2 p;
@@ -213,7 +213,8 @@ StationSplit SplitHalf(const Half& half, bool clip_whole, bool never_clip,
 
 // Union-find over appendage bodies while they are being joined.
 int Find(std::vector<int>* parent, int i) {
-  while ((*parent)[size_t(i)] != i) i = (*parent)[size_t(i)] = (*parent)[size_t((*parent)[size_t(i)])];
+  while ((*parent)[size_t(i)] != i)
+    i = (*parent)[size_t(i)] = (*parent)[size_t((*parent)[size_t(i)])];
   return i;
 }
 
@@ -334,7 +335,7 @@ SectionStation BuildStation(const Group& group, const Halves& h, bool is_narrow,
   st.number = group.number;
   st.paired = h.paired;
   st.code = h.starboard.station->code() != orc::v1::STATION_CODE_NONE ? h.starboard.station->code()
-                                                                       : h.port.station->code();
+                                                                      : h.port.station->code();
   auto sheer = [](const Station& s) {
     const auto& p = s.points(std::min(s.sheer_index(), s.points_size() - 1));
     return Point2{p.y_m(), p.z_m()};
@@ -351,7 +352,8 @@ SectionStation BuildStation(const Group& group, const Halves& h, bool is_narrow,
 
   StationSplit s = SplitHalf(h.starboard, clip_whole, never_clip, rules);
   StationSplit p = h.paired ? SplitHalf(h.port, clip_whole, never_clip, rules) : s;
-  if (h.paired && (s.canoe.size() != p.canoe.size() || s.appendages.size() != p.appendages.size())) {
+  if (h.paired &&
+      (s.canoe.size() != p.canoe.size() || s.appendages.size() != p.appendages.size())) {
     warn(st.source_line, "station " + std::to_string(st.number) +
                              ": port and starboard sections split into different pieces (" +
                              std::to_string(s.canoe.size() + s.appendages.size()) + " and " +
@@ -381,7 +383,8 @@ void NumberBodies(BodyJoiner* joiner, HullGeometry* geometry) {
   std::vector<double> body_area(joiner->Provisional(), 0.0);
   for (const SectionStation& st : geometry->stations) {
     for (const Piece& piece : st.pieces) {
-      if (!piece.closed_surface) body_area[size_t(joiner->Root(piece.body))] += ContourArea(piece.contour);
+      if (!piece.closed_surface)
+        body_area[size_t(joiner->Root(piece.body))] += ContourArea(piece.contour);
     }
   }
   for (SectionStation& st : geometry->stations) {
@@ -423,8 +426,8 @@ const char* BodyKindName(BodyKind kind) {
 }
 
 int HullGeometry::Count(BodyKind kind) const {
-  return int(std::count_if(bodies.begin(), bodies.end(),
-                           [&](const Body& b) { return b.kind == kind; }));
+  return int(
+      std::count_if(bodies.begin(), bodies.end(), [&](const Body& b) { return b.kind == kind; }));
 }
 
 std::vector<int> HullGeometry::StationsOf(int body) const {
@@ -461,7 +464,8 @@ void NameStrippedBodies(const orc::v1::StrippingRules& rules, HullGeometry* geom
   }
   int rudder = -1, keel = -1;
   for (size_t b = 1; b < nb; ++b) {
-    if (centre[b] >= rudder_from && (rudder < 0 || centre[b] > centre[size_t(rudder)])) rudder = int(b);
+    if (centre[b] >= rudder_from && (rudder < 0 || centre[b] > centre[size_t(rudder)]))
+      rudder = int(b);
   }
   for (size_t b = 1; b < nb; ++b) {
     if (int(b) != rudder && (keel < 0 || bottom[b] < bottom[size_t(keel)])) keel = int(b);
@@ -512,7 +516,8 @@ HullGeometry BuildGeometry(const orc::v1::Hull& hull, const orc::v1::StrippingRu
   BodyJoiner joiner;
   for (size_t i = 0; i < groups.size(); ++i) {
     const bool is_narrow = halves[i].Width() < narrow && i >= first_wide && i < after_last_wide;
-    geometry.stations.push_back(BuildStation(groups[i], halves[i], is_narrow, rules, &joiner, warn));
+    geometry.stations.push_back(
+        BuildStation(groups[i], halves[i], is_narrow, rules, &joiner, warn));
   }
   NumberBodies(&joiner, &geometry);
   NameStrippedBodies(rules, &geometry);

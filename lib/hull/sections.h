@@ -50,7 +50,7 @@ struct SectionStation {
   Point2 sheer_port;       // y <= 0
   double max_half_breadth = 0;
   // What stripping did here (for the report and the tests).
-  bool clipped_whole = false;  // narrow or code 14: all appendage
+  bool clipped_whole = false;     // narrow or code 14: all appendage
   bool clipped_at_point = false;  // a left turn or code 16
   bool never_clipped = false;     // code 15
   std::vector<Piece> pieces;

@@ -16,13 +16,15 @@ Point2 Lerp(const Point2& a, const Point2& b, double ta, double tb, double t) {
 
 // Point at fraction f of the segment p1-p2 of the centripetal Catmull-Rom
 // spline through p0..p3 (Barry-Goldman pyramid).
-Point2 CatmullRom(const Point2& p0, const Point2& p1, const Point2& p2, const Point2& p3, double f) {
+Point2 CatmullRom(const Point2& p0, const Point2& p1, const Point2& p2, const Point2& p3,
+                  double f) {
   auto knot = [](const Point2& a, const Point2& b) {
     return std::sqrt(std::hypot(b.y - a.y, b.z - a.z));
   };
   const double t0 = 0, t1 = t0 + knot(p0, p1), t2 = t1 + knot(p1, p2), t3 = t2 + knot(p2, p3);
   const double t = t1 + f * (t2 - t1);
-  const Point2 a1 = Lerp(p0, p1, t0, t1, t), a2 = Lerp(p1, p2, t1, t2, t), a3 = Lerp(p2, p3, t2, t3, t);
+  const Point2 a1 = Lerp(p0, p1, t0, t1, t), a2 = Lerp(p1, p2, t1, t2, t),
+               a3 = Lerp(p2, p3, t2, t3, t);
   const Point2 b1 = Lerp(a1, a2, t0, t2, t), b2 = Lerp(a2, a3, t1, t3, t);
   return Lerp(b1, b2, t1, t2, t);
 }
@@ -47,7 +49,8 @@ std::vector<Point2> SmoothHalfSection(const std::vector<Point2>& p) {
     return p[n - 1].y == 0 ? Point2{-p[n - 2].y, p[n - 2].z} : Reflect(p[n - 1], p[n - 2]);
   };
   std::vector<bool> corner(n, false);
-  for (size_t i = 0; i < n; ++i) corner[i] = std::fabs(SignedTurn(before(i), p[i], after(i))) > kCornerRad;
+  for (size_t i = 0; i < n; ++i)
+    corner[i] = std::fabs(SignedTurn(before(i), p[i], after(i))) > kCornerRad;
   std::vector<Point2> out;
   out.reserve(n * kSmoothingFactor);
   for (size_t i = 0; i + 1 < n; ++i) {

@@ -24,13 +24,15 @@ Point2 At(const std::vector<Point2>& curve, const std::vector<double>& frac, dou
   j = std::clamp<size_t>(j, 1, curve.size() - 1) - 1;
   const double len = frac[j + 1] - frac[j];
   const double u = len > 0 ? std::clamp((t - frac[j]) / len, 0.0, 1.0) : 0.0;
-  return {curve[j].y + u * (curve[j + 1].y - curve[j].y), curve[j].z + u * (curve[j + 1].z - curve[j].z)};
+  return {curve[j].y + u * (curve[j + 1].y - curve[j].y),
+          curve[j].z + u * (curve[j + 1].z - curve[j].z)};
 }
 
 // The length fractions at which two neighbouring curves are joined: n equal
 // steps and every vertex of either curve, so that corners (bilge, keel
 // root) are kept exactly.
-std::vector<double> JoinFractions(const std::vector<double>& a, const std::vector<double>& b, int n) {
+std::vector<double> JoinFractions(const std::vector<double>& a, const std::vector<double>& b,
+                                  int n) {
   std::vector<double> t(a);
   t.insert(t.end(), b.begin(), b.end());
   for (int k = 0; k < n; ++k) t.push_back(double(k) / (n - 1));
@@ -115,10 +117,11 @@ double SurfaceMesh::WettedArea(const Waterplane& plane) const {
   return WettedAreaBetween(plane, -1e300, 1e300);
 }
 
-double SurfaceMesh::WettedAreaBetween(const Waterplane& plane, double z_low,
-                                      double z_high) const {
+double SurfaceMesh::WettedAreaBetween(const Waterplane& plane, double z_low, double z_high) const {
   const double s = plane.Sin(), c = plane.Cos();
-  auto depth = [&](const Point3& p) { return plane.height_m + plane.slope * p.x + s * p.y - c * p.z; };
+  auto depth = [&](const Point3& p) {
+    return plane.height_m + plane.slope * p.x + s * p.y - c * p.z;
+  };
   double total = 0;
   Point3 poly[8], scratch[8];
   for (size_t i = 0; i < triangles_.size(); ++i) {
@@ -136,7 +139,8 @@ double SurfaceMesh::WettedAreaBetween(const Waterplane& plane, double z_low,
     poly[2] = t[2];
     int n = ClipConvex(poly, 3, scratch, depth);
     if (lo < z_low) n = ClipConvex(poly, n, scratch, [&](const Point3& p) { return p.z - z_low; });
-    if (hi > z_high) n = ClipConvex(poly, n, scratch, [&](const Point3& p) { return z_high - p.z; });
+    if (hi > z_high)
+      n = ClipConvex(poly, n, scratch, [&](const Point3& p) { return z_high - p.z; });
     if (n >= 3) total += PolygonArea(poly, n);
   }
   return total;

@@ -40,17 +40,15 @@ struct Waterplane {
   double Cos() const { return std::cos(heel_rad); }
   // The waterline's offset in the station plane at x.
   double Offset(double x) const { return height_m + slope * x; }
-  double Depth(const Point3& p) const {
-    return Offset(p.x) + Sin() * p.y - Cos() * p.z;
-  }
+  double Depth(const Point3& p) const { return Offset(p.x) + Sin() * p.y - Cos() * p.z; }
   // The same plane moved up (deeper immersion) by dh at every station.
   Waterplane Raised(double dh) const { return Waterplane{heel_rad, slope, height_m + dh}; }
 };
 
 // Trigonometry of one waterplane evaluated once for many points.
 struct SectionFrame {
-  double s = 0;  // sin(heel)
-  double c = 1;  // cos(heel)
+  double s = 0;       // sin(heel)
+  double c = 1;       // cos(heel)
   double offset = 0;  // waterline offset at this station
 
   SectionFrame(const Waterplane& plane, double x)

@@ -16,18 +16,23 @@ using orc::v1::Boat;
 PropellerData Propeller(const orc::v1::Propeller& b) {
   PropellerData p;
   switch (b.installation()) {
-    case orc::v1::PROPELLER_INSTALLATION_SHAFT: p.installation = PropellerInstallation::kShaft; break;
+    case orc::v1::PROPELLER_INSTALLATION_SHAFT:
+      p.installation = PropellerInstallation::kShaft;
+      break;
     case orc::v1::PROPELLER_INSTALLATION_STRUT_DRIVE:
       p.installation = PropellerInstallation::kStrutDrive;
       break;
     case orc::v1::PROPELLER_INSTALLATION_IN_APERTURE:
       p.installation = PropellerInstallation::kInAperture;
       break;
-    case orc::v1::PROPELLER_INSTALLATION_TRACTOR: p.installation = PropellerInstallation::kTractor; break;
+    case orc::v1::PROPELLER_INSTALLATION_TRACTOR:
+      p.installation = PropellerInstallation::kTractor;
+      break;
     case orc::v1::PROPELLER_INSTALLATION_NONE: return p;
     default:
-      throw InputError("boat file: propeller.installation: not given — expected the installation "
-                       "(PROPELLER_INSTALLATION_NONE without a propeller)");
+      throw InputError(
+          "boat file: propeller.installation: not given — expected the installation "
+          "(PROPELLER_INSTALLATION_NONE without a propeller)");
   }
   switch (b.type()) {
     case orc::v1::PROPELLER_TYPE_FOLDING: p.type = PropellerType::kFolding; break;
@@ -35,7 +40,8 @@ PropellerData Propeller(const orc::v1::Propeller& b) {
     case orc::v1::PROPELLER_TYPE_SOLID: p.type = PropellerType::kSolid; break;
     default:
       if (p.installation != PropellerInstallation::kTractor) {
-        throw InputError("boat file: propeller.type: not given — expected folding, feathering or solid");
+        throw InputError(
+            "boat file: propeller.type: not given — expected folding, feathering or solid");
       }
   }
   p.blades = b.has_blades() ? b.blades() : 2;
@@ -63,8 +69,9 @@ HullMaterial Material(orc::v1::HullMaterial m) {
     case orc::v1::HULL_MATERIAL_CORED: return HullMaterial::kCored;
     case orc::v1::HULL_MATERIAL_SOLID: return HullMaterial::kSolid;
     default:
-      throw InputError("boat file: construction.hull: not given — expected CARBON, LIGHT, CORED or "
-                       "SOLID (Table 6.4)");
+      throw InputError(
+          "boat file: construction.hull: not given — expected CARBON, LIGHT, CORED or "
+          "SOLID (Table 6.4)");
   }
 }
 
@@ -134,7 +141,8 @@ std::optional<AppendageKind> KindOf(orc::v1::AppendageKind kind, bool strut_driv
 std::vector<Source> Sources(const orc::v1::Lpp& lpp, bool strut_drive) {
   std::vector<Source> out;
   for (int i = 0; i < lpp.appendages_size(); ++i) {
-    if (auto k = KindOf(lpp.appendages(i).kind(), strut_drive)) out.push_back({Source::kStripped, i, *k});
+    if (auto k = KindOf(lpp.appendages(i).kind(), strut_drive))
+      out.push_back({Source::kStripped, i, *k});
   }
   for (int i = 0; i < lpp.dimensioned_appendages_size(); ++i) {
     if (auto k = KindOf(lpp.dimensioned_appendages(i).kind(), strut_drive)) {
@@ -167,8 +175,8 @@ struct Context {
 // The appendage at one row: the row's heel turns the appendage, whose depths
 // scale with the cosine of its angle from the vertical (heel less the cant
 // of a canted keel); a lighter flotation lifts it by the loss of canoe draft.
-AppendageCondition AppendageAt(const Context& ctx, const Source& src, const orc::v1::Hydrostatics& row,
-                               int heel_row, double lift_m) {
+AppendageCondition AppendageAt(const Context& ctx, const Source& src,
+                               const orc::v1::Hydrostatics& row, int heel_row, double lift_m) {
   AppendageCondition a;
   const double heel = row.plane().heel_rad();
   const bool canted = src.kind == AppendageKind::kKeel && ctx.run.keel_canted;
@@ -191,9 +199,10 @@ AppendageCondition AppendageAt(const Context& ctx, const Source& src, const orc:
   }
   const orc::v1::DimensionedAppendage& d = ctx.lpp.dimensioned_appendages(src.index);
   const auto& wetting = ctx.lpp.heel_appendage_wetting();
-  double immersed = heel_row < wetting.size() && src.index < wetting[heel_row].immersed_wetted_area_m2_size()
-                        ? wetting[heel_row].immersed_wetted_area_m2(src.index)
-                        : d.immersed_wetted_area_m2();
+  double immersed =
+      heel_row < wetting.size() && src.index < wetting[heel_row].immersed_wetted_area_m2_size()
+          ? wetting[heel_row].immersed_wetted_area_m2(src.index)
+          : d.immersed_wetted_area_m2();
   const double share = ShareDown(d, ctx.run.boards_down);
   immersed *= share;
   AppendageStrip strip;
@@ -203,7 +212,8 @@ AppendageCondition AppendageAt(const Context& ctx, const Source& src, const orc:
   strip.volume_m3 = d.volume_m3() * share;
   const bool bulb = d.kind() == orc::v1::APPENDAGE_KIND_BULB;
   strip.bulb = bulb;
-  const double mid = bulb ? ctx.tip_depth_m : d.depth_tip_m() - 0.5 * d.span_m() * std::cos(d.angle_rad());
+  const double mid =
+      bulb ? ctx.tip_depth_m : d.depth_tip_m() - 0.5 * d.span_m() * std::cos(d.angle_rad());
   strip.depth_m = std::max(mid * scale - lift_m, 0.0);
   a.strips.push_back(strip);
   // Lift (6.5): one side's immersed planform; a foil's lift is its own (3.5).
@@ -230,8 +240,9 @@ double MhsdAtHeel(const orc::v1::Lpp& lpp, double heel_rad) {
 }
 
 HullCondition ConditionAt(const Context& ctx, const std::vector<Source>& sources,
-                          const orc::v1::Hydrostatics& row, int heel_row, const orc::v1::Hydrostatics* volume,
-                          const orc::v1::Hydrostatics& upright, double fraction) {
+                          const orc::v1::Hydrostatics& row, int heel_row,
+                          const orc::v1::Hydrostatics* volume, const orc::v1::Hydrostatics& upright,
+                          double fraction) {
   // Heel row, moved by the volume row's change from upright at full volume.
   auto mix = [&](auto get) { return volume ? get(row) + get(*volume) - get(upright) : get(row); };
   HullCondition c;
@@ -255,7 +266,8 @@ HullCondition ConditionAt(const Context& ctx, const std::vector<Source>& sources
   c.cm = mix([](const auto& h) { return h.cm(); });
   // The canoe body's lift line (6.5): its centreplane projection and its own
   // effective draft (eqs 4.16-4.20 on the canoe body alone), from lpp.
-  c.canoe_lateral_area_m2 = std::max(mix([](const auto& h) { return h.canoe_lateral_area_m2(); }), 0.0);
+  c.canoe_lateral_area_m2 =
+      std::max(mix([](const auto& h) { return h.canoe_lateral_area_m2(); }), 0.0);
   c.canoe_effective_draft_m = std::max(mix([](const auto& h) { return h.canoe_mhsd_m(); }), 0.0);
   // lpp.pb's yaw is bow to starboard with starboard down: the hull's own
   // leeway is the opposite (bow to windward positive).
@@ -286,7 +298,8 @@ HullCondition ConditionAt(const Context& ctx, const std::vector<Source>& sources
   for (const Source& s : sources) {
     if (s.from != Source::kDimensioned) continue;
     const orc::v1::DimensionedAppendage& d = ctx.lpp.dimensioned_appendages(s.index);
-    if (d.kind() == orc::v1::APPENDAGE_KIND_CANARD || d.kind() == orc::v1::APPENDAGE_KIND_DAGGERBOARD) {
+    if (d.kind() == orc::v1::APPENDAGE_KIND_CANARD ||
+        d.kind() == orc::v1::APPENDAGE_KIND_DAGGERBOARD) {
       c.canard_root_depth_m = std::max(DepthBelow(row.plane(), d.x_m(), d.root_z_m()) - lift, 0.0);
     }
   }
@@ -308,8 +321,9 @@ HydroParameters HydroParametersFrom(const orc::v1::Lpp& lpp, const orc::v1::Boat
   const bool strut = p.propeller.installation == PropellerInstallation::kStrutDrive;
   const std::vector<Source> sources = Sources(lpp, strut);
   for (const Source& s : sources) {
-    const std::string name = s.from == Source::kStripped ? lpp.appendages(s.index).name()
-                                                         : lpp.dimensioned_appendages(s.index).name();
+    const std::string name = s.from == Source::kStripped
+                                 ? lpp.appendages(s.index).name()
+                                 : lpp.dimensioned_appendages(s.index).name();
     p.appendages.push_back({name, s.kind});
   }
   if (strut) {
@@ -354,8 +368,8 @@ HydroParameters HydroParametersFrom(const orc::v1::Lpp& lpp, const orc::v1::Boat
       const orc::v1::Hydrostatics& row = lpp.heel_table(h);
       if (v == 0) p.heel_rad.push_back(row.plane().heel_rad());
       const orc::v1::Hydrostatics* vol = volumes[v];
-      p.conditions.push_back(ConditionAt(ctx, sources, row, h, vol,
-                                         vol ? lpp.volume_table(0) : upright, p.buoyancy_fraction[v]));
+      p.conditions.push_back(ConditionAt(
+          ctx, sources, row, h, vol, vol ? lpp.volume_table(0) : upright, p.buoyancy_fraction[v]));
     }
   }
 
@@ -399,12 +413,11 @@ void ApplyBoat(const Boat& boat, const orc::v1::RigAnalysis& rig, const HydroRun
   g.mast_rigging_kg = w.mast_rigging_weight_kg();
   g.mast_rigging_vcg_m = w.mast_rigging_vcg_m();
   g.default_mast_rigging_kg = w.default_mast_weight_kg() + w.default_rigging_weight_kg();
-  g.default_mast_rigging_vcg_m =
-      g.default_mast_rigging_kg > 0
-          ? (w.default_mast_weight_kg() * w.default_mast_vcg_m() +
-             w.default_rigging_weight_kg() * w.default_rigging_vcg_m()) /
-                g.default_mast_rigging_kg
-          : 0;
+  g.default_mast_rigging_vcg_m = g.default_mast_rigging_kg > 0
+                                     ? (w.default_mast_weight_kg() * w.default_mast_vcg_m() +
+                                        w.default_rigging_weight_kg() * w.default_rigging_vcg_m()) /
+                                           g.default_mast_rigging_kg
+                                     : 0;
   g.hbi_m = rig.hbi_m();
   const auto& stays = boat.rig().stays();
   g.spreader_sets = boat.rig().spreader_sets();

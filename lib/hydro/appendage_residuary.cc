@@ -23,8 +23,8 @@ bool AppendageResiduary::IsLongKeel(std::span<const AppendageStrip> strips, doub
 }
 
 double AppendageResiduary::Attenuation(bool bulb, double depth_m, double lsm1_m) const {
-  const double standard = (bulb ? rules_.bulb_standard_depth_lsm1()
-                                : rules_.keel_standard_depth_lsm1()) * lsm1_m;
+  const double standard =
+      (bulb ? rules_.bulb_standard_depth_lsm1() : rules_.keel_standard_depth_lsm1()) * lsm1_m;
   return std::max(1 - rules_.depth_attenuation() * (depth_m - standard) / lsm1_m, 0.0);
 }
 
@@ -32,8 +32,8 @@ double AppendageResiduary::Line(bool bulb, double fn, double depth_m, double lsm
   return (bulb ? bulb_(fn) : keel_(fn)) * Attenuation(bulb, depth_m, lsm1_m);
 }
 
-double AppendageResiduary::KeelRr(std::span<const AppendageStrip> strips, double fn,
-                                  double lsm1_m, double rho_g) const {
+double AppendageResiduary::KeelRr(std::span<const AppendageStrip> strips, double fn, double lsm1_m,
+                                  double rho_g) const {
   const size_t n = strips.size();
   if (n == 0 || IsLongKeel(strips, lsm1_m)) return 0;
   const double keel_line = keel_(fn), bulb_line = bulb_(fn);
@@ -56,10 +56,10 @@ double AppendageResiduary::KeelRr(std::span<const AppendageStrip> strips, double
     // The 2011 long-chord reduction is read as applying to the keel line
     // only: on bulbs (0.2-0.3 LSM1 long on any modern keel) it would remove
     // the bulb line that 6.3.3 keeps.
-    const double reduction = std::clamp(
-        (rules_.chord_zero_lsm1() * lsm1_m - s.chord_m) /
-            ((rules_.chord_zero_lsm1() - rules_.chord_full_lsm1()) * lsm1_m),
-        0.0, 1.0);
+    const double reduction =
+        std::clamp((rules_.chord_zero_lsm1() * lsm1_m - s.chord_m) /
+                       ((rules_.chord_zero_lsm1() - rules_.chord_full_lsm1()) * lsm1_m),
+                   0.0, 1.0);
     const double line =
         (1 - bulb_share) * reduction * keel_line * Attenuation(false, s.depth_m, lsm1_m) +
         bulb_share * bulb_line * Attenuation(true, s.depth_m, lsm1_m);

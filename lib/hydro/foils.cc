@@ -8,8 +8,8 @@
 
 namespace orc::hydro {
 
-FoilForces FoilLoads(std::span<const FoilGeometry> foils, double cl, double q_pa,
-                     double heel_rad, const orc::v1::HydroFoilRules& rules) {
+FoilForces FoilLoads(std::span<const FoilGeometry> foils, double cl, double q_pa, double heel_rad,
+                     const orc::v1::HydroFoilRules& rules) {
   FoilForces f;
   const double c = std::min(cl, rules.cl_max());
   const double cos_h = std::cos(heel_rad), sin_h = std::sin(heel_rad);
@@ -24,23 +24,26 @@ FoilForces FoilLoads(std::span<const FoilGeometry> foils, double cl, double q_pa
     f.side_force_n -= fy;
     f.vertical_force_n += fz;
     f.roll_moment_nm += py * fz - pz * fy;
-    const double aspect = 2 * std::pow(rules.span_factor() * foil.span_m, 2) / foil.area_m2;  // eq 3.13
-    f.induced_drag_n += c * c * q_pa * foil.area_m2 / (units::kPi * aspect);           // eq 3.12
+    const double aspect =
+        2 * std::pow(rules.span_factor() * foil.span_m, 2) / foil.area_m2;    // eq 3.13
+    f.induced_drag_n += c * c * q_pa * foil.area_m2 / (units::kPi * aspect);  // eq 3.12
   }
   return f;
 }
 
-double FlyingCl(std::span<const FoilGeometry> foils, double weight_n, double q_pa, double heel_rad) {
+double FlyingCl(std::span<const FoilGeometry> foils, double weight_n, double q_pa,
+                double heel_rad) {
   double lift_area = 0;  // vertical lift per unit CL and q
   for (const FoilGeometry& foil : foils) {
-    lift_area += foil.area_m2 * (-foil.normal_y * std::sin(heel_rad) + foil.normal_z * std::cos(heel_rad));
+    lift_area +=
+        foil.area_m2 * (-foil.normal_y * std::sin(heel_rad) + foil.normal_z * std::cos(heel_rad));
   }
   if (!(lift_area > 0 && q_pa > 0)) return std::numeric_limits<double>::infinity();
   return weight_n / (q_pa * lift_area);
 }
 
-double TakeoffSpeed(std::span<const FoilGeometry> foils, double weight_n,
-                    double water_density_kgm3, const orc::v1::HydroFoilRules& rules) {
+double TakeoffSpeed(std::span<const FoilGeometry> foils, double weight_n, double water_density_kgm3,
+                    const orc::v1::HydroFoilRules& rules) {
   double horizontal = 0;  // A_xfoil: projection on the waterplane, upright
   for (const FoilGeometry& foil : foils) horizontal += foil.area_m2 * std::max(foil.normal_z, 0.0);
   if (!(horizontal > 0)) return std::numeric_limits<double>::infinity();

@@ -18,8 +18,8 @@ struct FoilForces {
 
 // The foils at lift coefficient cl (capped at 0.9), dynamic head q and heel
 // (leeward side down), each lifting along its normal rotated with the heel.
-FoilForces FoilLoads(std::span<const FoilGeometry> foils, double cl, double q_pa,
-                     double heel_rad, const orc::v1::HydroFoilRules& rules);
+FoilForces FoilLoads(std::span<const FoilGeometry> foils, double cl, double q_pa, double heel_rad,
+                     const orc::v1::HydroFoilRules& rules);
 
 // Eq 3.19: the lift coefficient at which the foils carry the weight at
 // dynamic head q and heel (infinite when they cannot lift).
@@ -27,7 +27,7 @@ double FlyingCl(std::span<const FoilGeometry> foils, double weight_n, double q_p
 
 // Eq 3.18: the speed at which the foils' horizontal area carries the weight
 // at the largest lift coefficient (infinite without horizontal area).
-double TakeoffSpeed(std::span<const FoilGeometry> foils, double weight_n,
-                    double water_density_kgm3, const orc::v1::HydroFoilRules& rules);
+double TakeoffSpeed(std::span<const FoilGeometry> foils, double weight_n, double water_density_kgm3,
+                    const orc::v1::HydroFoilRules& rules);
 
 }  // namespace orc::hydro

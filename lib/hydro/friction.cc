@@ -40,7 +40,7 @@ double TrimTabReduction(double side_force_n, double q_pa, double keel_area_m2,
                         const orc::v1::HydroAppendageViscousRules& rules) {
   if (!(q_pa > 0 && keel_area_m2 > 0)) return 0;
   const double cl = rules.trim_tab_side_force() * std::fabs(side_force_n) / (q_pa * keel_area_m2);
-  const double cd = Polynomial(rules.trim_tab_cd_coefficients(), cl);  // eq 6.14
+  const double cd = Polynomial(rules.trim_tab_cd_coefficients(), cl);            // eq 6.14
   return rules.trim_tab_reduction() * (cd - rules.trim_tab_cd_coefficients(0));  // eq 6.15
 }
 

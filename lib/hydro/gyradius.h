@@ -10,17 +10,17 @@ namespace orc::hydro {
 
 // Each term of GYR, for the report of a boat's gyradius.
 struct GyradiusTerms {
-  double kyy_m = 0;           // eq 6.75
-  double lsmh_m = 0;          // eq 6.76
-  double base = 0;            // KYY / LSMH
-  double mast = 0;            // items 1-2
-  double rig_count = 0;       // item 3
-  double mizzen = 0;          // item 4
-  double accommodation = 0;   // items 5, 7, 8
-  double carbon_rudder = 0;   // item 6
-  double lifelines = 0;       // item 9
-  double anchor = 0;          // Cruiser/Racer allowance
-  double gyr = 0;             // eq 6.77: the sum
+  double kyy_m = 0;          // eq 6.75
+  double lsmh_m = 0;         // eq 6.76
+  double base = 0;           // KYY / LSMH
+  double mast = 0;           // items 1-2
+  double rig_count = 0;      // item 3
+  double mizzen = 0;         // item 4
+  double accommodation = 0;  // items 5, 7, 8
+  double carbon_rudder = 0;  // item 6
+  double lifelines = 0;      // item 9
+  double anchor = 0;         // Cruiser/Racer allowance
+  double gyr = 0;            // eq 6.77: the sum
 };
 
 // lsm1_m and lsm4_m upright in sailing trim; imsl_coefficient the 0.3194 of

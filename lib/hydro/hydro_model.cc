@@ -15,18 +15,31 @@ namespace orc::hydro {
 namespace {
 
 // The scalar fields of a HullCondition, blended between conditions.
-constexpr double HullCondition::*kScalarFields[] = {
-    &HullCondition::heel_rad, &HullCondition::buoyancy_fraction,
-    &HullCondition::canoe_volume_m3, &HullCondition::lsm1_m, &HullCondition::rrlsm4_m,
-    &HullCondition::rrlsm6_m, &HullCondition::btr, &HullCondition::beam_m,
-    &HullCondition::wetted_area_m2, &HullCondition::lsm1_ratio_xya,
-    &HullCondition::lsm4_ratio_xya, &HullCondition::lsm1_ratio_xyb,
-    &HullCondition::lsm4_ratio_xyb, &HullCondition::x_max_section, &HullCondition::lcb_fraction,
-    &HullCondition::lcf_fraction, &HullCondition::cwpa, &HullCondition::cm,
-    &HullCondition::canoe_lateral_area_m2, &HullCondition::canoe_effective_draft_m,
-    &HullCondition::hull_yaw_asymmetry_rad, &HullCondition::effective_draft_m,
-    &HullCondition::keel_root_depth_m, &HullCondition::canard_root_depth_m,
-    &HullCondition::max_draft_m};
+constexpr double HullCondition::*kScalarFields[] = {&HullCondition::heel_rad,
+                                                    &HullCondition::buoyancy_fraction,
+                                                    &HullCondition::canoe_volume_m3,
+                                                    &HullCondition::lsm1_m,
+                                                    &HullCondition::rrlsm4_m,
+                                                    &HullCondition::rrlsm6_m,
+                                                    &HullCondition::btr,
+                                                    &HullCondition::beam_m,
+                                                    &HullCondition::wetted_area_m2,
+                                                    &HullCondition::lsm1_ratio_xya,
+                                                    &HullCondition::lsm4_ratio_xya,
+                                                    &HullCondition::lsm1_ratio_xyb,
+                                                    &HullCondition::lsm4_ratio_xyb,
+                                                    &HullCondition::x_max_section,
+                                                    &HullCondition::lcb_fraction,
+                                                    &HullCondition::lcf_fraction,
+                                                    &HullCondition::cwpa,
+                                                    &HullCondition::cm,
+                                                    &HullCondition::canoe_lateral_area_m2,
+                                                    &HullCondition::canoe_effective_draft_m,
+                                                    &HullCondition::hull_yaw_asymmetry_rad,
+                                                    &HullCondition::effective_draft_m,
+                                                    &HullCondition::keel_root_depth_m,
+                                                    &HullCondition::canard_root_depth_m,
+                                                    &HullCondition::max_draft_m};
 static_assert(sizeof(HullCondition) ==
                   sizeof(kScalarFields) / sizeof(kScalarFields[0]) * sizeof(double) +
                       sizeof(std::vector<AppendageCondition>),
@@ -58,9 +71,13 @@ HydroParameters Checked(const HydroParameters& p) {
 }  // namespace
 
 std::string HydroState::Problem() const {
-  for (auto [name, v] : {std::pair{"speed_ms", speed_ms}, {"heel_rad", heel_rad},
-                         {"side_force_n", side_force_n}, {"drive_force_n", drive_force_n},
-                         {"tws_ms", tws_ms}, {"twa_rad", twa_rad}, {"foil_cl", foil_cl}}) {
+  for (auto [name, v] : {std::pair{"speed_ms", speed_ms},
+                         {"heel_rad", heel_rad},
+                         {"side_force_n", side_force_n},
+                         {"drive_force_n", drive_force_n},
+                         {"tws_ms", tws_ms},
+                         {"twa_rad", twa_rad},
+                         {"foil_cl", foil_cl}}) {
     if (!std::isfinite(v)) return std::string(name) + ": not a finite number";
   }
   if (speed_ms < 0) return "speed_ms: " + FormatNumber(speed_ms) + " — expected zero or more";
@@ -118,8 +135,9 @@ HydroModel::HydroModel(const HydroParameters& parameters, const orc::v1::Rules& 
   if (!p_.foils.empty()) {
     for (const HullCondition& c : p_.conditions) {
       if (!(c.max_draft_m > 0)) {
-        throw InputError("hydro parameters: max_draft_m: 0 on a yacht with foils — expected "
-                         "Tmax of eq 3.14 in every condition");
+        throw InputError(
+            "hydro parameters: max_draft_m: 0 on a yacht with foils — expected "
+            "Tmax of eq 3.14 in every condition");
       }
     }
   }
@@ -142,7 +160,8 @@ HydroModel::HydroModel(const HydroParameters& parameters, const orc::v1::Rules& 
 
 double HydroModel::FlyingCl(double speed_ms, double heel_rad) const {
   const double v = std::max(speed_ms, kMinSpeed);
-  return hydro::FlyingCl(p_.foils, p_.displacement_kg * units::kGravity, 0.5 * rho_ * v * v, heel_rad);
+  return hydro::FlyingCl(p_.foils, p_.displacement_kg * units::kGravity, 0.5 * rho_ * v * v,
+                         heel_rad);
 }
 
 HydroModel::Blend HydroModel::BlendAt(double heel_rad, double fraction) const {
@@ -180,7 +199,8 @@ HullCondition HydroModel::Scalars(const Blend& b) const {
   HullCondition c;
   for (auto field : kScalarFields) {
     double sum = 0;
-    for (int i = 0; i < b.count; ++i) sum += b.weight[size_t(i)] * (p_.conditions[b.node[size_t(i)]].*field);
+    for (int i = 0; i < b.count; ++i)
+      sum += b.weight[size_t(i)] * (p_.conditions[b.node[size_t(i)]].*field);
     c.*field = sum;
   }
   return c;
@@ -284,12 +304,12 @@ double HydroModel::AppendageViscous(const StripBuffer& strips, double q_pa, doub
     for (size_t s = first; s < end; ++s) {
       const AppendageStrip& strip = strips[s];
       if (strip.area_m2 <= 0) continue;
-      const double cf = long_keel ? canoe_cf
-                                  : AppendageFrictionCoefficient(speed_ms * strip.chord_m / nu_, r);
+      const double cf =
+          long_keel ? canoe_cf : AppendageFrictionCoefficient(speed_ms * strip.chord_m / nu_, r);
       const double k = strip.bulb ? BulbFormFactor(strip.thickness_chord, r)
                                   : FinFormFactor(strip.thickness_chord, r);
       const double cd = std::max(cf * (1 + k) + lift_drag - tab, 0.0);  // eqs 6.5, 6.7, 6.15
-      drag += q_pa * strip.area_m2 * cd;                                 // eq 6.8
+      drag += q_pa * strip.area_m2 * cd;                                // eq 6.8
     }
   }
   return drag;
@@ -311,8 +331,8 @@ HydroForces HydroModel::Evaluate(const HydroState& state) const {
     f.induced_foils_n = foil.induced_drag_n;
     const double weight = p_.displacement_kg * units::kGravity;
     f.flying = foil.vertical_force_n >= weight;
-    f.buoyancy_fraction = std::clamp(1 - foil.vertical_force_n / weight,
-                                     p_.buoyancy_fraction.back(), 1.0);
+    f.buoyancy_fraction =
+        std::clamp(1 - foil.vertical_force_n / weight, p_.buoyancy_fraction.back(), 1.0);
     side_force -= foil.side_force_n;  // eq 3.15
   }
   const bool hull_in_water = !f.flying;
@@ -328,7 +348,8 @@ HydroForces HydroModel::Evaluate(const HydroState& state) const {
 
   // Canoe body friction (eq 6.2) at the heeled wetted area (6.4).
   const auto& vr = rules_.viscous();
-  const double canoe_cf = CanoeFrictionCoefficient(vr.reynolds_length_lsm1() * v * c.lsm1_m / nu_, vr);
+  const double canoe_cf =
+      CanoeFrictionCoefficient(vr.reynolds_length_lsm1() * v * c.lsm1_m / nu_, vr);
   const double rf_hull = q * c.wetted_area_m2 * canoe_cf * vr.form_factor();
   if (hull_in_water) f.viscous_canoe_n = rf_hull;
 
@@ -355,8 +376,8 @@ HydroForces HydroModel::Evaluate(const HydroState& state) const {
   for (size_t a = 0; a < p_.appendages.size(); ++a) {
     double area = 0;
     for (int i = 0; i < blend.count; ++i) {
-      area += blend.weight[size_t(i)] *
-              p_.conditions[blend.node[size_t(i)]].appendages[a].lift_area_m2;
+      area +=
+          blend.weight[size_t(i)] * p_.conditions[blend.node[size_t(i)]].appendages[a].lift_area_m2;
     }
     switch (p_.appendages[a].kind) {
       case AppendageKind::kRudder: in.rudder_lift_area_m2 += area; break;

@@ -25,18 +25,18 @@ namespace orc::hydro {
 // The sailing state the drag depends on (SI; TWS and TWA as the environment
 // of chapter 7 gives them).
 struct HydroState {
-  double speed_ms = 0;       // Vs
-  double heel_rad = 0;       // phi, leeward side down
+  double speed_ms = 0;  // Vs
+  double heel_rad = 0;  // phi, leeward side down
   // Hydrodynamic side force the hull, appendages and foils must carry: the
   // aerodynamic heeling force FHA (eq 3.7, 5.54), N.
   double side_force_n = 0;
   // Aerodynamic driving force (eq 3.3), N: its ratio to side_force_n sets
   // the multiplier of Figure 6.10.
   double drive_force_n = 0;
-  double tws_ms = 0;         // true wind speed (eqs 6.46-6.48, 6.66)
-  double twa_rad = 0;        // true wind angle (eq 6.73)
-  bool upwind = false;       // upwind sail set: the material length factor of 6.9
-  double foil_cl = 0;        // foil lift coefficient, optimised by the solver (3.5)
+  double tws_ms = 0;    // true wind speed (eqs 6.46-6.48, 6.66)
+  double twa_rad = 0;   // true wind angle (eq 6.73)
+  bool upwind = false;  // upwind sail set: the material length factor of 6.9
+  double foil_cl = 0;   // foil lift coefficient, optimised by the solver (3.5)
 
   // The first thing wrong ("" when usable): negative or non-finite values.
   std::string Problem() const;
@@ -60,12 +60,12 @@ struct HydroForces {
   double added_waves_n = 0;           // 6.8
   double total_n = 0;                 // FRW of eq 3.2
 
-  InducedResult induced;              // leeway, side-force shares, corrections
-  double foil_side_force_n = 0;       // to windward
+  InducedResult induced;         // leeway, side-force shares, corrections
+  double foil_side_force_n = 0;  // to windward
   double foil_vertical_force_n = 0;
-  double foil_roll_moment_nm = 0;     // righting positive
-  double buoyancy_fraction = 1;       // of the conditions used (3.5.2)
-  bool flying = false;                // the foils carry the whole weight (3.5.3)
+  double foil_roll_moment_nm = 0;  // righting positive
+  double buoyancy_fraction = 1;    // of the conditions used (3.5.2)
+  bool flying = false;             // the foils carry the whole weight (3.5.3)
 };
 
 // The parts of the rules data the hydro model and HydroParametersFrom read.
@@ -114,15 +114,14 @@ class HydroModel {
   void Strips(const Blend& b, StripBuffer& out) const;
   Residuary ResiduaryAt(const Blend& b, const HullCondition& c, const StripBuffer& strips,
                         double speed_ms, bool upwind) const;
-  double AppendageViscous(const StripBuffer& strips, double q_pa, double speed_ms,
-                          double canoe_cf, double lsm1_m, const InducedResult& induced,
-                          double side_force_n) const;
+  double AppendageViscous(const StripBuffer& strips, double q_pa, double speed_ms, double canoe_cf,
+                          double lsm1_m, const InducedResult& induced, double side_force_n) const;
 
   HydroParameters p_;
   orc::v1::HydroRules rules_;
   double imsl_coefficient_ = 0;
   double rho_ = 0, nu_ = 0;
-  double length_factor_ = 1;  // Table 6.4 for the hull material
+  double length_factor_ = 1;          // Table 6.4 for the hull material
   std::vector<size_t> strip_offset_;  // first strip of each appendage; back() = total
   std::vector<std::vector<AppendageStrip>> node_strips_;
   std::vector<double> node_rr_volume_m3_;  // canoe volume plus any long keel's

@@ -73,8 +73,7 @@ double InducedModel::RudderAreaFactor(double heel_rad) const {
 
 double InducedModel::LiftSlope(double aspect_ratio) const {
   if (!(aspect_ratio > 0)) return 0;
-  return rules_.lift_slope_2d() * aspect_ratio /
-         (2 + std::sqrt(aspect_ratio * aspect_ratio + 4));
+  return rules_.lift_slope_2d() * aspect_ratio / (2 + std::sqrt(aspect_ratio * aspect_ratio + 4));
 }
 
 double InducedModel::WaveEnergy(double tws_kt) const {
@@ -86,7 +85,7 @@ double InducedModel::WaveEnergy(double tws_kt) const {
 
 double InducedModel::KeelRootFactor(const InducedInputs& in) const {
   const double hdyn = rules_.hdyn_coefficient() * in.lsm1_m * hdyn_(in.fn) *
-                      std::exp(rules_.hdyn_lvr_exponent() * in.lvr);                 // eq 6.45
+                      std::exp(rules_.hdyn_lvr_exponent() * in.lvr);  // eq 6.45
   const double hw = rules_.wave_height_factor() * std::max(in.tws_kt, 0.0) *
                     std::sqrt(2 * WaveEnergy(in.tws_kt) / (rho_ * units::kGravity));  // eq 6.46
   const double span = rules_.root_wave_lsm1() * in.lsm1_m;
@@ -94,8 +93,9 @@ double InducedModel::KeelRootFactor(const InducedInputs& in) const {
     const double tratio = std::clamp(2 * dist / span, 0.0, rules_.tratio_max());
     return rules_.beff_base() + (1 - rules_.beff_base()) * std::sin(units::kPi * tratio);
   };
-  const double average = 0.5 * (beff(in.keel_root_depth_m + hdyn + 0.5 * hw) +
-                                beff(in.keel_root_depth_m + hdyn - 0.5 * hw));  // eqs 6.39, 6.43-6.44
+  const double average =
+      0.5 * (beff(in.keel_root_depth_m + hdyn + 0.5 * hw) +
+             beff(in.keel_root_depth_m + hdyn - 0.5 * hw));  // eqs 6.39, 6.43-6.44
   // The configuration keeps this share of the loss: 1 (conventional), 0.5
   // (single canard: beff + 0.5 (1 - beff)), 0 (twin daggerboards).
   return 1 - config_.wave_trough() * (1 - average);
@@ -103,8 +103,8 @@ double InducedModel::KeelRootFactor(const InducedInputs& in) const {
 
 double InducedModel::Funsteady(double tws_kt, double canoe_volume_m3) const {
   if (!config_.funsteady()) return 1;  // conventional yachts: 1.0 (table of 6.5)
-  const double x = (tws_kt - rules_.funsteady_tws_kt()) /
-                   (canoe_volume_m3 + rules_.funsteady_volume_m3());
+  const double x =
+      (tws_kt - rules_.funsteady_tws_kt()) / (canoe_volume_m3 + rules_.funsteady_volume_m3());
   return std::max(1 - x * x / rules_.funsteady_divisor(), rules_.funsteady_min());  // eq 6.48
 }
 
@@ -128,16 +128,17 @@ InducedResult InducedModel::Compute(const InducedInputs& in) const {
   // capped for canting keels at 19 % of the length (table of 6.5).
   double draft = in.effective_draft_m;
   if (canard_.span_m > 0) {
-    draft = std::max(draft, in.canard_root_depth_m +
-                                canard_.span_m * std::cos(canard_.angle_rad - in.heel_rad));
+    draft = std::max(
+        draft, in.canard_root_depth_m + canard_.span_m * std::cos(canard_.angle_rad - in.heel_rad));
   }
-  if (config_.mhsd_cutoff_lsm1() > 0) draft = std::min(draft, config_.mhsd_cutoff_lsm1() * in.lsm1_m);
+  if (config_.mhsd_cutoff_lsm1() > 0)
+    draft = std::min(draft, config_.mhsd_cutoff_lsm1() * in.lsm1_m);
 
   // Lift-area lines (6.5): slope times area for the hull and the appendages.
   double hull_cla = 0;
   if (hull_lift_ && in.canoe_lateral_area_m2 > 0) {
-    const double ar = 2 * in.canoe_effective_draft_m * in.canoe_effective_draft_m /
-                      in.canoe_lateral_area_m2;
+    const double ar =
+        2 * in.canoe_effective_draft_m * in.canoe_effective_draft_m / in.canoe_lateral_area_m2;
     hull_cla = LiftSlope(ar) * in.canoe_lateral_area_m2;
   }
   double appendage_cla = 0;
@@ -163,7 +164,8 @@ InducedResult InducedModel::Compute(const InducedInputs& in) const {
     r.drag_n = ComponentDrag(in.side_force_n, in.q_pa, rules_.foil_teff_tmax() * in.max_draft_m);
     return r;
   }
-  r.hull_drag_n = hull_cla > 0 ? ComponentDrag(r.hull_force_n, in.q_pa, in.canoe_effective_draft_m) : 0;
+  r.hull_drag_n =
+      hull_cla > 0 ? ComponentDrag(r.hull_force_n, in.q_pa, in.canoe_effective_draft_m) : 0;
   r.appendage_drag_n = ComponentDrag(r.appendage_force_n, in.q_pa, r.effective_draft_m);
   r.multiplier = Multiplier(in.heel_rad, in.drive_side_ratio);
   r.drag_n = r.multiplier * (r.hull_drag_n + r.appendage_drag_n);

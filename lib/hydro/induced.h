@@ -13,11 +13,11 @@ namespace orc::hydro {
 
 // What the induced drag needs of the sailing state and the hull condition.
 struct InducedInputs {
-  double q_pa = 0;              // 0.5 rho V^2
-  double side_force_n = 0;      // carried by hull and appendages (eq 3.15 with foils)
+  double q_pa = 0;          // 0.5 rho V^2
+  double side_force_n = 0;  // carried by hull and appendages (eq 3.15 with foils)
   double heel_rad = 0;
-  double fn = 0;                // V / sqrt(g LSM1)
-  double lvr = 0;               // LSM1 / Vol^(1/3)
+  double fn = 0;   // V / sqrt(g LSM1)
+  double lvr = 0;  // LSM1 / Vol^(1/3)
   double tws_kt = 0;
   double drive_side_ratio = 0;  // aero driving force over side force (Figure 6.10)
   double lsm1_m = 0;
@@ -26,28 +26,28 @@ struct InducedInputs {
   double canoe_lateral_area_m2 = 0;
   double canoe_effective_draft_m = 0;
   double hull_yaw_asymmetry_rad = 0;
-  double effective_draft_m = 0;   // MHSD at this heel
+  double effective_draft_m = 0;  // MHSD at this heel
   double keel_root_depth_m = 0;
   double canard_root_depth_m = 0;
   double max_draft_m = 0;
-  double fixed_lift_area_m2 = 0;  // keels and boards
-  double rudder_lift_area_m2 = 0; // rudders' physical area
-  bool foils = false;             // eq 3.14 instead of eq 6.37
+  double fixed_lift_area_m2 = 0;   // keels and boards
+  double rudder_lift_area_m2 = 0;  // rudders' physical area
+  bool foils = false;              // eq 3.14 instead of eq 6.37
 };
 
 struct InducedResult {
   double drag_n = 0;
-  double hull_drag_n = 0;          // eq 6.37 components (before the multiplier)
+  double hull_drag_n = 0;  // eq 6.37 components (before the multiplier)
   double appendage_drag_n = 0;
   double leeway_rad = 0;
-  double hull_force_n = 0;         // side-force shares at that leeway
+  double hull_force_n = 0;  // side-force shares at that leeway
   double appendage_force_n = 0;
   double appendage_lift_area_m2 = 0;  // keels, boards and rudders at this heel
-  double rudder_area_factor = 0;   // rudder lift area over its physical area
-  double effective_draft_m = 0;    // of the appendages, corrections applied
-  double root_factor = 1;          // beffav_mult (6.39) with the configuration's weight
-  double funsteady = 1;            // eq 6.48
-  double multiplier = 1;           // Figure 6.10 as applied
+  double rudder_area_factor = 0;      // rudder lift area over its physical area
+  double effective_draft_m = 0;       // of the appendages, corrections applied
+  double root_factor = 1;             // beffav_mult (6.39) with the configuration's weight
+  double funsteady = 1;               // eq 6.48
+  double multiplier = 1;              // Figure 6.10 as applied
 };
 
 class InducedModel {

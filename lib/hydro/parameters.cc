@@ -100,11 +100,20 @@ void CheckPropeller(Problems& pr, const PropellerData& pd) {
   if (pd.blades < 2) {
     pr.Fail("propeller.blades", std::to_string(pd.blades) + " — expected 2 or more");
   }
-  for (auto [name, v] : {std::pair{"prd_m", pd.prd_m}, {"phd_m", pd.phd_m}, {"phl_m", pd.phl_m},
-                         {"psd_m", pd.psd_m}, {"esl_m", pd.esl_m}, {"psa_rad", pd.psa_rad},
-                         {"st1_m", pd.st1_m}, {"st2_m", pd.st2_m}, {"st4_m", pd.st4_m},
-                         {"st5_m", pd.st5_m}, {"apt_m", pd.apt_m}, {"aph_m", pd.aph_m},
-                         {"apb_m", pd.apb_m}, {"skeg_area_m2", pd.skeg_area_m2}}) {
+  for (auto [name, v] : {std::pair{"prd_m", pd.prd_m},
+                         {"phd_m", pd.phd_m},
+                         {"phl_m", pd.phl_m},
+                         {"psd_m", pd.psd_m},
+                         {"esl_m", pd.esl_m},
+                         {"psa_rad", pd.psa_rad},
+                         {"st1_m", pd.st1_m},
+                         {"st2_m", pd.st2_m},
+                         {"st4_m", pd.st4_m},
+                         {"st5_m", pd.st5_m},
+                         {"apt_m", pd.apt_m},
+                         {"aph_m", pd.aph_m},
+                         {"apb_m", pd.apb_m},
+                         {"skeg_area_m2", pd.skeg_area_m2}}) {
     pr.NonNegative(std::string("propeller.") + name, v);
   }
 }
@@ -190,13 +199,15 @@ std::string ParametersProblem(const HydroParameters& p) {
   const GyradiusInputs& g = p.gyradius;
   for (auto [name, v] : {std::pair{"mast_rigging_kg", g.mast_rigging_kg},
                          {"default_mast_rigging_kg", g.default_mast_rigging_kg},
-                         {"sail_area_m2", g.sail_area_m2}, {"anchor_chain_kg", g.anchor_chain_kg},
+                         {"sail_area_m2", g.sail_area_m2},
+                         {"anchor_chain_kg", g.anchor_chain_kg},
                          {"loa_m", g.loa_m}}) {
     pr.NonNegative(std::string("gyradius.") + name, v);
   }
   for (auto [name, v] : {std::pair{"mast_rigging_vcg_m", g.mast_rigging_vcg_m},
                          {"default_mast_rigging_vcg_m", g.default_mast_rigging_vcg_m},
-                         {"hbi_m", g.hbi_m}, {"anchor_chain_x_m", g.anchor_chain_x_m},
+                         {"hbi_m", g.hbi_m},
+                         {"anchor_chain_x_m", g.anchor_chain_x_m},
                          {"lcg_x_m", g.lcg_x_m}}) {
     pr.Finite(std::string("gyradius.") + name, v);
   }

@@ -16,14 +16,14 @@ namespace orc::hydro {
 // rudder have five, numbered from the bottom (strip 1 is the deepest);
 // boards, twin keels and foils one (4.2.6, 3.5.1).
 struct AppendageStrip {
-  double area_m2 = 0;          // wetted area (both sides) at this heel
+  double area_m2 = 0;  // wetted area (both sides) at this heel
   // Mean chord; for a bulb strip the longest fore-and-aft extent of its
   // offsets (6.1.2).
   double chord_m = 0;
   // t/c; for a bulb strip (1.6 volume / area) / 0.66 over the chord (6.1.2).
   double thickness_chord = 0;
-  double volume_m3 = 0;        // strip volume (6.3.3)
-  double depth_m = 0;          // centroid below the sailing waterplane (6.3.3)
+  double volume_m3 = 0;  // strip volume (6.3.3)
+  double depth_m = 0;    // centroid below the sailing waterplane (6.3.3)
   // The LPP flagged strip 1 as a bulb (chord more than 1.2 that of strip 2,
   // 6.1.2): viscous form factor of eq 6.6.
   bool bulb = false;
@@ -60,28 +60,28 @@ struct HullCondition {
   // lift the hull, 3.5.2).
   double buoyancy_fraction = 1;
 
-  double canoe_volume_m3 = 0;    // Vol, canoe body volume (LVR, eqs 6.48, 6.50)
-  double lsm1_m = 0;             // LSM1 = RRLSM1, sailing waterplane
-  double rrlsm4_m = 0;           // RRLSM4 (Table 6.1)
-  double rrlsm6_m = 0;           // RRLSM6
-  double btr = 0;                // BTR = B / T (eq 4.13)
-  double beam_m = 0;             // B, effective beam (eq 4.14), for L/B of eq 6.70
-  double wetted_area_m2 = 0;     // canoe-body wetted area (eq 6.2, 6.4)
+  double canoe_volume_m3 = 0;  // Vol, canoe body volume (LVR, eqs 6.48, 6.50)
+  double lsm1_m = 0;           // LSM1 = RRLSM1, sailing waterplane
+  double rrlsm4_m = 0;         // RRLSM4 (Table 6.1)
+  double rrlsm6_m = 0;         // RRLSM6
+  double btr = 0;              // BTR = B / T (eq 4.13)
+  double beam_m = 0;           // B, effective beam (eq 4.14), for L/B of eq 6.70
+  double wetted_area_m2 = 0;   // canoe-body wetted area (eq 6.2, 6.4)
 
   // Network inputs 6-14 of Table 6.2 (positions normalised by the LWL, from
   // the bow).
-  double lsm1_ratio_xya = 0;     // LSM1RATIOXYA = LSM1_YA / LSM1_XA
-  double lsm4_ratio_xya = 0;     // LSM4RATIOXYA
-  double lsm1_ratio_xyb = 0;     // LSM1RATIOXYB
-  double lsm4_ratio_xyb = 0;     // LSM4RATIOXYB
-  double x_max_section = 0;      // X_MAX_SECT_AREA
-  double lcb_fraction = 0;       // LCB
-  double lcf_fraction = 0;       // LCF
-  double cwpa = 0;               // CWPA, waterplane area coefficient
-  double cm = 0;                 // CM, maximum section coefficient
+  double lsm1_ratio_xya = 0;  // LSM1RATIOXYA = LSM1_YA / LSM1_XA
+  double lsm4_ratio_xya = 0;  // LSM4RATIOXYA
+  double lsm1_ratio_xyb = 0;  // LSM1RATIOXYB
+  double lsm4_ratio_xyb = 0;  // LSM4RATIOXYB
+  double x_max_section = 0;   // X_MAX_SECT_AREA
+  double lcb_fraction = 0;    // LCB
+  double lcf_fraction = 0;    // LCF
+  double cwpa = 0;            // CWPA, waterplane area coefficient
+  double cm = 0;              // CM, maximum section coefficient
 
   // Lift-area line of the canoe body (6.5).
-  double canoe_lateral_area_m2 = 0;   // centreplane projection below the waterplane
+  double canoe_lateral_area_m2 = 0;  // centreplane projection below the waterplane
   // Effective canoe-body draft (span of its lift line): eqs 4.16-4.20 on the
   // canoe body alone, which vanish for a shallow canoe body upright (the
   // streamline contraction of the reduced draft); the canoe then carries no
@@ -109,7 +109,7 @@ struct HullCondition {
 enum class InducedConfiguration {
   kConventional,
   kCantingKeel,
-  kCantingKeelCanard,              // canting keel with a centreline canard or daggerboard
+  kCantingKeelCanard,  // canting keel with a centreline canard or daggerboard
   kCantingKeelTwinDaggerboards,
 };
 
@@ -123,18 +123,18 @@ struct PropellerData {
   PropellerInstallation installation = PropellerInstallation::kNone;
   PropellerType type = PropellerType::kSolid;
   int blades = 2;
-  bool twin = false;        // 6.2.5
-  double prd_m = 0;         // PRD, diameter
-  double phd_m = 0;         // PHD, hub diameter
-  double phl_m = 0;         // PHL, hub length
-  double psd_m = 0;         // PSD, shaft diameter
-  double esl_m = 0;         // ESL, exposed shaft length
-  double psa_rad = 0;       // PSA, shaft angle
-  double st1_m = 0;         // ST1 .. ST5, strut (Figure 6.3)
+  bool twin = false;   // 6.2.5
+  double prd_m = 0;    // PRD, diameter
+  double phd_m = 0;    // PHD, hub diameter
+  double phl_m = 0;    // PHL, hub length
+  double psd_m = 0;    // PSD, shaft diameter
+  double esl_m = 0;    // ESL, exposed shaft length
+  double psa_rad = 0;  // PSA, shaft angle
+  double st1_m = 0;    // ST1 .. ST5, strut (Figure 6.3)
   double st2_m = 0;
   double st4_m = 0;
   double st5_m = 0;
-  double apt_m = 0;         // APT, APH, APB: aperture
+  double apt_m = 0;  // APT, APH, APB: aperture
   double aph_m = 0;
   double apb_m = 0;
   // Wetted area of a skeg in front of a strut drive (note 4 of 6.2.2), 0 if none.
@@ -143,7 +143,7 @@ struct PropellerData {
 
 // Centreboard of eqs 6.10-6.12 (absent when ecm_m is 0).
 struct CentreboardData {
-  double ecm_m = 0;   // ECM, extension
+  double ecm_m = 0;  // ECM, extension
   // CBTC, CBMC, CBRC; all zero when the chords were not measured (eq 6.12).
   double cbtc_m = 0;
   double cbmc_m = 0;
@@ -152,24 +152,24 @@ struct CentreboardData {
 
 // Canard or centreline daggerboard of eq 6.38 (span 0 when there is none).
 struct CanardData {
-  double span_m = 0;       // c_span
-  double angle_rad = 0;    // c_angle, to the longitudinal centreplane
+  double span_m = 0;     // c_span
+  double angle_rad = 0;  // c_angle, to the longitudinal centreplane
 };
 
 // The transom of 6.6 in sailing trim upright. Heights are above the sailing
 // waterplane (negative below it).
 struct TransomData {
   bool present = false;
-  double lower_edge_height_m = 0;   // z_tran, the lowest point of the transom
+  double lower_edge_height_m = 0;  // z_tran, the lowest point of the transom
   // H_Tprof: where the regression line of the afterbody profile meets the
   // transom (eq 6.62).
   double profile_height_m = 0;
-  double overhang_m = 0;            // LSM5c - LSM1c (eq 6.61); 0 when immersed
+  double overhang_m = 0;  // LSM5c - LSM1c (eq 6.61); 0 when immersed
   // Growth of the overhang per metre the transom edge rises above the
   // waterplane (LSM5c recomputed by the LPP at a raised stern), for the
   // crew-shift iteration; 0 when not given.
   double overhang_per_rise = 0;
-  double ams1_m2 = 0;               // AMS1c, maximum section area (eq 6.63)
+  double ams1_m2 = 0;  // AMS1c, maximum section area (eq 6.63)
   // Area of the transom below a horizontal plane at each height (ascending).
   std::vector<double> area_height_m;
   std::vector<double> area_m2;
@@ -192,17 +192,17 @@ struct GyradiusInputs {
   double mast_rigging_vcg_m = 0;
   double default_mast_rigging_kg = 0;
   double default_mast_rigging_vcg_m = 0;
-  double hbi_m = 0;                 // sheer at the mast above the waterplane
-  int spreader_sets = 0;            // including jumpers (item 3)
-  int inner_forestays = 0;          // adjustable inner forestays
+  double hbi_m = 0;         // sheer at the mast above the waterplane
+  int spreader_sets = 0;    // including jumpers (item 3)
+  int inner_forestays = 0;  // adjustable inner forestays
   int running_backstay_pairs = 0;
-  bool mizzen = false;              // item 4
+  bool mizzen = false;                 // item 4
   bool forward_accommodation = false;  // item 5
-  bool carbon_rudder = false;       // item 6
+  bool carbon_rudder = false;          // item 6
   bool cruiser_racer_division = false;
   bool cruiser_racer_appendix1 = false;  // item 7
-  double sail_area_m2 = 0;          // AREA_MAIN + AREA_GENOA (item 8)
-  bool light_lifelines = false;     // item 9
+  double sail_area_m2 = 0;               // AREA_MAIN + AREA_GENOA (item 8)
+  bool light_lifelines = false;          // item 9
   // Anchor and chain of the Cruiser/Racer allowance: mass, and the
   // longitudinal positions (from the stem) of it and of the centre of
   // gravity, with the LOA for the forward-30 % test.
@@ -219,8 +219,8 @@ struct GyradiusInputs {
 // of kind kFoil.
 struct FoilGeometry {
   std::string name;
-  double area_m2 = 0;        // A_F
-  double span_m = 0;         // b_F
+  double area_m2 = 0;  // A_F
+  double span_m = 0;   // b_F
   double normal_y = 0;
   double normal_z = 1;
   // Centre of pressure in boat axes, from the centreline (to leeward) and
@@ -238,10 +238,10 @@ struct HydroParameters {
   std::vector<HullCondition> conditions;
   std::vector<Appendage> appendages;
 
-  double displacement_kg = 0;   // sailing trim (W of eqs 3.17-3.19)
+  double displacement_kg = 0;  // sailing trim (W of eqs 3.17-3.19)
   HullMaterial material = HullMaterial::kCored;
   InducedConfiguration configuration = InducedConfiguration::kConventional;
-  bool keel_trim_tab = false;   // eqs 6.13-6.15
+  bool keel_trim_tab = false;  // eqs 6.13-6.15
   CanardData canard;
   CentreboardData centreboard;
   PropellerData propeller;

@@ -23,8 +23,8 @@ double ShaftPipa(const PropellerData& p, const orc::v1::HydroPropellerRules& r) 
   if (p.type == PropellerType::kSolid) {
     blades = ByBlades(r.solid_blades(), p.blades) * p.prd_m * p.prd_m;  // eqs 6.21-6.23
   } else {
-    const double cap = p.type == PropellerType::kFolding ? r.folding_phd_psd_max()
-                                                         : r.feathering_phd_psd_max();
+    const double cap =
+        p.type == PropellerType::kFolding ? r.folding_phd_psd_max() : r.feathering_phd_psd_max();
     const double phd = std::min(p.phd_m, cap * p.psd_m);
     const double d = r.hub_diameter_factor() * phd;
     blades = ByBlades(r.folding_hub(), p.blades) * d * d;  // eqs 6.18-6.20
@@ -62,15 +62,9 @@ double Pipa(const PropellerData& prop, double length_m, const orc::v1::HydroProp
     case PropellerInstallation::kNone:
     case PropellerInstallation::kTractor:  // 6.2.4: out of aperture, zero
       return 0;
-    case PropellerInstallation::kShaft:
-      pipa = ShaftPipa(prop, rules);
-      break;
-    case PropellerInstallation::kStrutDrive:
-      pipa = StrutPipa(prop, length_m, rules);
-      break;
-    case PropellerInstallation::kInAperture:
-      pipa = AperturePipa(prop, rules);
-      break;
+    case PropellerInstallation::kShaft: pipa = ShaftPipa(prop, rules); break;
+    case PropellerInstallation::kStrutDrive: pipa = StrutPipa(prop, length_m, rules); break;
+    case PropellerInstallation::kInAperture: pipa = AperturePipa(prop, rules); break;
   }
   pipa = std::max(pipa, 0.0);  // a negative strut term (ST5 < ST4 / 2) gives no thrust
   return prop.twin ? rules.twin_factor() * pipa : pipa;

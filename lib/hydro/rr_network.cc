@@ -10,9 +10,13 @@
 namespace orc::hydro {
 namespace {
 
-constexpr std::array<const char*, kNetworkInputs> kNames = {
-    "FN", "LVR", "LVR4", "LVR6", "BTR", "LSM1RATIOXYA", "LSM4RATIOXYA", "LSM1RATIOXYB",
-    "LSM4RATIOXYB", "X_MAX_SECT_AREA", "LCB", "LCF", "CWPA", "CM"};
+constexpr std::array<const char*, kNetworkInputs> kNames = {"FN",           "LVR",
+                                                            "LVR4",         "LVR6",
+                                                            "BTR",          "LSM1RATIOXYA",
+                                                            "LSM4RATIOXYA", "LSM1RATIOXYB",
+                                                            "LSM4RATIOXYB", "X_MAX_SECT_AREA",
+                                                            "LCB",          "LCF",
+                                                            "CWPA",         "CM"};
 
 int InputIndex(const std::string& name) {
   for (int i = 0; i < kNetworkInputs; ++i) {
@@ -30,7 +34,8 @@ RrNetwork::RrNetwork(const orc::v1::HydroRrNetworkRules& rules)
       cwpa_fn_high_(rules.cwpa_fn_high()),
       fn_min_(rules.fn_min()),
       share_(rules.network_share()),
-      blend_start_(RulesTable(rules.blend_lvr(), rules.blend_start_fn(), "rr_network.blend_start_fn")),
+      blend_start_(
+          RulesTable(rules.blend_lvr(), rules.blend_start_fn(), "rr_network.blend_start_fn")),
       blend_end_(RulesTable(rules.blend_lvr(), rules.blend_end_fn(), "rr_network.blend_end_fn")) {
   RulesCheck(rules.networks_size() > 0, "rr_network.networks", "expected at least one network");
   RulesCheck(fn_min_ > 0, "rr_network.fn_min", "expected a positive Froude number");
@@ -64,7 +69,8 @@ RrNetwork::RrNetwork(const orc::v1::HydroRrNetworkRules& rules)
     std::array<bool, kNetworkInputs> seen{};
     for (int c = 0; c < kNetworkInputs; ++c) {
       const int i = InputIndex(src.inputs(c));
-      RulesCheck(i >= 0 && !seen[i], field + ".inputs", "\"" + src.inputs(c) + "\" unknown or repeated");
+      RulesCheck(i >= 0 && !seen[i], field + ".inputs",
+                 "\"" + src.inputs(c) + "\" unknown or repeated");
       seen[i] = true;
       net.column[i] = c;
       net.min[i] = src.input_min(c);
@@ -83,9 +89,10 @@ RrNetwork::RrNetwork(const orc::v1::HydroRrNetworkRules& rules)
                  "layer of " + std::to_string(s.inputs()) + " inputs and " +
                      std::to_string(s.outputs()) + " outputs — expected " + std::to_string(width) +
                      " inputs and at most " + std::to_string(kMaxWidth) + " outputs");
-      RulesCheck(s.weights_size() == s.inputs() * s.outputs() && s.biases_size() == s.outputs(),
-                 lf, std::to_string(s.weights_size()) + " weights and " +
-                         std::to_string(s.biases_size()) + " biases — expected inputs x outputs and outputs");
+      RulesCheck(s.weights_size() == s.inputs() * s.outputs() && s.biases_size() == s.outputs(), lf,
+                 std::to_string(s.weights_size()) + " weights and " +
+                     std::to_string(s.biases_size()) +
+                     " biases — expected inputs x outputs and outputs");
       net.layers.push_back({s.activation() == "tanh", s.inputs(), s.outputs(),
                             std::vector<double>(s.weights().begin(), s.weights().end()),
                             std::vector<double>(s.biases().begin(), s.biases().end())});

@@ -13,8 +13,21 @@ namespace orc::hydro {
 
 // The fourteen inputs of Table 6.2, in the order of Appendix B.
 enum NetworkInput {
-  kInFn, kInLvr, kInLvr4, kInLvr6, kInBtr, kInLsm1RatioXya, kInLsm4RatioXya, kInLsm1RatioXyb,
-  kInLsm4RatioXyb, kInXMaxSection, kInLcb, kInLcf, kInCwpa, kInCm, kNetworkInputs
+  kInFn,
+  kInLvr,
+  kInLvr4,
+  kInLvr6,
+  kInBtr,
+  kInLsm1RatioXya,
+  kInLsm4RatioXya,
+  kInLsm1RatioXyb,
+  kInLsm4RatioXyb,
+  kInXMaxSection,
+  kInLcb,
+  kInLcf,
+  kInCwpa,
+  kInCm,
+  kNetworkInputs
 };
 using NetworkInputs = std::array<double, kNetworkInputs>;
 

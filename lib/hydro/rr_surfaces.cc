@@ -44,8 +44,7 @@ CompositeLength::CompositeLength(const orc::v1::HydroCompositeLength& rules)
       w4_(RulesTable(rules.fn(), rules.rrlsm4(), "composite_length.rrlsm4")),
       w6_(RulesTable(rules.fn(), rules.rrlsm6(), "composite_length.rrlsm6")) {}
 
-double CompositeLength::Length(double fn, double rrlsm1_m, double rrlsm4_m,
-                               double rrlsm6_m) const {
+double CompositeLength::Length(double fn, double rrlsm1_m, double rrlsm4_m, double rrlsm6_m) const {
   return w1_(fn) * rrlsm1_m + w4_(fn) * rrlsm4_m + w6_(fn) * rrlsm6_m;
 }
 
@@ -68,7 +67,8 @@ RrCurve::RrCurve(const RrSurfaces& surfaces, const CompositeLength& length, doub
   r0_ = rr[0];
   // Power law below the grid through the first two points, its exponent
   // kept within [2, 8] (between dynamic-head and wave-making growth).
-  exponent_ = (rr[0] > 0 && rr[1] > 0) ? std::log(rr[1] / rr[0]) / std::log(speed[1] / speed[0]) : 2;
+  exponent_ =
+      (rr[0] > 0 && rr[1] > 0) ? std::log(rr[1] / rr[0]) / std::log(speed[1] / speed[0]) : 2;
   exponent_ = std::clamp(exponent_, 2.0, 8.0);
   spline_ = CubicSpline(std::move(speed), std::move(rr));
 }

@@ -22,8 +22,8 @@ Table1D RulesTable(const google::protobuf::RepeatedField<double>& xs,
     RulesCheck(i == 0 || xs[i] > xs[i - 1], field,
                "abscissae not strictly increasing at " + std::to_string(i));
   }
-  return Table1D(std::vector<double>(xs.begin(), xs.end()), std::vector<double>(ys.begin(), ys.end()),
-                 Extrapolation::kClamp, between);
+  return Table1D(std::vector<double>(xs.begin(), xs.end()),
+                 std::vector<double>(ys.begin(), ys.end()), Extrapolation::kClamp, between);
 }
 
 }  // namespace orc::hydro

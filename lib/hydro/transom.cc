@@ -29,7 +29,8 @@ TransomModel::TransomModel(const TransomGeometry& geometry, double displacement_
   // a time, until it runs dry at Fn 0.35 or the crew has moved 0.15 L.
   const TransomData& t = g_.data;
   const double step = rules.crew_step_lsm1() * g_.lsm1_m;
-  const double rise_per_step = t.crew_mass_kg * step / (displacement_kg * t.gml_m) * t.lcf_to_transom_m;
+  const double rise_per_step =
+      t.crew_mass_kg * step / (displacement_kg * t.gml_m) * t.lcf_to_transom_m;
   const int steps = int(std::lround(rules.crew_max_lsm1() / rules.crew_step_lsm1()));
   const size_t check = size_t(std::lround(rules.check_fn() / rules.fn_grid_step()));
   for (int n = 0; n <= steps; ++n) {
@@ -44,16 +45,17 @@ std::vector<double> TransomModel::WaterLevels(double rise_m) const {
   const TransomData& t = g_.data;
   const auto& r = rules_;
   const double vlr = r.vlr_factor() * std::pow(std::cbrt(g_.canoe_volume_m3) / g_.lsm1_m,
-                                               r.vlr_exponent());                    // eq 6.50
-  const double cvlr = std::min(vlr / r.cvlr_divisor(), 1.0);                         // eq 6.52
-  const double separation = r.separation_base() +
-                            std::pow(r.separation_vlr() / vlr, r.separation_exponent());  // eq 6.55
+                                               r.vlr_exponent());  // eq 6.50
+  const double cvlr = std::min(vlr / r.cvlr_divisor(), 1.0);       // eq 6.52
+  const double separation =
+      r.separation_base() + std::pow(r.separation_vlr() / vlr, r.separation_exponent());  // eq 6.55
   const double standard = r.standard_overhang_lsm1() * g_.lsm1_m;
   // Raising the stern lowers the water on an immersed edge (eq 6.59's
   // min(z_tran, 0)) and lengthens the overhang of an edge above the water.
   const double edge = t.lower_edge_height_m + rise_m;
   const double overhang =
-      t.overhang_m + t.overhang_per_rise * (std::max(edge, 0.0) - std::max(t.lower_edge_height_m, 0.0));
+      t.overhang_m +
+      t.overhang_per_rise * (std::max(edge, 0.0) - std::max(t.lower_edge_height_m, 0.0));
   // Share of WH_WLend at the real transom; eq 6.59 as WH_WLend frac +
   // WH_std (1 - frac), which is dWH frac + WH_std.
   const double frac = (standard - overhang) / standard;
@@ -66,7 +68,7 @@ std::vector<double> TransomModel::WaterLevels(double rise_m) const {
     const double wh_end = std::max(a1, 0.0) * vlr / r.wave_divisor() * g_.lsm1_m * cvlr;  // eq 6.49
     const double a2 = fn > r.a2_fn()
                           ? r.a2_factor() * std::pow(fn - r.a2_fn(), r.a2_exponent()) * separation
-                          : 0.0;                                                    // eq 6.54
+                          : 0.0;  // eq 6.54
     if (separated_at < 0 && a2 >= 1) separated_at = int(k);
     double wh_std = -std::numeric_limits<double>::infinity();  // water far below the profile
     if (separated_at >= 0) {
@@ -76,8 +78,8 @@ std::vector<double> TransomModel::WaterLevels(double rise_m) const {
       wh_std = wh_end * (1 - 1 / a2);  // eq 6.53
     }
     const double wh_stern = (frac == 1 ? wh_end : wh_end * frac + wh_std * (1 - frac)) -
-                            std::min(edge, 0.0);                                    // eq 6.59
-    levels.push_back(wh_stern + t.profile_height_m + rise_m);                        // eq 6.62
+                            std::min(edge, 0.0);               // eq 6.59
+    levels.push_back(wh_stern + t.profile_height_m + rise_m);  // eq 6.62
   }
   return levels;
 }

@@ -43,17 +43,17 @@ double WavesModel::AddedResistance(const WavesInputs& in) const {
   const double fn = in.speed_ms / std::sqrt(units::kGravity * in.length_m);
   const double gyr = std::clamp(in.gyradius, r.gyr_min(), r.gyr_max());  // Table 6.3 range
   const double lb = std::clamp(in.length_m / in.beam_m, r.lb_min(), r.lb_max());
-  const double terms =
-      r.base() + r.fn_coefficient() * (fn - r.fn_base()) +                           // eq 6.68
-      r.gyr_coefficient() * (gyr - r.gyr_base()) +                                   // eq 6.69
-      (std::pow(r.lb_base(), -lb) - std::pow(r.lb_base(), -r.lb_reference())) / r.lb_divisor() +  // eq 6.70
-      r.bt_coefficient() * (in.btr - r.bt_base());                                   // eq 6.71
+  const double terms = r.base() + r.fn_coefficient() * (fn - r.fn_base()) +  // eq 6.68
+                       r.gyr_coefficient() * (gyr - r.gyr_base()) +          // eq 6.69
+                       (std::pow(r.lb_base(), -lb) - std::pow(r.lb_base(), -r.lb_reference())) /
+                           r.lb_divisor() +                          // eq 6.70
+                       r.bt_coefficient() * (in.btr - r.bt_base());  // eq 6.71
   // Eq 6.72 with L in feet (the 30 ft base boat of the IMS series), log10.
   const double f_length =
       std::max(r.length_log() * std::log10(length_ft / r.length_reference_ft()) + 1, 0.0);
   const double raw = r.sea_factor() * 2 * rho_ * units::kGravity * in.length_m *
-                     WaveEnergy(in.tws_kt, length_ft) * r.direction_factor() * heading *
-                     f_length * terms;                                                // eq 6.66
+                     WaveEnergy(in.tws_kt, length_ft) * r.direction_factor() * heading * f_length *
+                     terms;  // eq 6.66
   return std::max(raw, 0.0);
 }
 

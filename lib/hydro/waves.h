@@ -15,10 +15,10 @@ struct WavesInputs {
   double speed_ms = 0;
   double tws_kt = 0;
   double twa_rad = 0;
-  double length_m = 0;   // L = 0.3194 (2 LSM1 + LSM4), eq 6.67
-  double beam_m = 0;     // B
-  double btr = 0;        // B / Tc
-  double gyradius = 0;   // GYR, eq 6.77
+  double length_m = 0;  // L = 0.3194 (2 LSM1 + LSM4), eq 6.67
+  double beam_m = 0;    // B
+  double btr = 0;       // B / Tc
+  double gyradius = 0;  // GYR, eq 6.77
 };
 
 class WavesModel {

@@ -180,10 +180,10 @@ void OutputTransaction::Add(const std::string& path, std::string_view bytes) {
     SignalsHeld held;
     fd = ::mkstemp(pattern.data());
     if (fd < 0) {
-      const std::string why = errno == ENOENT    ? "the folder " + folder + " does not exist"
-                              : errno == ENOTDIR ? folder + " is not a folder"
-                                                 : "cannot create a file in " + folder + ": " +
-                                                       Errno();
+      const std::string why = errno == ENOENT ? "the folder " + folder + " does not exist"
+                              : errno == ENOTDIR
+                                  ? folder + " is not a folder"
+                                  : "cannot create a file in " + folder + ": " + Errno();
       throw InputError(path, 0, "cannot write: " + why);
     }
     if (internal::after_create_hook) internal::after_create_hook();
@@ -223,11 +223,11 @@ void OutputTransaction::Commit() {
       const std::string why = Errno();
       // All or none: take back the outputs already in place.
       for (size_t j = 0; j < i; ++j) ::unlink(pending_[j]->path.c_str());
-      throw InputError(p.path, 0,
-                       "cannot write (rename failed: " + why + ")" +
-                           (i > 0 ? "; the " + std::to_string(i) +
-                                        " outputs already renamed were removed again"
-                                  : ""));
+      throw InputError(
+          p.path, 0,
+          "cannot write (rename failed: " + why + ")" +
+              (i > 0 ? "; the " + std::to_string(i) + " outputs already renamed were removed again"
+                     : ""));
     }
     Unregister(p.temp);
     p.temp.clear();
@@ -248,8 +248,8 @@ void OutputTransaction::Commit() {
     if (SyncFolder(folder)) continue;
     const std::string why = Errno();
     for (const auto& p : pending_) ::unlink(p->path.c_str());
-    throw InputError(folder, 0, "cannot flush the folder to disk (" + why +
-                                    "); its new outputs were removed");
+    throw InputError(folder, 0,
+                     "cannot flush the folder to disk (" + why + "); its new outputs were removed");
   }
 }
 

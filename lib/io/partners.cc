@@ -93,7 +93,8 @@ std::vector<std::string> CheckPartners(const std::vector<Partner>& partners,
     message += " — give the files of one boat, made from one another";
   }
   message += ", or --allow-mixed if the mixture is meant";
-  if (mixtures.size() > 1) message += " (and " + std::to_string(mixtures.size() - 1) + " more mixtures)";
+  if (mixtures.size() > 1)
+    message += " (and " + std::to_string(mixtures.size() - 1) + " more mixtures)";
   throw InputError(message);
 }
 

@@ -8,11 +8,11 @@
 #include <google/protobuf/util/json_util.h>
 
 #include "lib/core/error.h"
-#include "lib/io/first_error.h"
 #include "lib/core/sha256.h"
 #include "lib/core/text.h"
 #include "lib/io/atomic_file.h"
 #include "lib/io/finite_check.h"
+#include "lib/io/first_error.h"
 #include "proto/common.pb.h"
 
 namespace orc::io {
@@ -128,7 +128,9 @@ void ParseAs(const LoadedFile& file, Format format, pb::Message* message) {
       pb::util::JsonParseOptions options;
       auto status = pb::util::JsonStringToMessage(file.bytes, message, options);
       if (!status.ok()) {
-        throw InputError(file.path, 0, OneLine(std::string(status.message())) + " — expected " + type + " in protobuf JSON");
+        throw InputError(
+            file.path, 0,
+            OneLine(std::string(status.message())) + " — expected " + type + " in protobuf JSON");
       }
       return;
     }
@@ -196,11 +198,11 @@ StageHeader ReadHeader(const LoadedFile& file, Format format, const std::string&
       FirstError errors;
       parser.RecordErrorsTo(&errors);
       if (!parser.ParseFromString(file.bytes, &header)) {
-        throw InputError(file.path, errors.line(),
-                         (errors.any() ? "column " + std::to_string(errors.column()) + ": " +
-                                             errors.message()
-                                       : std::string("not protobuf text format")) +
-                             " — expected " + expected + " in text format");
+        throw InputError(
+            file.path, errors.line(),
+            (errors.any() ? "column " + std::to_string(errors.column()) + ": " + errors.message()
+                          : std::string("not protobuf text format")) +
+                " — expected " + expected + " in text format");
       }
       break;
     }
@@ -210,7 +212,8 @@ StageHeader ReadHeader(const LoadedFile& file, Format format, const std::string&
       auto status = pb::util::JsonStringToMessage(file.bytes, &header, options);
       if (!status.ok()) {
         throw InputError(file.path, 0,
-                         OneLine(std::string(status.message())) + " — expected " + expected + " in protobuf JSON");
+                         OneLine(std::string(status.message())) + " — expected " + expected +
+                             " in protobuf JSON");
       }
       break;
     }
@@ -235,11 +238,12 @@ const pb::Descriptor* CheckSchema(const LoadedFile& file, Format format,
     if (p.schema() != type->full_name()) continue;
     const SchemaVersion known = SchemaOf(*type);
     if (p.schema_major() != known.major) {
-      throw InputError(file.path, 0,
-                       "expected " + expected + " version " + std::to_string(known.major) +
-                           ".x, got version " + Version(p) +
-                           (p.tool().empty() ? "" : " made by " + p.tool() + " " + p.tool_version()) +
-                           " — this build reads major version " + std::to_string(known.major));
+      throw InputError(
+          file.path, 0,
+          "expected " + expected + " version " + std::to_string(known.major) + ".x, got version " +
+              Version(p) +
+              (p.tool().empty() ? "" : " made by " + p.tool() + " " + p.tool_version()) +
+              " — this build reads major version " + std::to_string(known.major));
     }
     return type;
   }
@@ -295,9 +299,10 @@ void CheckHumanInput(const LoadedFile& file, Format format, const pb::Descriptor
     return;  // not even a header: the parse of the file itself will say what is wrong
   }
   if (!p.schema().empty()) {
-    throw InputError(file.path, 0, "expected " + SchemaExpected(type.full_name()) + ", got " +
-                                       SchemaWhat(p.schema()) +
-                                       (p.tool().empty() ? "" : ", made by " + p.tool()));
+    throw InputError(file.path, 0,
+                     "expected " + SchemaExpected(type.full_name()) + ", got " +
+                         SchemaWhat(p.schema()) +
+                         (p.tool().empty() ? "" : ", made by " + p.tool()));
   }
 }
 
@@ -309,11 +314,13 @@ std::unique_ptr<pb::Message> ReadAnyStage(const std::string& path) {
   if (p.schema().empty()) {
     throw InputError(path, 0, "no schema name in its Provenance (field 1) — expected " + any);
   }
-  const pb::Descriptor* type = pb::DescriptorPool::generated_pool()->FindMessageTypeByName(p.schema());
+  const pb::Descriptor* type =
+      pb::DescriptorPool::generated_pool()->FindMessageTypeByName(p.schema());
   if (type == nullptr || !type->options().HasExtension(orc::v1::schema_major)) {
     throw InputError(path, 0,
-                     "got " + SchemaWhat(p.schema()) + ", a schema this build does not know — expected " +
-                         any + " (proto/*.proto)");
+                     "got " + SchemaWhat(p.schema()) +
+                         ", a schema this build does not know — expected " + any +
+                         " (proto/*.proto)");
   }
   return ReadStageOf(path, {type});
 }

@@ -69,7 +69,8 @@ std::unique_ptr<google::protobuf::Message> ReadStageOf(
 
 // For a file written by hand (the boat file): when it names a schema in its
 // Provenance, that must be type's.
-void CheckHumanInput(const LoadedFile& file, Format format, const google::protobuf::Descriptor& type);
+void CheckHumanInput(const LoadedFile& file, Format format,
+                     const google::protobuf::Descriptor& type);
 
 // A stage schema in a user's words: SchemaExpected("orc.v1.Lpp") is
 // "lpp.pb (orc.v1.Lpp)", SchemaWhat("orc.v1.Hull") "a hull file (orc.v1.Hull)".
@@ -87,8 +88,7 @@ std::string Serialize(const google::protobuf::Message& message, Format format);
 // given). Refuses (InternalError) a message without its Provenance schema, or
 // with a NaN or infinite number anywhere.
 void WriteStage(const std::string& path, const google::protobuf::Message& message);
-void WriteStage(const std::string& path, const google::protobuf::Message& message,
-                Format format);
+void WriteStage(const std::string& path, const google::protobuf::Message& message, Format format);
 // The same into a transaction of several outputs (written at its Commit).
 void WriteStage(OutputTransaction* out, const std::string& path,
                 const google::protobuf::Message& message);

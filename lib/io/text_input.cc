@@ -4,8 +4,8 @@
 #include <google/protobuf/stubs/logging.h>
 
 #include "lib/core/error.h"
-#include "lib/io/first_error.h"
 #include "lib/core/text.h"
+#include "lib/io/first_error.h"
 #include "lib/io/stage_file.h"
 
 namespace orc::io {
@@ -28,11 +28,12 @@ TextInput::TextInput(const std::string& path, pb::Message* message)
   parser.RecordErrorsTo(&errors);
   parser.WriteLocationsTo(locations_.get());
   if (!parser.ParseFromString(file.bytes, message)) {
-    throw InputError(path, errors.line(),
-                     (errors.any() ? "column " + std::to_string(errors.column()) + ": " + errors.message()
-                                   : std::string("not protobuf text format")) +
-                         " — expected " + SchemaExpected(message->GetDescriptor()->full_name()) +
-                         " in text format");
+    throw InputError(
+        path, errors.line(),
+        (errors.any() ? "column " + std::to_string(errors.column()) + ": " + errors.message()
+                      : std::string("not protobuf text format")) +
+            " — expected " + SchemaExpected(message->GetDescriptor()->full_name()) +
+            " in text format");
   }
 }
 

@@ -47,8 +47,10 @@ BeamDepth ComputeBeamDepth(const hull::Immersion& canoe, const orc::v1::BeamDept
     return n.m.eta2_w - 2 * eta * n.m.eta_w + eta * eta * n.m.area_w;
   });
   out.b_m = rules.beam_coefficient() * std::sqrt(std::max(0.0, 2.0 * second / w));
-  out.ams1_m2 = SmoothMaximum(canoe, [](const hull::Node& n) { return n.m.area; }, &out.x_ams1_m);
-  out.ams2_m2 = SmoothMaximum(canoe, [](const hull::Node& n) { return n.m.area_w; }, nullptr);
+  out.ams1_m2 = SmoothMaximum(
+      canoe, [](const hull::Node& n) { return n.m.area; }, &out.x_ams1_m);
+  out.ams2_m2 = SmoothMaximum(
+      canoe, [](const hull::Node& n) { return n.m.area_w; }, nullptr);
   if (out.b_m > 0) {
     out.t_m = rules.depth_coefficient() * out.ams2_m2 / out.b_m;
     out.btr = out.t_m > 0 ? out.b_m / out.t_m : 0;

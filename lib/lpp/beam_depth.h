@@ -7,11 +7,11 @@ namespace orc::lpp {
 
 // Effective beam, depth and maximum sections of the canoe body (4.2.5).
 struct BeamDepth {
-  double b_m = 0;     // B, eq 4.14
-  double t_m = 0;     // T, eq 4.15
-  double btr = 0;     // BTR, eq 4.13
-  double ams1_m2 = 0; // AMS1, maximum of int b dz over length (both sides)
-  double ams2_m2 = 0; // AMS2, maximum of int b exp(-10 z / LSM0) dz
+  double b_m = 0;      // B, eq 4.14
+  double t_m = 0;      // T, eq 4.15
+  double btr = 0;      // BTR, eq 4.13
+  double ams1_m2 = 0;  // AMS1, maximum of int b dz over length (both sides)
+  double ams2_m2 = 0;  // AMS2, maximum of int b exp(-10 z / LSM0) dz
   double x_ams1_m = 0;
 };
 

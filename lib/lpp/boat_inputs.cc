@@ -42,14 +42,15 @@ DimensionedAppendageInput BoardOf(const orc::v1::Board& b) {
   a.root_thickness_m = b.thickness_root_m();
   a.tip_thickness_m = b.has_thickness_tip_m() ? b.thickness_tip_m() : b.thickness_root_m();
   a.retractable = b.retractable();
-  a.retracted_fraction = b.has_retract_fraction() ? b.retract_fraction() : (b.retractable() ? 1.0 : 0.0);
+  a.retracted_fraction =
+      b.has_retract_fraction() ? b.retract_fraction() : (b.retractable() ? 1.0 : 0.0);
   return a;
 }
 
 }  // namespace
 
-LppInputs InputsFromBoat(const orc::v1::Boat& boat, const SailAreas& areas, const std::string& source,
-                         const orc::v1::LppRules& rules) {
+LppInputs InputsFromBoat(const orc::v1::Boat& boat, const SailAreas& areas,
+                         const std::string& source, const orc::v1::LppRules& rules) {
   LppInputs in;
   in.defaults = false;
   in.source = source;
@@ -84,7 +85,8 @@ LppInputs InputsFromBoat(const orc::v1::Boat& boat, const SailAreas& areas, cons
   if (sa > 0) {
     const double mizzen = rig.has_mizzen() ? rig.mizzen().basy_m() + k * rig.mizzen().py_m() : 0.0;
     s.ce_height_m = (areas.main_m2 * (rig.bas_m() + k * rig.p_m()) + areas.jib_m2 * k * rig.ig_m() +
-                     areas.mizzen_m2 * mizzen) / sa;
+                     areas.mizzen_m2 * mizzen) /
+                    sa;
   }
 
   const auto& ap = boat.appendages();
@@ -116,7 +118,8 @@ LppInputs InputsFromBoat(const orc::v1::Boat& boat, const SailAreas& areas, cons
   }
   for (const orc::v1::Foil& f : ap.foils()) {
     DimensionedAppendageInput a;
-    a.kind = f.kind() == orc::v1::FOIL_KIND_DSS ? orc::v1::APPENDAGE_KIND_DSS : orc::v1::APPENDAGE_KIND_FOIL;
+    a.kind = f.kind() == orc::v1::FOIL_KIND_DSS ? orc::v1::APPENDAGE_KIND_DSS
+                                                : orc::v1::APPENDAGE_KIND_FOIL;
     a.name = f.name();
     for (const auto& p : f.leading_edge()) {
       a.leading_edge.push_back({p.x_m(), p.y_m(), p.z_m(), p.chord_m(), p.thickness_m()});

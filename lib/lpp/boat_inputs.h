@@ -27,7 +27,7 @@ struct SailAreas {
 // BAS with the sail areas for the sail weights, the heeling arm of the
 // default RM (eq 4.33), the boards, centreboard and foils of the .DXT data,
 // and the movable ballast. source names the file in messages.
-LppInputs InputsFromBoat(const orc::v1::Boat& boat, const SailAreas& areas, const std::string& source,
-                         const orc::v1::LppRules& rules);
+LppInputs InputsFromBoat(const orc::v1::Boat& boat, const SailAreas& areas,
+                         const std::string& source, const orc::v1::LppRules& rules);
 
 }  // namespace orc::lpp

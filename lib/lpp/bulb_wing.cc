@@ -24,7 +24,7 @@ bool SegmentLeaves(const std::vector<Point2>& section, const Point2& p, const Po
     const Point2& b = section[(i + 1) % n];
     const double ey = b.y - a.y, ez = b.z - a.z;
     const double den = dy * ez - dz * ey;
-    if (den == 0) continue;  // parallel
+    if (den == 0) continue;                                        // parallel
     const double u = ((a.y - p.y) * ez - (a.z - p.z) * ey) / den;  // along p-q
     const double v = ((a.y - p.y) * dz - (a.z - p.z) * dy) / den;  // along the edge
     if (u * len > 1e-9 && u <= 1 && v >= 0 && v <= 1) return true;
@@ -80,8 +80,9 @@ double BulbF4(double x, const orc::v1::BulbWingRules& r) {
                            Extrapolation::kClamp);
 }
 
-void ApplyBulbWing(const hull::HullGeometry& geometry, int keel_body, const hull::Waterplane& sailing,
-                   const orc::v1::BulbWingRules& r, orc::v1::EffectiveDraft* d) {
+void ApplyBulbWing(const hull::HullGeometry& geometry, int keel_body,
+                   const hull::Waterplane& sailing, const orc::v1::BulbWingRules& r,
+                   orc::v1::EffectiveDraft* d) {
   const double mhsd = std::max(d->mhsd_hull_keel_m(), d->mhsd_centreboard_m());
   d->set_mhsd_m(mhsd);
   if (keel_body < 0) return;

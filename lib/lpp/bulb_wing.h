@@ -27,8 +27,9 @@ namespace orc::lpp {
 // TMAXW + MAXW/2 rises from DHK0 to DHK0 - MAXW.
 // Fills the bulb/wing fields of draft and sets delta_d_m and mhsd_m
 // (mhsd_hull_keel_m and mhsd_centreboard_m must be set).
-void ApplyBulbWing(const hull::HullGeometry& geometry, int keel_body, const hull::Waterplane& sailing,
-                   const orc::v1::BulbWingRules& rules, orc::v1::EffectiveDraft* draft);
+void ApplyBulbWing(const hull::HullGeometry& geometry, int keel_body,
+                   const hull::Waterplane& sailing, const orc::v1::BulbWingRules& rules,
+                   orc::v1::EffectiveDraft* draft);
 
 // f1, f2, f3 of eq 4.27 and f4 of UPBULBF.
 double BulbF1(double x, const orc::v1::BulbWingRules& r);

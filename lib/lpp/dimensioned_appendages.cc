@@ -61,7 +61,8 @@ bool Pair(const DimensionedAppendageInput& in) {
 }  // namespace
 
 bool IsBoard(AppendageKind kind) {
-  return kind == orc::v1::APPENDAGE_KIND_CENTREBOARD || kind == orc::v1::APPENDAGE_KIND_DAGGERBOARD ||
+  return kind == orc::v1::APPENDAGE_KIND_CENTREBOARD ||
+         kind == orc::v1::APPENDAGE_KIND_DAGGERBOARD ||
          kind == orc::v1::APPENDAGE_KIND_BILGEBOARD || kind == orc::v1::APPENDAGE_KIND_TWIN_KEEL;
 }
 
@@ -157,7 +158,8 @@ double TipDepth(const PlacedAppendage& a, const hull::Waterplane& plane) {
 }
 
 double BoardDraft(const PlacedAppendage& a, const hull::Waterplane& plane) {
-  if (a.input.kind == orc::v1::APPENDAGE_KIND_CENTREBOARD && a.input.mhsd_span_m > 0 && !a.ribbons.empty()) {
+  if (a.input.kind == orc::v1::APPENDAGE_KIND_CENTREBOARD && a.input.mhsd_span_m > 0 &&
+      !a.ribbons.empty()) {
     return plane.Depth(a.ribbons.front().leading_edge.front()) +
            a.input.mhsd_span_m * std::cos(a.input.angle_rad);
   }
@@ -183,9 +185,11 @@ orc::v1::DimensionedAppendage DescribeDimensioned(const PlacedAppendage& a,
     d.set_mean_chord_m(in.bulb_length_m);
     d.set_thickness_m(in.bulb_width_m);
     d.set_tc(in.bulb_width_m / in.bulb_length_m);
-    d.set_wetted_area_m2(rules.bulb_wetted_factor() * (in.bulb_width_m + in.bulb_height_m) * in.bulb_length_m);
+    d.set_wetted_area_m2(rules.bulb_wetted_factor() * (in.bulb_width_m + in.bulb_height_m) *
+                         in.bulb_length_m);
     d.set_immersed_wetted_area_m2(d.wetted_area_m2());
-    d.set_volume_m3(rules.bulb_volume_factor() * in.bulb_width_m * in.bulb_height_m * in.bulb_length_m);
+    d.set_volume_m3(rules.bulb_volume_factor() * in.bulb_width_m * in.bulb_height_m *
+                    in.bulb_length_m);
     return d;
   }
   // Planform, projections and thickness over the first ribbon (the pair's
@@ -228,7 +232,8 @@ orc::v1::DimensionedAppendage DescribeDimensioned(const PlacedAppendage& a,
   if (in.kind == orc::v1::APPENDAGE_KIND_CENTREBOARD) {
     // eq 6.11, or eq 6.12 without chords.
     const double ecm = in.span_m;
-    const double mid = in.mid_chord_m > 0 ? in.mid_chord_m : 0.5 * (in.root_chord_m + d.tip_chord_m());
+    const double mid =
+        in.mid_chord_m > 0 ? in.mid_chord_m : 0.5 * (in.root_chord_m + d.tip_chord_m());
     wetted = in.root_chord_m > 0 ? 2.0 * ecm * (d.tip_chord_m() + 2.0 * mid + in.root_chord_m) / 4.0
                                  : 2.0 * 0.6 * ecm * ecm;
   }

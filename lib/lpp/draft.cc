@@ -55,12 +55,12 @@ double ReducedDraft(double section_m2, double depth_m, double btr) {
   const double xxr1 = 0.5 * (r + std::sqrt(rad1));  // eq 4.17
   const double rad2 = xxr1 * xxr1 - 0.5 * (1.0 + 0.5 * btr);
   if (rad2 <= 0) return 0;
-  const double xxr2 = std::sqrt(rad2);  // eq 4.18
+  const double xxr2 = std::sqrt(rad2);                   // eq 4.18
   return std::max(0.0, xxb * (xxr2 - 0.25 * e / xxr2));  // eq 4.19 (printed "xxy =", it is xxy1)
 }
 
-HullKeelDraft MhsdOfHullAndKeel(const Flotation& f, double btr, const orc::v1::BeamDepthRules& rules,
-                                bool canoe_only) {
+HullKeelDraft MhsdOfHullAndKeel(const Flotation& f, double btr,
+                                const orc::v1::BeamDepthRules& rules, bool canoe_only) {
   HullKeelDraft out;
   const std::map<int, StationDepth> depth = StationDepths(f);
   for (const hull::Node& n : f.canoe.nodes) {

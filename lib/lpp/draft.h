@@ -23,8 +23,8 @@ struct HullKeelDraft {
 // body's immersed section and xxy the depth of the deepest point of any body
 // there below the waterline.
 // With canoe_only, xxy is the canoe body's own depth (its lift line, 6.5).
-HullKeelDraft MhsdOfHullAndKeel(const Flotation& f, double btr, const orc::v1::BeamDepthRules& rules,
-                                bool canoe_only = false);
+HullKeelDraft MhsdOfHullAndKeel(const Flotation& f, double btr,
+                                const orc::v1::BeamDepthRules& rules, bool canoe_only = false);
 
 // The canoe section area at x (linear between the measured stations of a
 // flotation; 0 outside the immersed waterline).

@@ -25,7 +25,9 @@ double AlongX(const hull::HullGeometry& g, double x, F value) {
   return value(st.back());
 }
 
-double MeanSheerZ(const hull::SectionStation& s) { return 0.5 * (s.sheer_starboard.z + s.sheer_port.z); }
+double MeanSheerZ(const hull::SectionStation& s) {
+  return 0.5 * (s.sheer_starboard.z + s.sheer_port.z);
+}
 
 }  // namespace
 
@@ -106,7 +108,8 @@ double AverageFreeboard(const hull::HullGeometry& g, const hull::Waterplane& pla
   if (xs.size() < 2) return xs.empty() ? 0 : fb[0];
   const double x0 = xs.front(), x1 = xs.back();
   for (double x : xs) {
-    w.push_back(rules.hsa_weight_stern() + (rules.hsa_weight_bow() - rules.hsa_weight_stern()) * (x1 - x) / (x1 - x0));
+    w.push_back(rules.hsa_weight_stern() +
+                (rules.hsa_weight_bow() - rules.hsa_weight_stern()) * (x1 - x) / (x1 - x0));
   }
   const std::vector<double> q = hull::QuadratureWeights(xs, {});
   double num = 0, den = 0;

@@ -3,12 +3,12 @@
 #include <cmath>
 
 #include "lib/core/units.h"
+#include "lib/hull/quadrature.h"
 #include "lib/lpp/beam_depth.h"
 #include "lib/lpp/draft.h"
 #include "lib/lpp/freeboards.h"
 #include "lib/lpp/lengths.h"
 #include "lib/lpp/strips.h"
-#include "lib/hull/quadrature.h"
 
 namespace orc::lpp {
 namespace {
@@ -27,9 +27,13 @@ void SplitAt(const hull::Immersion& im, double x_split, HalfMoments* fwd, HalfMo
     if (x1 <= x0) continue;
     auto add = [&](HalfMoments* h, double a, double b) {
       // Linear in x between the nodes.
-      auto lerp = [&](double v0, double v1, double x) { return v0 + (v1 - v0) * (x - x0) / (x1 - x0); };
-      const double aa = lerp(n[i - 1].m.area, n[i].m.area, a), ab = lerp(n[i - 1].m.area, n[i].m.area, b);
-      const double ea = lerp(n[i - 1].m.eta, n[i].m.eta, a), eb = lerp(n[i - 1].m.eta, n[i].m.eta, b);
+      auto lerp = [&](double v0, double v1, double x) {
+        return v0 + (v1 - v0) * (x - x0) / (x1 - x0);
+      };
+      const double aa = lerp(n[i - 1].m.area, n[i].m.area, a),
+                   ab = lerp(n[i - 1].m.area, n[i].m.area, b);
+      const double ea = lerp(n[i - 1].m.eta, n[i].m.eta, a),
+                   eb = lerp(n[i - 1].m.eta, n[i].m.eta, b);
       h->area += 0.5 * (aa + ab) * (b - a);
       h->eta += 0.5 * (ea + eb) * (b - a);
       h->x += 0.5 * (aa * a + ab * b) * (b - a);
@@ -48,7 +52,8 @@ void SplitAt(const hull::Immersion& im, double x_split, HalfMoments* fwd, HalfMo
 // The canoe body's immersed part projected on the centreplane: at each
 // station the height of its immersed section, integrated along the
 // waterline (zero at its ends).
-double CanoeLateralArea(const hull::HullGeometry& g, const hull::Immersion& canoe, const hull::Waterplane& plane) {
+double CanoeLateralArea(const hull::HullGeometry& g, const hull::Immersion& canoe,
+                        const hull::Waterplane& plane) {
   std::vector<double> xs, h;
   for (const hull::Node& n : canoe.nodes) {
     double height = 0;
@@ -169,7 +174,8 @@ orc::v1::Hydrostatics Describe(const DescribeContext& c, const hull::Waterplane&
     for (const orc::v1::Appendage& a : *c.appendages) {
       *h.add_appendage_states() = AppendageAt(model, a, plane);
       if (a.kind() == orc::v1::APPENDAGE_KIND_KEEL) {
-        h.set_keel_root_depth_m(plane.Depth({0.5 * (a.x_forward_m() + a.x_aft_m()), 0, a.z_root_m()}));
+        h.set_keel_root_depth_m(
+            plane.Depth({0.5 * (a.x_forward_m() + a.x_aft_m()), 0, a.z_root_m()}));
       }
     }
   }

@@ -46,18 +46,21 @@ bool LppInputs::IsValid(std::string* why) const {
   }
   if (trapeze_crew < 0) return Fail(why, "negative count of trapeze crew — expected >= 0");
   if (measured_rm1_nm && !(*measured_rm1_nm > 0)) {
-    return Fail(why, "measured RM at 1 deg " + FormatNumber(*measured_rm1_nm) + " N m — expected > 0");
+    return Fail(why,
+                "measured RM at 1 deg " + FormatNumber(*measured_rm1_nm) + " N m — expected > 0");
   }
   if (mast_x_m && !NonNegative(*mast_x_m)) {
-    return Fail(why, "mast position " + FormatNumber(*mast_x_m) + " m — expected >= 0 from the stem");
+    return Fail(why,
+                "mast position " + FormatNumber(*mast_x_m) + " m — expected >= 0 from the stem");
   }
   const SailInputs& s = sails;
-  for (double v : {s.p_m, s.bas_m, s.mainsail_area_m2, s.jib_area_m2, s.mizzen_area_m2,
-                   s.spinnaker_area_m2, s.flying_headsails_area_m2, s.upwind_area_m2,
-                   s.ce_height_m}) {
+  for (double v :
+       {s.p_m, s.bas_m, s.mainsail_area_m2, s.jib_area_m2, s.mizzen_area_m2, s.spinnaker_area_m2,
+        s.flying_headsails_area_m2, s.upwind_area_m2, s.ce_height_m}) {
     if (!NonNegative(v)) return Fail(why, "sail input " + FormatNumber(v) + " — expected >= 0");
   }
-  if (s.flying_headsails < 0) return Fail(why, "negative number of flying headsails — expected >= 0");
+  if (s.flying_headsails < 0)
+    return Fail(why, "negative number of flying headsails — expected >= 0");
   for (const DimensionedAppendageInput& a : appendages) {
     const std::string name = a.name.empty() ? "appendage" : a.name;
     if (a.kind == orc::v1::APPENDAGE_KIND_UNSPECIFIED || a.kind == orc::v1::APPENDAGE_KIND_KEEL ||
@@ -69,10 +72,12 @@ bool LppInputs::IsValid(std::string* why) const {
     for (double v : {a.x_m, a.y_offset_m, a.span_m, a.root_chord_m, a.tip_chord_m, a.mid_chord_m,
                      a.root_thickness_m, a.tip_thickness_m, a.bulb_length_m, a.bulb_width_m,
                      a.bulb_height_m}) {
-      if (!NonNegative(v)) return Fail(why, name + ": dimension " + FormatNumber(v) + " — expected >= 0");
+      if (!NonNegative(v))
+        return Fail(why, name + ": dimension " + FormatNumber(v) + " — expected >= 0");
     }
     if (!(std::fabs(a.angle_rad) < units::Radians(90))) {
-      return Fail(why, name + ": angle " + FormatNumber(a.angle_rad) + " rad — expected below 90 deg");
+      return Fail(why,
+                  name + ": angle " + FormatNumber(a.angle_rad) + " rad — expected below 90 deg");
     }
     if (!(a.retracted_fraction >= 0 && a.retracted_fraction <= 1)) {
       return Fail(why, name + ": retracted fraction " + FormatNumber(a.retracted_fraction) +
@@ -82,7 +87,8 @@ bool LppInputs::IsValid(std::string* why) const {
     if (bulb && !(a.bulb_length_m > 0 && a.bulb_width_m > 0 && a.bulb_height_m > 0)) {
       return Fail(why, name + ": a bulb needs length, width and height > 0");
     }
-    const bool centreboard = a.kind == orc::v1::APPENDAGE_KIND_CENTREBOARD;  // chords optional, eq 6.12
+    const bool centreboard =
+        a.kind == orc::v1::APPENDAGE_KIND_CENTREBOARD;  // chords optional, eq 6.12
     if (!bulb && a.leading_edge.empty() && !(a.span_m > 0 && (a.root_chord_m > 0 || centreboard))) {
       return Fail(why, name + ": span " + FormatNumber(a.span_m) + " m, root chord " +
                            FormatNumber(a.root_chord_m) + " m — expected both > 0");
@@ -105,7 +111,8 @@ bool LppInputs::IsValid(std::string* why) const {
     if (!(k.bulb_mass_kg > 0 && k.fin_mass_kg >= 0 && k.max_cant_rad > 0 &&
           k.max_cant_rad < units::Radians(90))) {
       return Fail(why, "canting keel bulb " + FormatNumber(k.bulb_mass_kg) + " kg, fin " +
-                           FormatNumber(k.fin_mass_kg) + " kg, cant " + FormatNumber(k.max_cant_rad) +
+                           FormatNumber(k.fin_mass_kg) + " kg, cant " +
+                           FormatNumber(k.max_cant_rad) +
                            " rad — expected a bulb mass > 0 and a cant between 0 and 90 deg");
     }
   }

@@ -29,14 +29,14 @@ struct InclineReading {
 // of the default righting moment (eq 4.33). Areas are the rated areas of
 // the largest sail of each kind (riganal's), 0 when there is none.
 struct SailInputs {
-  double p_m = 0;                  // P, mainsail hoist
-  double bas_m = 0;                // BAS, boom above sheer
-  double mainsail_area_m2 = 0;     // A_main
-  double jib_area_m2 = 0;          // A_jib
-  double mizzen_area_m2 = 0;       // A_miz
-  double spinnaker_area_m2 = 0;    // A_spin
+  double p_m = 0;                       // P, mainsail hoist
+  double bas_m = 0;                     // BAS, boom above sheer
+  double mainsail_area_m2 = 0;          // A_main
+  double jib_area_m2 = 0;               // A_jib
+  double mizzen_area_m2 = 0;            // A_miz
+  double spinnaker_area_m2 = 0;         // A_spin
   double flying_headsails_area_m2 = 0;  // A_tothsf, all headsails set flying
-  int flying_headsails = 0;        // nhsf
+  int flying_headsails = 0;             // nhsf
   // Default RM (eq 4.33): the upwind sail area SA (0: main + jib + mizzen)
   // and the area-weighted height of the sails' centres of effort above the
   // sheer, sum(CEH A) / SA.
@@ -87,7 +87,7 @@ struct WaterBallastInput {
 // Canting keel (3.4.1): the masses that cant and the maximum cant.
 struct CantingKeelInput {
   double bulb_mass_kg = 0;
-  double fin_mass_kg = 0;   // its centre midway between the pivot and the bulb's
+  double fin_mass_kg = 0;  // its centre midway between the pivot and the bulb's
   double max_cant_rad = 0;
   // The canting axis; unset: the keel's root (from the offsets).
   std::optional<double> pivot_z_m;
@@ -107,9 +107,9 @@ struct LppInputs {
   // Declared crew weight for the crew righting moment; unset: the default
   // of eq 4.1.
   std::optional<double> declared_crew_kg;
-  bool sportboat = false;   // ORC sportboat: CEXT, LPS limit 90 deg
-  bool crew_hiking = false; // sportboat rail crew hiking (CEXT 0.5 m)...
-  int trapeze_crew = 0;     // ...except these, on trapezes (CEXT 1.2 m)
+  bool sportboat = false;    // ORC sportboat: CEXT, LPS limit 90 deg
+  bool crew_hiking = false;  // sportboat rail crew hiking (CEXT 0.5 m)...
+  int trapeze_crew = 0;      // ...except these, on trapezes (CEXT 1.2 m)
   // A righting moment at 1 degree measured directly instead of inclining
   // readings (N m), for the VCG.
   std::optional<double> measured_rm1_nm;

@@ -27,9 +27,8 @@ double Lsm(const hull::Immersion& canoe, double coefficient, double section_expo
   const double m0 = canoe.Integrate(s5);
   if (!(m0 > 0)) return 0;
   const double xm = canoe.Integrate([&](const hull::Node& n) { return n.x * s5(n); }) / m0;
-  const double ml = canoe.Integrate([&](const hull::Node& n) {
-    return std::pow(std::fabs(n.x - xm), length_exponent) * s5(n);
-  });
+  const double ml = canoe.Integrate(
+      [&](const hull::Node& n) { return std::pow(std::fabs(n.x - xm), length_exponent) * s5(n); });
   return coefficient * std::pow(ml / m0, 1.0 / length_exponent);
 }
 
@@ -39,7 +38,8 @@ double Lsm0(const HullModel& model, const hull::Waterplane& plane,
   const hull::Immersion plain = hull::ImmerseBody(model.geometry(), 0, plane, {});
   double lsm0 = plain.x_aft - plain.x_forward;  // LWL as the first guess
   for (int it = 0; it < kLsm0Iterations; ++it) {
-    const hull::Immersion im = hull::ImmerseBody(model.geometry(), 0, plane, Attenuation(p.attenuation(), lsm0));
+    const hull::Immersion im =
+        hull::ImmerseBody(model.geometry(), 0, plane, Attenuation(p.attenuation(), lsm0));
     const double next = Lsm(im, rules.lsm_coefficient(), p.section_exponent(), p.attenuation() != 0,
                             rules.length_exponent());
     if (std::fabs(next - lsm0) < kLsm0Tolerance) return next;
@@ -75,9 +75,8 @@ orc::v1::Lengths ComputeLengths(const HullModel& model, const Flotation& flotati
     if (&p == &plane && own.options.attenuated == o.attenuated && own.options.k == o.k) return own;
     return hull::ImmerseBody(model.geometry(), 0, p, o);
   };
-  auto lsm = [&](const hull::Immersion& im, const orc::v1::LsmPlane& spec, double a, double exponent) {
-    return Lsm(im, k, spec.section_exponent(), a != 0, exponent);
-  };
+  auto lsm = [&](const hull::Immersion& im, const orc::v1::LsmPlane& spec, double a,
+                 double exponent) { return Lsm(im, k, spec.section_exponent(), a != 0, exponent); };
 
   const orc::v1::LsmPlane& p1 = rules.lsm1();
   const hull::Immersion im1 = immerse(plane, p1.attenuation());
@@ -111,8 +110,8 @@ orc::v1::Lengths ComputeLengths(const HullModel& model, const Flotation& flotati
   // The ratios of 6.3.2 at the LSM1 and LSM4 flotations, each with its own
   // section exponent.
   const double ax = rules.ratio_attenuation_x(), ay = rules.ratio_attenuation_y();
-  auto ratio = [&](const hull::Waterplane& p, const hull::Immersion& own, const orc::v1::LsmPlane& spec,
-                   double exponent) {
+  auto ratio = [&](const hull::Waterplane& p, const hull::Immersion& own,
+                   const orc::v1::LsmPlane& spec, double exponent) {
     // Plain areas (a = 0) are in every immersion.
     const hull::Immersion ix = ax == spec.attenuation() || ax == 0 ? own : immerse(p, ax);
     const hull::Immersion iy = ay == spec.attenuation() || ay == 0 ? own : immerse(p, ay);

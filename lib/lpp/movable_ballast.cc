@@ -49,7 +49,9 @@ orc::v1::BallastedStability BallastedStabilityOf(const BallastContext& c, const 
   for (const WaterBallastInput& wb : inputs.water_ballast) {
     const double m = wb.volume_m3 * wb.density_kgm3;
     const double x = wb.x_m ? *wb.x_m : rules.water_ballast_lcg_loa() * c.loa_m;
-    const double z = wb.z_m ? *wb.z_m : c.sailing_plane.Offset(x) + rules.water_ballast_vcg_freeboard_aft() * c.freeboard_aft_m;
+    const double z = wb.z_m ? *wb.z_m
+                            : c.sailing_plane.Offset(x) +
+                                  rules.water_ballast_vcg_freeboard_aft() * c.freeboard_aft_m;
     const double arm = wb.arm_m ? *wb.arm_m : rules.water_ballast_arm_crew_arm() * c.crew_arm_m;
     mass += m;
     moment = {moment.x + m * x, moment.y - m * arm, moment.z + m * z};
@@ -61,12 +63,13 @@ orc::v1::BallastedStability BallastedStabilityOf(const BallastContext& c, const 
     const CantingKeelInput& ck = *inputs.canting_keel;
     const double a = ck.max_cant_rad;
     const double pivot = ck.pivot_z_m ? *ck.pivot_z_m : keel->z_root_m();
-    const double bulb_z = ck.bulb_cg_z_m
-                              ? *ck.bulb_cg_z_m
-                              : c.sailing_plane.Offset(keel->lcb_m()) - keel->strips(0).mean_depth_m();
+    const double bulb_z =
+        ck.bulb_cg_z_m ? *ck.bulb_cg_z_m
+                       : c.sailing_plane.Offset(keel->lcb_m()) - keel->strips(0).mean_depth_m();
     const double x = keel ? keel->lcb_m() : sailing.g.x;
     // The bulb and the fin swing up and to port about the pivot.
-    for (auto [m, d] : {std::pair{ck.bulb_mass_kg, pivot - bulb_z}, std::pair{ck.fin_mass_kg, 0.5 * (pivot - bulb_z)}}) {
+    for (auto [m, d] : {std::pair{ck.bulb_mass_kg, pivot - bulb_z},
+                        std::pair{ck.fin_mass_kg, 0.5 * (pivot - bulb_z)}}) {
       moment.y -= m * d * std::sin(a);
       moment.z += m * d * (1.0 - std::cos(a));
       add(m, x, -d * std::sin(a), pivot - d * std::cos(a));

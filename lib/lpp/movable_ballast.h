@@ -22,9 +22,9 @@ struct BallastContext {
   const Loading* sailing = nullptr;  // the sailing trim's loading
   hull::Waterplane sailing_plane;
   double loa_m = 0;
-  double freeboard_aft_m = 0;        // for the water ballast's default VCG
-  double crew_arm_m = 0;             // CARM, for its default arm
-  double step_rad = 0;               // of the curve, -180 to 180 degrees
+  double freeboard_aft_m = 0;  // for the water ballast's default VCG
+  double crew_arm_m = 0;       // CARM, for its default arm
+  double step_rad = 0;         // of the curve, -180 to 180 degrees
   int mesh_samples = 0;
 };
 
@@ -36,7 +36,8 @@ struct BallastContext {
 // waterline, LCG 0.70 LOA, arm 0.90 CARM); the canting keel's pivot to the
 // keel's root and its bulb's centre to that of the keel's bottom strip,
 // the fin's centre midway. The canted hull moves the keel's buoyancy too.
-orc::v1::BallastedStability BallastedStabilityOf(const BallastContext& context, const LppInputs& inputs,
+orc::v1::BallastedStability BallastedStabilityOf(const BallastContext& context,
+                                                 const LppInputs& inputs,
                                                  const orc::v1::Appendage* keel,
                                                  const orc::v1::StabilityRules& rules,
                                                  std::vector<std::string>* warnings);

@@ -69,11 +69,14 @@ orc::v1::SailingTrim SailingTrimWeights(const LightShip& light, const SailInputs
   }
   const double crew = DefaultCrewWeight(lsm0, light.mass_kg, r);
   t.set_crew_default_kg(crew);
-  add("crew", crew, r.crewl_lsm0() * lsm0 + lcb, r.crewv_lsm0() * lsm0 + r.crewv_m());  // eq 4.2, 4.3
+  add("crew", crew, r.crewl_lsm0() * lsm0 + lcb,
+      r.crewv_lsm0() * lsm0 + r.crewv_m());  // eq 4.2, 4.3
   // eq 4.5, displacement in light ship trim.
-  const double crew_gear = std::min(r.crew_gear_displacement() * light.mass_kg, r.crew_gear_crew() * crew);
-  const double boat_gear = std::min(r.boat_gear_displacement() * light.mass_kg,
-                                    r.boat_gear_kg() + r.boat_gear_lsm0() * std::pow(lsm0, r.boat_gear_exponent()));
+  const double crew_gear =
+      std::min(r.crew_gear_displacement() * light.mass_kg, r.crew_gear_crew() * crew);
+  const double boat_gear =
+      std::min(r.boat_gear_displacement() * light.mass_kg,
+               r.boat_gear_kg() + r.boat_gear_lsm0() * std::pow(lsm0, r.boat_gear_exponent()));
   t.set_crew_gear_kg(crew_gear);
   t.set_boat_gear_kg(boat_gear);
   t.set_gear_kg(crew_gear + boat_gear);

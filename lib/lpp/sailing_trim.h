@@ -9,11 +9,11 @@ namespace orc::lpp {
 
 // The measurement-trim facts the sailing trim is built on.
 struct LightShip {
-  double mass_kg = 0;          // displacement in light ship (measurement) trim
-  hull::Point3 g;              // its centre of gravity (y = 0)
-  double lsm0_m = 0;           // LSM0
-  double lcb_m = 0;            // LCB in measurement trim
-  hull::Waterplane plane;      // measurement-trim flotation plane
+  double mass_kg = 0;      // displacement in light ship (measurement) trim
+  hull::Point3 g;          // its centre of gravity (y = 0)
+  double lsm0_m = 0;       // LSM0
+  double lcb_m = 0;        // LCB in measurement trim
+  hull::Waterplane plane;  // measurement-trim flotation plane
 };
 
 // Default crew weight of eq 4.1, at most the fraction of the light ship.

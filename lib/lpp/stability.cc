@@ -62,8 +62,9 @@ std::vector<orc::v1::RightingArm> RightingArmCurve(const HullModel& model,
     start.heel_rad = heel;
     const Equilibrium eq = SolveFreeTrim(model, start, loading.volume_m3, loading.g);
     if (!eq.converged && warnings) {
-      warnings->push_back("righting arm at " + FormatNumber(std::round(units::Degrees(heel) * 100) / 100) +
-                          " deg: the free-trim flotation did not converge; its value is approximate");
+      warnings->push_back(
+          "righting arm at " + FormatNumber(std::round(units::Degrees(heel) * 100) / 100) +
+          " deg: the free-trim flotation did not converge; its value is approximate");
     }
     start = eq.flotation.plane;
     orc::v1::RightingArm r;
@@ -97,8 +98,8 @@ double LimitOfPositiveStability(const HullModel& model, const hull::Waterplane& 
 }
 
 orc::v1::CrewArm CrewRighting(const hull::HullGeometry& g, double crew_kg, double lsm0_m,
-                           double crewl_m, const LppInputs& inputs,
-                           const orc::v1::StabilityRules& r) {
+                              double crewl_m, const LppInputs& inputs,
+                              const orc::v1::StabilityRules& r) {
   orc::v1::CrewArm c;
   const double body = r.crew_body_kg();
   const double count = crew_kg / body;
@@ -120,7 +121,8 @@ orc::v1::CrewArm CrewRighting(const hull::HullGeometry& g, double crew_kg, doubl
   if (inputs.sportboat && rail_count > 0) {
     const double trapeze = std::min(rail_count, double(inputs.trapeze_crew));
     const double hiking = inputs.crew_hiking ? rail_count - trapeze : 0.0;
-    const double cext = (hiking * r.hiking_extension_m() + trapeze * r.trapeze_extension_m()) / rail_count;
+    const double cext =
+        (hiking * r.hiking_extension_m() + trapeze * r.trapeze_extension_m()) / rail_count;
     c.set_cext_m(cext);
     carm += cext;
   }
@@ -140,8 +142,8 @@ orc::v1::Rmv RmvTerms(double displacement_kg, double lsm1_m, double b_m, double 
   if (!(ams1_m2 > 0)) return rmv;
   const double bracket = 1.0 - r.rmv_beam() * (b_m / std::sqrt(ams1_m2) - r.rmv_offset());
   rmv.set_bracket(bracket);
-  rmv.set_coefficient_nm(r.rmv_coefficient() / r.rmv_divisor() * displacement_kg * lsm1_m * bracket *
-                         units::kGravity);
+  rmv.set_coefficient_nm(r.rmv_coefficient() / r.rmv_divisor() * displacement_kg * lsm1_m *
+                         bracket * units::kGravity);
   return rmv;
 }
 
@@ -158,19 +160,21 @@ double DefaultRm1(double btr, double volume_m3, double imsl_m, double sail_area_
   return r.default_rm_factor() * ratio * displacement_kg * imsl_m * units::kGravity;  // eq 4.33
 }
 
-double HeelingArm(double ce_height_m, double hbi_m, double dhka_m, const orc::v1::StabilityRules& rules) {
+double HeelingArm(double ce_height_m, double hbi_m, double dhka_m,
+                  const orc::v1::StabilityRules& rules) {
   return ce_height_m + hbi_m + rules.default_rm_keel_arm() * dhka_m;
 }
 
 orc::v1::DefaultRm DefaultRmTrim(const HullModel& model, const hull::Waterplane& sailing_plane,
-                                 const Loading& sailing, const orc::v1::Hydrostatics& hs, double sail_area_m2,
-                                 double ce_height_m, double hbi_m, double dhka_m, bool sportboat,
+                                 const Loading& sailing, const orc::v1::Hydrostatics& hs,
+                                 double sail_area_m2, double ce_height_m, double hbi_m,
+                                 double dhka_m, bool sportboat,
                                  const orc::v1::StabilityRules& rules) {
   orc::v1::DefaultRm d;
   const double ha = HeelingArm(ce_height_m, hbi_m, dhka_m, rules);
   const double mass = sailing.volume_m3 * sailing.density_kgm3;
-  const double rm1 = DefaultRm1(hs.btr(), hs.volume_m3(), hs.lengths().imsl_m(), sail_area_m2, ha, hs.b_m(), mass,
-                                rules);
+  const double rm1 = DefaultRm1(hs.btr(), hs.volume_m3(), hs.lengths().imsl_m(), sail_area_m2, ha,
+                                hs.b_m(), mass, rules);
   const double weight = mass * units::kGravity, one = units::Radians(1);
   const double km = MetacentreZ(model, sailing_plane, sailing.volume_m3);
   d.set_rm1_nm(rm1);

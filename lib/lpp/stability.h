@@ -51,8 +51,8 @@ double RightingArmAt(const HullModel& model, const hull::Waterplane& upright,
 // rule; crewl_m is the crew's centre (eq 4.2); the lever arm is the mean
 // half-breadth of the sheer over the rail length occupied.
 orc::v1::CrewArm CrewRighting(const hull::HullGeometry& g, double crew_kg, double lsm0_m,
-                           double crewl_m, const LppInputs& inputs,
-                           const orc::v1::StabilityRules& rules);
+                              double crewl_m, const LppInputs& inputs,
+                              const orc::v1::StabilityRules& rules);
 
 // RMV of eq 4.32. The printed bracket "(1 - 6.25 B/sqrt(AMS1) - 2.1)" is
 // garbled; it is read as (1 - 6.25 (B / sqrt(AMS1) - 2.1)), which is zero
@@ -66,15 +66,17 @@ orc::v1::Rmv RmvTerms(double displacement_kg, double lsm1_m, double b_m, double 
 
 // HA of eq 4.33: the sails' centre of effort above the sheer, HBI and 0.45
 // DHKA.
-double HeelingArm(double ce_height_m, double hbi_m, double dhka_m, const orc::v1::StabilityRules& rules);
+double HeelingArm(double ce_height_m, double hbi_m, double dhka_m,
+                  const orc::v1::StabilityRules& rules);
 
 // For a boat without an inclining test (4.4.5): the sailing-trim VCG whose
 // RM at one degree is the default of eq 4.33, lowered if need be to the one
 // that gives the minimum LPS (103 deg, 90 for sportboats); hs describes the
 // sailing trim.
 orc::v1::DefaultRm DefaultRmTrim(const HullModel& model, const hull::Waterplane& sailing_plane,
-                                 const Loading& sailing, const orc::v1::Hydrostatics& hs, double sail_area_m2,
-                                 double ce_height_m, double hbi_m, double dhka_m, bool sportboat,
+                                 const Loading& sailing, const orc::v1::Hydrostatics& hs,
+                                 double sail_area_m2, double ce_height_m, double hbi_m,
+                                 double dhka_m, bool sportboat,
                                  const orc::v1::StabilityRules& rules);
 
 // RM at one degree of eq 4.33 (N m) for the sailing trim.

@@ -15,13 +15,14 @@ using hull::Point2;
 // integrated along its stations.
 struct Slab {
   double volume = 0;
-  hull::Point3 moment;  // integral of (x, y, z) dV
-  double lateral = 0;   // lateral (profile) area
-  double thickness = 0; // widest section
+  hull::Point3 moment;                   // integral of (x, y, z) dV
+  double lateral = 0;                    // lateral (profile) area
+  double thickness = 0;                  // widest section
   double x_min = 1e300, x_max = -1e300;  // measured points in the slab
 
   hull::Point3 Centre() const {
-    return volume > 0 ? hull::Point3{moment.x / volume, moment.y / volume, moment.z / volume} : hull::Point3{};
+    return volume > 0 ? hull::Point3{moment.x / volume, moment.y / volume, moment.z / volume}
+                      : hull::Point3{};
   }
 };
 
@@ -166,7 +167,9 @@ std::vector<orc::v1::Appendage> DescribeAppendages(const HullModel& model,
     const double c1 = a.strips(0).mean_chord_m(), c2 = n > 1 ? a.strips(1).mean_chord_m() : 0;
     if (c2 > 0) a.set_bulb_chord_ratio(c1 / c2);
     if (n >= 5) {
-      const double mid = (a.strips(1).mean_chord_m() + a.strips(2).mean_chord_m() + a.strips(3).mean_chord_m()) / 3;
+      const double mid =
+          (a.strips(1).mean_chord_m() + a.strips(2).mean_chord_m() + a.strips(3).mean_chord_m()) /
+          3;
       if (mid > 0) a.set_top_chord_ratio(a.strips(n - 1).mean_chord_m() / mid);
     }
     if (lsm1_m > 0) a.set_chord_lsm1_fraction(a.strips(n - 1).mean_chord_m() / lsm1_m);
@@ -180,7 +183,8 @@ std::vector<orc::v1::Appendage> DescribeAppendages(const HullModel& model,
         first->set_max_thickness_m(rules.bulb_thickness_volume() * first->volume_m3() /
                                    first->wetted_area_m2() / rules.bulb_thickness_divisor());
       }
-      if (first->mean_chord_m() > 0) first->set_tc(first->max_thickness_m() / first->mean_chord_m());
+      if (first->mean_chord_m() > 0)
+        first->set_tc(first->max_thickness_m() / first->mean_chord_m());
     }
     out.push_back(a);
   }
@@ -202,7 +206,8 @@ orc::v1::AppendageState AppendageAt(const HullModel& model, const orc::v1::Appen
     strip->set_z_bottom_m(band.z_bottom_m());
     strip->set_z_top_m(band.z_top_m());
     strip->set_volume_m3(s.volume);
-    strip->set_wetted_area_m2(model.mesh(b).WettedAreaBetween(plane, band.z_bottom_m(), band.z_top_m()));
+    strip->set_wetted_area_m2(
+        model.mesh(b).WettedAreaBetween(plane, band.z_bottom_m(), band.z_top_m()));
     strip->set_lateral_area_m2(s.lateral);
     if (s.volume > 0) strip->set_mean_depth_m(plane.Depth(s.Centre()));
   }

@@ -13,7 +13,8 @@ namespace {
 const hull::Piece* CanoePiece(const hull::SectionStation& st) {
   const hull::Piece* best = nullptr;
   for (const hull::Piece& p : st.pieces) {
-    if (p.body == 0 && (!best || hull::ContourArea(p.contour) > hull::ContourArea(best->contour))) best = &p;
+    if (p.body == 0 && (!best || hull::ContourArea(p.contour) > hull::ContourArea(best->contour)))
+      best = &p;
   }
   return best;
 }
@@ -44,8 +45,8 @@ orc::v1::Transom DescribeTransom(const HullModel& model, const hull::Waterplane&
   // LSM1's length of the hull sunk parallel by dh.
   auto sunk = [&](double dh) {
     const auto& p1 = rules.lengths().lsm1();
-    const hull::Immersion im =
-        hull::ImmerseBody(g, 0, sailing.Raised(dh), {p1.attenuation() != 0, p1.attenuation() / lsm0_m});
+    const hull::Immersion im = hull::ImmerseBody(
+        g, 0, sailing.Raised(dh), {p1.attenuation() != 0, p1.attenuation() / lsm0_m});
     return Lsm(im, rules.lengths().lsm_coefficient(), p1.section_exponent(), p1.attenuation() != 0,
                rules.lengths().length_exponent());
   };

@@ -1,16 +1,16 @@
 #include "lib/offsets/hullgen.h"
 
 #include <algorithm>
-#include <functional>
-#include <optional>
 #include <cmath>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "lib/core/error.h"
+#include "lib/core/solve1d.h"
 #include "lib/core/text.h"
 #include "lib/core/units.h"
-#include "lib/core/solve1d.h"
 #include "lib/offsets/hullgen_bodies.h"
 #include "lib/offsets/hullgen_integrals.h"
 #include "lib/offsets/off_parser.h"
@@ -94,9 +94,8 @@ Yacht BuildYacht(const HullgenOptions& o) {
     fin.z_tip = o.keel == KeelType::kBulb ? -o.draft_m + 0.5 * *o.bulb_height_m : -o.draft_m;
     const double tip_le = fin.LeadingEdge(fin.z_tip), tip_te = fin.TrailingEdge(fin.z_tip);
     for (double x : {fin.x_le + kVertexInset, fin.x_le + fin.root_chord - kVertexInset,
-                     tip_le + kVertexInset, tip_te - kVertexInset,
-                     fin.x_le + 0.25 * fin.root_chord, fin.x_le + 0.5 * fin.root_chord,
-                     fin.x_le + 0.75 * fin.root_chord}) {
+                     tip_le + kVertexInset, tip_te - kVertexInset, fin.x_le + 0.25 * fin.root_chord,
+                     fin.x_le + 0.5 * fin.root_chord, fin.x_le + 0.75 * fin.root_chord}) {
       y.vertex_stations.push_back(x);
     }
     if (o.keel == KeelType::kBulb) {
@@ -115,7 +114,8 @@ Yacht BuildYacht(const HullgenOptions& o) {
       y.bulb = bulb;
     }
     // The fin is wetted from its tip (the bulb's top) to its root.
-    y.foils.push_back({fin, o.keel == KeelType::kBulb ? fin.z_tip + 0.5 * *o.bulb_height_m : fin.z_tip,
+    y.foils.push_back({fin,
+                       o.keel == KeelType::kBulb ? fin.z_tip + 0.5 * *o.bulb_height_m : fin.z_tip,
                        fin.z_root, 1});
     y.appendages.push_back(hullgen::MakeFoil(fin));
   }
@@ -236,7 +236,8 @@ std::vector<orc::v1::OffsetPoint> CutStation(const std::vector<const Body*>& bod
     }
     parts.push_back(std::move(part));
   }
-  std::sort(parts.begin(), parts.end(), [](const Interval& a, const Interval& b) { return a.lo < b.lo; });
+  std::sort(parts.begin(), parts.end(),
+            [](const Interval& a, const Interval& b) { return a.lo < b.lo; });
   std::vector<Interval> merged;
   for (auto& part : parts) {
     if (!merged.empty() && part.lo <= merged.back().hi + kMinPointGap) {
@@ -284,7 +285,8 @@ std::vector<orc::v1::OffsetPoint> CutStation(const std::vector<const Body*>& bod
     if (kept.back() < part.hi) kept.back() = part.hi;
     // A flat foil tip starts at the centreline.
     if (UnionHalfBreadth(bodies, x, kept.front()) > kMinPointGap) add(kept.front(), 0.0, 0);
-    for (double v : kept) add(v, UnionHalfBreadth(bodies, x, v), junction && v == *junction ? 16 : 0);
+    for (double v : kept)
+      add(v, UnionHalfBreadth(bodies, x, v), junction && v == *junction ? 16 : 0);
     const bool top = i + 1 == merged.size();
     if (!top && points.back().y_m() > kMinPointGap) add(kept.back(), 0.0, 0);
   }
@@ -313,7 +315,8 @@ double AppendageVolume(const Yacht& yacht, const hullgen::CanoeShape& shape) {
 
 double AppendageWettedArea(const Yacht& yacht) {
   double area = 0;
-  for (const auto& f : yacht.foils) area += f.copies * hullgen::FoilWettedArea(f.shape, f.z_bottom, f.z_top);
+  for (const auto& f : yacht.foils)
+    area += f.copies * hullgen::FoilWettedArea(f.shape, f.z_bottom, f.z_top);
   if (yacht.bulb) area += hullgen::BulbWettedArea(*yacht.bulb);
   return area;
 }
@@ -358,7 +361,8 @@ std::optional<Fitted> FitDisplacement(const HullgenOptions& o, std::string* why)
     const Root1D root = FindRoot(excess, lo, e_lo, hi, e_hi, 1e-7);
     shape.fullness = root.x;
     const double updated = AppendageVolume(f.yacht, shape);
-    const bool settled = std::fabs(updated - appendages) < 1e-6 * o.displacement_kg / units::kSeaWaterDensity;
+    const bool settled =
+        std::fabs(updated - appendages) < 1e-6 * o.displacement_kg / units::kSeaWaterDensity;
     appendages = updated;
     if (settled && round > 0 && std::fabs(previous - shape.fullness) < 1e-6) break;
   }
@@ -425,7 +429,8 @@ Fitted FitShape(const HullgenOptions& input, double lo, double hi, double start,
     last = build(v);
     return last ? measure(*last) - target : 0.0;  // inside a bracket of reachable ends
   };
-  const Root1D root = FindRoot(error, vs[best], es[best], vs[best + 1], es[best + 1], 1e-5 * (hi - lo), 40);
+  const Root1D root =
+      FindRoot(error, vs[best], es[best], vs[best + 1], es[best + 1], 1e-5 * (hi - lo), 40);
   error(root.x);  // the yacht of the root itself
   if (!last) return std::move(*nearest);
   return std::move(*last);
@@ -434,7 +439,7 @@ Fitted FitShape(const HullgenOptions& input, double lo, double hi, double start,
 std::vector<double> StationPositions(const Yacht& yacht) {
   const double loa = yacht.options.loa_m;
   std::vector<double> grid;
-  for (int i = 0; i <= 6; ++i) grid.push_back(loa * i / 40.0);   // 2.5 % in the front 15 %
+  for (int i = 0; i <= 6; ++i) grid.push_back(loa * i / 40.0);     // 2.5 % in the front 15 %
   for (int i = 8; i < 40; i += 2) grid.push_back(loa * i / 40.0);  // then 5 %
   grid.push_back(loa);  // exactly: loa * 40 / 40 may miss the hull by an ulp
   // Stations placed for a purpose win over a grid station too close to
@@ -465,11 +470,13 @@ std::string HullgenOptions::Invalid() const {
   const HullgenOptions o = Resolve();
   const double x_fwd = *o.bow_overhang_m, x_aft = x_fwd + o.lwl_m;
   if (!(o.loa_m >= 3 && o.loa_m <= 60)) return Range("LOA", o.loa_m, "3 to 60 m");
-  if (!(o.lwl_m > 0.5 * o.loa_m && o.lwl_m <= o.loa_m)) return Range("LWL", o.lwl_m, "between LOA/2 and LOA");
+  if (!(o.lwl_m > 0.5 * o.loa_m && o.lwl_m <= o.loa_m))
+    return Range("LWL", o.lwl_m, "between LOA/2 and LOA");
   if (!(x_fwd >= 0 && x_aft <= o.loa_m + 1e-9)) {
     return Range("bow overhang", x_fwd, "between 0 and LOA - LWL");
   }
-  if (!(o.beam_m > 0.15 * o.loa_m && o.beam_m < 0.6 * o.loa_m)) return Range("beam", o.beam_m, "between 15 % and 60 % of LOA");
+  if (!(o.beam_m > 0.15 * o.loa_m && o.beam_m < 0.6 * o.loa_m))
+    return Range("beam", o.beam_m, "between 15 % and 60 % of LOA");
   if (!(o.canoe_draft_m > 0.02 && o.canoe_draft_m < 0.5 * o.beam_m)) {
     return Range("canoe draft", o.canoe_draft_m, "between 0.02 m and half the beam");
   }
@@ -499,11 +506,14 @@ std::string HullgenOptions::Invalid() const {
   }
   if (o.keel != KeelType::kNone) {
     if (!(o.draft_m > o.canoe_draft_m + 0.05 && o.draft_m < 0.4 * o.loa_m)) {
-      return Range("draft", o.draft_m, "more than the canoe draft + 0.05 m and less than 40 % of LOA");
+      return Range("draft", o.draft_m,
+                   "more than the canoe draft + 0.05 m and less than 40 % of LOA");
     }
     const double root = *o.keel_root_chord_m, tip = *o.keel_tip_chord_m;
-    if (!(root > 0.05 && root < 0.5 * o.lwl_m)) return Range("keel root chord", root, "0.05 m to LWL/2");
-    if (!(tip > 0.02 && tip <= 2 * root)) return Range("keel tip chord", tip, "0.02 m to twice the root chord");
+    if (!(root > 0.05 && root < 0.5 * o.lwl_m))
+      return Range("keel root chord", root, "0.05 m to LWL/2");
+    if (!(tip > 0.02 && tip <= 2 * root))
+      return Range("keel tip chord", tip, "0.02 m to twice the root chord");
     if (!(o.keel_sweep_deg >= -10 && o.keel_sweep_deg <= 45)) {
       return Range("keel sweep", o.keel_sweep_deg, "-10 to 45 degrees");
     }
@@ -527,7 +537,8 @@ std::string HullgenOptions::Invalid() const {
   }
   if (o.rudder) {
     const double root = *o.rudder_root_chord_m;
-    if (!(root > 0.05 && root < 0.3 * o.lwl_m)) return Range("rudder root chord", root, "0.05 m to 30 % of LWL");
+    if (!(root > 0.05 && root < 0.3 * o.lwl_m))
+      return Range("rudder root chord", root, "0.05 m to 30 % of LWL");
     if (!(*o.rudder_tip_chord_m > 0.02 && *o.rudder_tip_chord_m <= 2 * root)) {
       return Range("rudder tip chord", *o.rudder_tip_chord_m, "0.02 m to twice the root chord");
     }
@@ -547,7 +558,8 @@ std::string HullgenOptions::Invalid() const {
   if (o.wetted_surface_m2 && o.prismatic) {
     return "both a wetted-surface and a prismatic target — expected at most one";
   }
-  if (o.wetted_surface_m2 && !(*o.wetted_surface_m2 > 0 && *o.wetted_surface_m2 < o.loa_m * o.loa_m)) {
+  if (o.wetted_surface_m2 &&
+      !(*o.wetted_surface_m2 > 0 && *o.wetted_surface_m2 < o.loa_m * o.loa_m)) {
     return Range("wetted surface", *o.wetted_surface_m2, "> 0 and less than LOA squared");
   }
   if (o.prismatic && !(*o.prismatic > 0.3 && *o.prismatic < 0.8)) {
@@ -560,10 +572,13 @@ std::string HullgenOptions::Invalid() const {
     return Range("points per station", o.points_per_station, "6 to 100");
   }
   for (const auto* text : {&o.file_name, &o.class_name, &o.age_date}) {
-    if (text->find(',') != std::string::npos) return "metadata " + Quote(*text) + " has a comma — expected none";
+    if (text->find(',') != std::string::npos)
+      return "metadata " + Quote(*text) + " has a comma — expected none";
   }
-  if (o.file_name.size() > 7) return "file name " + Quote(o.file_name) + " — expected at most 7 characters";
-  if (o.class_name.size() > 24) return "class " + Quote(o.class_name) + " — expected at most 24 characters";
+  if (o.file_name.size() > 7)
+    return "file name " + Quote(o.file_name) + " — expected at most 7 characters";
+  if (o.class_name.size() > 24)
+    return "class " + Quote(o.class_name) + " — expected at most 24 characters";
   return "";
 }
 
@@ -586,11 +601,15 @@ HullgenOptions HullgenOptions::Resolve() const {
     // type's aspect ratio (span / mean chord) and taper give the chords,
     // held within 6 % and 30 % of LWL.
     const YachtType t = *o.type;
-    const double span = std::max(0.1, o.draft_m - o.canoe_draft_m - (bulb ? 0.5 * *o.bulb_height_m : 0.0));
-    const double aspect = t == YachtType::kCruiser ? (bulb ? 1.8 : 1.3) : t == YachtType::kRacer ? 2.6 : 3.0;
+    const double span =
+        std::max(0.1, o.draft_m - o.canoe_draft_m - (bulb ? 0.5 * *o.bulb_height_m : 0.0));
+    const double aspect = t == YachtType::kCruiser ? (bulb ? 1.8 : 1.3)
+                          : t == YachtType::kRacer ? 2.6
+                                                   : 3.0;
     const double taper = bulb ? 0.8 : o.keel == KeelType::kStub ? 0.9 : 0.6;
     if (!o.keel_root_chord_m) {
-      o.keel_root_chord_m = std::clamp(2 * span / aspect / (1 + taper), 0.06 * o.lwl_m, 0.30 * o.lwl_m);
+      o.keel_root_chord_m =
+          std::clamp(2 * span / aspect / (1 + taper), 0.06 * o.lwl_m, 0.30 * o.lwl_m);
     }
     if (!o.keel_tip_chord_m) o.keel_tip_chord_m = taper * *o.keel_root_chord_m;
     const double rudder_depth = o.draft_m - o.canoe_draft_m;
@@ -605,14 +624,18 @@ HullgenOptions HullgenOptions::Resolve() const {
   }
   if (!o.keel_root_chord_m) o.keel_root_chord_m = (bulb ? 0.10 : 0.14) * o.lwl_m;
   if (!o.keel_tip_chord_m) {
-    o.keel_tip_chord_m = (bulb ? 0.80 : o.keel == KeelType::kStub ? 0.90 : 0.60) * *o.keel_root_chord_m;
+    o.keel_tip_chord_m = (bulb                        ? 0.80
+                          : o.keel == KeelType::kStub ? 0.90
+                                                      : 0.60) *
+                         *o.keel_root_chord_m;
   }
   // The keel's root sits about mid-length, a little ahead of the centre of
   // buoyancy, as on most yachts.
   if (!o.keel_x_m) o.keel_x_m = *o.bow_overhang_m + 0.45 * o.lwl_m - 0.6 * *o.keel_root_chord_m;
   if (!o.rudder_root_chord_m) o.rudder_root_chord_m = 0.07 * o.lwl_m;
   if (!o.rudder_tip_chord_m) o.rudder_tip_chord_m = 0.6 * *o.rudder_root_chord_m;
-  if (!o.rudder_x_m) o.rudder_x_m = *o.bow_overhang_m + 0.90 * o.lwl_m - 0.25 * *o.rudder_root_chord_m;
+  if (!o.rudder_x_m)
+    o.rudder_x_m = *o.bow_overhang_m + 0.90 * o.lwl_m - 0.25 * *o.rudder_root_chord_m;
   if (!o.rudder_span_m) o.rudder_span_m = std::max(0.3, 0.75 * (o.draft_m - o.canoe_draft_m));
   return o;
 }
@@ -657,7 +680,8 @@ HullgenResult GenerateHull(const HullgenOptions& input) {
   h->set_date("01/01/26");
   h->set_measurer("0");
   h->set_machine_code(o.imperial ? 0 : 1);
-  h->set_units(o.imperial ? orc::v1::OFFSET_UNITS_FEET_HUNDREDTHS : orc::v1::OFFSET_UNITS_MILLIMETRES);
+  h->set_units(o.imperial ? orc::v1::OFFSET_UNITS_FEET_HUNDREDTHS
+                          : orc::v1::OFFSET_UNITS_MILLIMETRES);
   h->set_file_name(o.file_name);
   h->set_class_name(o.class_name);
   h->set_age_date(o.age_date);
@@ -666,9 +690,10 @@ HullgenResult GenerateHull(const HullgenOptions& input) {
   const std::vector<double> xs = StationPositions(yacht);
   // Freeboard stations: the stations nearest 5 % and 95 % of LOA.
   auto nearest = [&](double x) {
-    return size_t(std::min_element(xs.begin(), xs.end(), [&](double a, double b) {
-                    return std::fabs(a - x) < std::fabs(b - x);
-                  }) - xs.begin());
+    return size_t(
+        std::min_element(xs.begin(), xs.end(),
+                         [&](double a, double b) { return std::fabs(a - x) < std::fabs(b - x); }) -
+        xs.begin());
   };
   const size_t forward = nearest(0.05 * o.loa_m), aft = nearest(0.95 * o.loa_m);
   for (size_t i = 0; i < xs.size(); ++i) {
@@ -706,8 +731,10 @@ HullgenResult GenerateHull(const HullgenOptions& input) {
     r->set_span_m(std::round(*o.rudder_span_m * 1e3) / 1e3);
     r->set_chord_root_m(std::round(*o.rudder_root_chord_m * 1e3) / 1e3);
     r->set_chord_tip_m(std::round(*o.rudder_tip_chord_m * 1e3) / 1e3);
-    r->set_thickness_root_m(std::round(o.rudder_thickness_ratio * *o.rudder_root_chord_m * 1e3) / 1e3);
-    r->set_thickness_tip_m(std::round(o.rudder_thickness_ratio * *o.rudder_tip_chord_m * 1e3) / 1e3);
+    r->set_thickness_root_m(std::round(o.rudder_thickness_ratio * *o.rudder_root_chord_m * 1e3) /
+                            1e3);
+    r->set_thickness_tip_m(std::round(o.rudder_thickness_ratio * *o.rudder_tip_chord_m * 1e3) /
+                           1e3);
     r->set_angle_rad(units::Radians(o.twin_rudder_angle_deg));
   }
   return result;

@@ -141,7 +141,7 @@ class Bulb : public Body {
 
 double CanoeShape::KeelZ(double x) const {
   const double x_fwd = bow_overhang, x_aft = bow_overhang + lwl;
-  if (x < x_fwd) return SheerZ(0) * (1.0 - x / x_fwd);  // raked stem
+  if (x < x_fwd) return SheerZ(0) * (1.0 - x / x_fwd);                 // raked stem
   if (x > x_aft) return transom_height * (x - x_aft) / (loa - x_aft);  // counter
   // Keel line of the underwater body: deepest at 55 % of LWL, rising as u^a
   // (a = 1.5 by default) to the forefoot and fairer aft; with the sections' fitted fullness this
@@ -166,9 +166,7 @@ double CanoeShape::SheerHalfBreadth(double x) const {
   return 0.5 * beam * (1 - (1 - transom_beam_fraction) * t * t);
 }
 
-double FoilShape::LeadingEdge(double z) const {
-  return x_le + (z_root - z) * std::tan(sweep_rad);
-}
+double FoilShape::LeadingEdge(double z) const { return x_le + (z_root - z) * std::tan(sweep_rad); }
 
 double FoilShape::TrailingEdge(double z) const {
   const double te_root = x_le + root_chord;
@@ -185,8 +183,8 @@ double BulbShape::Radius(double x) const {
 
 double NacaHalfThickness(double xi) {
   xi = std::clamp(xi, 0.0, 1.0);
-  return 5.0 * (0.2969 * std::sqrt(xi) - 0.1260 * xi - 0.3516 * xi * xi +
-                0.2843 * xi * xi * xi - 0.1036 * xi * xi * xi * xi);
+  return 5.0 * (0.2969 * std::sqrt(xi) - 0.1260 * xi - 0.3516 * xi * xi + 0.2843 * xi * xi * xi -
+                0.1036 * xi * xi * xi * xi);
 }
 
 std::unique_ptr<Body> MakeCanoe(const CanoeShape& shape) { return std::make_unique<Canoe>(shape); }

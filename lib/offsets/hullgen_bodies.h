@@ -29,8 +29,8 @@ struct CanoeShape {
   double keel_line_exponent = 1.5;
   int points = 24;
 
-  double KeelZ(double x) const;    // canoe body bottom
-  double SheerZ(double x) const;   // sheer height
+  double KeelZ(double x) const;   // canoe body bottom
+  double SheerZ(double x) const;  // sheer height
   double SheerHalfBreadth(double x) const;
 };
 std::unique_ptr<Body> MakeCanoe(const CanoeShape& shape);

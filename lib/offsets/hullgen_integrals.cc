@@ -32,7 +32,8 @@ class SectionShape {
     for (int k = 0; k <= kN; ++k) {
       t_[k] = double(k) * k / (double(kN) * kN);
       g_[k] = Shape(t_[k]);
-      integral_[k] = k == 0 ? 0 : integral_[k - 1] + 0.5 * (g_[k] + g_[k - 1]) * (t_[k] - t_[k - 1]);
+      integral_[k] =
+          k == 0 ? 0 : integral_[k - 1] + 0.5 * (g_[k] + g_[k - 1]) * (t_[k] - t_[k - 1]);
     }
   }
   double Shape(double t) const {
@@ -107,7 +108,8 @@ double CanoeWettedArea(const CanoeShape& shape) {
     const double t_water = c.lo >= 0 ? 0.0 : std::min(1.0, -c.lo / (c.hi - c.lo));
     for (int j = 0; j <= m; ++j) {
       const double t = t_water * double(j) * j / (double(m) * m);
-      r[j] = {x, c.lo >= 0 ? 0.0 : c.half_breadth * g.Shape(t), std::min(0.0, c.lo + t * (c.hi - c.lo))};
+      r[j] = {x, c.lo >= 0 ? 0.0 : c.half_breadth * g.Shape(t),
+              std::min(0.0, c.lo + t * (c.hi - c.lo))};
     }
     return r;
   };
@@ -160,7 +162,8 @@ double AppendageVolumeOutside(const std::vector<const Body*>& appendages, const 
         double y = 0;
         for (const Body* b : appendages) {
           double blo, bhi;
-          if (b->Span(x, &blo, &bhi) && z >= blo - 1e-9 && z <= bhi + 1e-9) y = std::max(y, b->HalfBreadth(x, z));
+          if (b->Span(x, &blo, &bhi) && z >= blo - 1e-9 && z <= bhi + 1e-9)
+            y = std::max(y, b->HalfBreadth(x, z));
         }
         const double outside = std::max(0.0, y - canoe.HalfBreadth(x, z));
         area += (k == 0 || k == nz ? 0.5 : 1.0) * outside * dz;
@@ -175,7 +178,8 @@ double FoilWettedArea(const FoilShape& foil, double z_bottom, double z_top) {
   z_top = std::min(z_top, 0.0);
   if (z_top <= z_bottom) return 0;
   auto chord = [&](double z) { return foil.TrailingEdge(z) - foil.LeadingEdge(z); };
-  const double lateral = 0.5 * (chord(z_bottom) + chord(z_top)) * (z_top - z_bottom);  // chord is linear in z
+  const double lateral =
+      0.5 * (chord(z_bottom) + chord(z_top)) * (z_top - z_bottom);  // chord is linear in z
   return 2 * NacaPerimeterFactor(foil.thickness_ratio) * lateral;
 }
 
@@ -183,7 +187,8 @@ double BulbWettedArea(const BulbShape& bulb) {
   constexpr int n = 200;
   double area = 0, r0 = 0;
   for (int i = 1; i <= n; ++i) {
-    const double x0 = bulb.x_nose + bulb.length * (i - 1) / n, x1 = bulb.x_nose + bulb.length * i / n;
+    const double x0 = bulb.x_nose + bulb.length * (i - 1) / n,
+                 x1 = bulb.x_nose + bulb.length * i / n;
     const double r1 = bulb.Radius(x1);
     const double r = 0.5 * (r0 + r1);
     const double a = 0.5 * bulb.height * r, b = 0.5 * bulb.width * r;

@@ -83,7 +83,11 @@ bool LooksLikeStation(const std::vector<std::string>& fields) {
 bool ValidUtf8(std::string_view s) {
   for (size_t i = 0; i < s.size();) {
     unsigned char c = static_cast<unsigned char>(s[i]);
-    size_t extra = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xe ? 2 : (c >> 3) == 0x1e ? 3 : 9;
+    size_t extra = c < 0x80           ? 0
+                   : (c >> 5) == 0x6  ? 1
+                   : (c >> 4) == 0xe  ? 2
+                   : (c >> 3) == 0x1e ? 3
+                                      : 9;
     if (extra == 9 || i + extra >= s.size() + (extra == 0)) return false;
     for (size_t k = 1; k <= extra; ++k) {
       if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return false;
@@ -112,10 +116,12 @@ class Parser {
  public:
   Parser(std::string_view bytes, const std::string& name, std::vector<std::string>* warnings)
       : name_(name), warnings_(warnings) {
-    if (bytes.empty()) Fail(0, "file is empty — expected an ORC offset file (4 header lines, then stations)");
+    if (bytes.empty())
+      Fail(0, "file is empty — expected an ORC offset file (4 header lines, then stations)");
     lines_ = SplitLines(bytes);
     while (!lines_.empty() && Trim(lines_.back()).empty()) lines_.pop_back();
-    if (lines_.empty()) Fail(1, "file has only blank lines — expected 4 header lines, then stations");
+    if (lines_.empty())
+      Fail(1, "file has only blank lines — expected 4 header lines, then stations");
     CheckBytes();
   }
 
@@ -131,7 +137,9 @@ class Parser {
   }
 
  private:
-  [[noreturn]] void Fail(int line, const std::string& what) const { throw InputError(name_, line, what); }
+  [[noreturn]] void Fail(int line, const std::string& what) const {
+    throw InputError(name_, line, what);
+  }
   void Warn(int line, const std::string& what) {
     if (warnings_) warnings_->push_back(name_ + ":" + std::to_string(line) + ": " + what);
   }
@@ -182,7 +190,8 @@ class Parser {
 
   void ParseLine1(orc::v1::OffsetHeader* header) {
     const int line = LineNumber();
-    std::string_view text = Take("header line 1 (HH:MM:SS, DD/MM/YY, MEAS#, MACH, FILE, CLASS, 1MYY)");
+    std::string_view text =
+        Take("header line 1 (HH:MM:SS, DD/MM/YY, MEAS#, MACH, FILE, CLASS, 1MYY)");
     std::vector<std::string> f;
     if (text.find(',') != std::string_view::npos) {
       auto parts = Split(text, ',');
@@ -233,8 +242,8 @@ class Parser {
     int month = int((v % 10000) / 100);
     int year = century + int(v % 100);
     if (month < 1 || month > 12) {
-      Warn(line, "age date 1MYY " + Quote(field) + " has month " + std::to_string(month) +
-                     " — ignored");
+      Warn(line,
+           "age date 1MYY " + Quote(field) + " has month " + std::to_string(month) + " — ignored");
       return;
     }
     header->set_age_year(year);
@@ -255,13 +264,13 @@ class Parser {
     auto f2 = Fields(Take("header line 2 (forward freeboard station: SFFPs, FFPVs, SFFPp, FFPVp)"),
                      kLine23);
     const int line3 = LineNumber();
-    auto f3 = Fields(Take("header line 3 (aft freeboard station: SAFPs, FAPVs, SAFPp, FAPVp)"),
-                     kLine23);
+    auto f3 =
+        Fields(Take("header line 3 (aft freeboard station: SAFPs, FAPVs, SAFPp, FAPVp)"), kLine23);
     for (auto* f : {&f2, &f3}) {
       if (f->size() != 4) {
-        Fail(f == &f2 ? line2 : line3,
-             "header line " + std::to_string(f == &f2 ? 2 : 3) + " has " +
-                 std::to_string(f->size()) + " fields — expected 4 numbers");
+        Fail(f == &f2 ? line2 : line3, "header line " + std::to_string(f == &f2 ? 2 : 3) + " has " +
+                                           std::to_string(f->size()) +
+                                           " fields — expected 4 numbers");
       }
     }
     double a[4], b[4];
@@ -343,8 +352,8 @@ class Parser {
   void ParseStation(int index, Hull* hull) {
     const auto& header = hull->header();
     const int line = LineNumber();
-    const std::string which = "station " + std::to_string(index + 1) + " of " +
-                              std::to_string(header.nst());
+    const std::string which =
+        "station " + std::to_string(index + 1) + " of " + std::to_string(header.nst());
     if (AtEnd()) {
       Fail(int(lines_.size()), "file ends after " + std::to_string(index) +
                                    " stations — header line 4 declares NST " +
@@ -357,8 +366,8 @@ class Parser {
         Fail(line, "station " + std::to_string(index) + " (line " +
                        std::to_string(prev.source_line()) + ") declares " +
                        std::to_string(prev.points_size()) +
-                       " points but has more: this line is a point (Z,Y,PTC) — expected " +
-                       which + " (X,NPT,SID,SCD,sta#)");
+                       " points but has more: this line is a point (Z,Y,PTC) — expected " + which +
+                       " (X,NPT,SID,SCD,sta#)");
       }
       Fail(line, "not a station record (" + Quote(lines_[size_t(line - 1)]) + ") — expected " +
                      which + " as X,NPT,SID,SCD,sta# (header line 4 declares NST " +
@@ -371,7 +380,8 @@ class Parser {
     long sid = Whole(f, 2, line, "side code SID");
     long scd = Whole(f, 3, line, "station code SCD");
     long num = f.size() > 4 ? Whole(f, 4, line, "station number sta#") : 0;
-    if (x < 0) Fail(line, "station X " + FormatNumber(x) + " is negative — expected X >= 0 from the stem");
+    if (x < 0)
+      Fail(line, "station X " + FormatNumber(x) + " is negative — expected X >= 0 from the stem");
     const double k = BodyScale(header);
     if (index > 0 && Metres(x, k) < hull->stations(index - 1).x_m()) {
       Fail(line, "station X " + FormatNumber(x) + " is less than the previous station's (line " +
@@ -383,7 +393,8 @@ class Parser {
                      std::to_string(kMaxPointsPerStation));
     }
     if (sid < 1 || sid > 3) {
-      Fail(line, "side code SID is " + std::to_string(sid) + " — expected 1 (port), 2 (starboard) or 3 (both)");
+      Fail(line, "side code SID is " + std::to_string(sid) +
+                     " — expected 1 (port), 2 (starboard) or 3 (both)");
     }
     if (scd < 0 || scd > 4) {
       Fail(line, "station code SCD is " + std::to_string(scd) +
@@ -398,7 +409,8 @@ class Parser {
     int sheer = -1;
     for (long p = 0; p < npt; ++p) {
       const int pline = LineNumber();
-      const std::string point_name = "point " + std::to_string(p + 1) + " of " + std::to_string(npt);
+      const std::string point_name =
+          "point " + std::to_string(p + 1) + " of " + std::to_string(npt);
       if (AtEnd()) {
         Fail(int(lines_.size()), "file ends in " + which + " (line " + std::to_string(line) +
                                      ") after " + std::to_string(p) + " points — it declares " +
@@ -409,7 +421,8 @@ class Parser {
         if (LooksLikeStation(pf)) {
           Fail(pline, which + " (line " + std::to_string(line) + ") declares " +
                           std::to_string(npt) + " points but has " + std::to_string(p) +
-                          ": this line is a station record — expected " + point_name + " (Z,Y,PTC)");
+                          ": this line is a station record — expected " + point_name +
+                          " (Z,Y,PTC)");
         }
         if (pf.size() == 3) {
           Number(pf, 0, pline, "point Z");
@@ -428,8 +441,9 @@ class Parser {
       pt->set_y_m(Metres(y, k));
       pt->set_code(code);
       if (y < 0 && (code == 1 || code == 4)) {
-        Fail(pline, std::string(code == 1 ? "sheer point" : "wing width point") + " has negative Y (" +
-                        FormatNumber(y) + ") — negative Y is only for poke-throughs");
+        Fail(pline, std::string(code == 1 ? "sheer point" : "wing width point") +
+                        " has negative Y (" + FormatNumber(y) +
+                        ") — negative Y is only for poke-throughs");
       }
       if (code == 1) {
         if (sheer >= 0) {
@@ -449,8 +463,10 @@ class Parser {
     if (sheer < 0) {
       const OffsetPoint& top = st->points(int(npt) - 1);
       if (IsPokeThroughCode(top.code()) || top.y_m() < 0) {
-        Fail(last_line, which + " has no sheer: no point is coded 1 and its top point is a "
-                                "poke-through — expected a sheer point (code 1) or a hull point on top");
+        Fail(last_line,
+             which +
+                 " has no sheer: no point is coded 1 and its top point is a "
+                 "poke-through — expected a sheer point (code 1) or a hull point on top");
       }
       sheer = int(npt) - 1;
     }
@@ -473,7 +489,8 @@ class Parser {
                      " points but has more: this line is a point (Z,Y,PTC)");
     }
     if (LooksLikeStation(f)) {
-      Fail(line, "a station record after the last of the NST " + std::to_string(hull->header().nst()) +
+      Fail(line, "a station record after the last of the NST " +
+                     std::to_string(hull->header().nst()) +
                      " stations declared in header line 4 — expected NST to count every station");
     }
     if ((f.size() == 7 || f.size() == 8) && LooksNumeric(f)) {
@@ -491,8 +508,9 @@ class Parser {
     const double loa = hull->header().loa_m();
     for (int i = 1; i < 7; ++i) {
       if (v[i] < 0 || (loa > 0 && v[i] * k > loa)) {
-        static const char* names[] = {"r_yoff", "r_xoff", "r_span", "r_chordroot", "r_chordtip",
-                                      "r_thicknessroot", "r_thicknesstip"};
+        static const char* names[] = {"r_yoff",        "r_xoff",     "r_span",
+                                      "r_chordroot",   "r_chordtip", "r_thicknessroot",
+                                      "r_thicknesstip"};
         Fail(line, std::string("double rudder ") + names[i] + " " + FormatNumber(v[i]) +
                        " is out of range — expected a length in " + (k == 1.0 ? "metres" : "feet") +
                        " between 0 and LOA");

@@ -21,8 +21,8 @@ void Line(std::string* out, const char* format, Args... args) {
 std::string WriteOffsetFile(const orc::v1::Hull& hull) {
   const auto& h = hull.header();
   const bool metric = h.units() != orc::v1::OFFSET_UNITS_FEET_HUNDREDTHS;
-  const double header_scale = metric ? 1.0 : 1.0 / units::kFoot;       // m -> m or ft
-  const double body_scale = metric ? 1000.0 : 100.0 / units::kFoot;    // m -> mm or ft*100
+  const double header_scale = metric ? 1.0 : 1.0 / units::kFoot;     // m -> m or ft
+  const double body_scale = metric ? 1000.0 : 100.0 / units::kFoot;  // m -> mm or ft*100
   std::string out;
   Line(&out, "%9.9s,%10.10s,%5.5s,%4d,%-7.7s,%-24.24s,%5.5s", h.time().c_str(), h.date().c_str(),
        h.measurer().c_str(), h.machine_code(), h.file_name().c_str(), h.class_name().c_str(),

@@ -38,7 +38,8 @@ BestCurve BestCurveOf(const orc::v1::WindPolar& wind) {
     curve.configuration.push_back(config);
   };
   for (int i = 0; i < n; ++i) {
-    add(wind.twa_rad(i), wind.speed_ms(i), i < wind.configuration_size() ? wind.configuration(i) : -1);
+    add(wind.twa_rad(i), wind.speed_ms(i),
+        i < wind.configuration_size() ? wind.configuration(i) : -1);
   }
   for (const auto& [key, p] : outside) {
     if (!n || p.twa > last) add(p.twa, p.speed, p.configuration);

@@ -12,7 +12,7 @@ namespace {
 
 constexpr double kPi = units::kPi;
 constexpr double kTwoPi = 2 * units::kPi;
-constexpr double kAngleSlack = 1e-9;    // rad
+constexpr double kAngleSlack = 1e-9;     // rad
 constexpr double kSameSampleRad = 1e-7;  // samples closer than this are one
 
 struct Point {

@@ -54,8 +54,10 @@ void Positive(double value, const char* field, std::string* problem) {
 
 std::string DaNmpInput::Problem() const {
   std::string p;
-  if (division == orc::v1::DIVISION_UNSPECIFIED) p = "division: unspecified — expected the boat's division";
-  if (p.empty() && age_year <= 0) p = "age_year: " + std::to_string(age_year) + " — expected the year of the age date";
+  if (division == orc::v1::DIVISION_UNSPECIFIED)
+    p = "division: unspecified — expected the boat's division";
+  if (p.empty() && age_year <= 0)
+    p = "age_year: " + std::to_string(age_year) + " — expected the year of the age date";
   if (p.empty() && cruiser_racer_appendix1 && division != orc::v1::DIVISION_CRUISER_RACER) {
     p = "cruiser_racer_appendix1: set for a boat outside the Cruiser/Racer division";
   }
@@ -105,17 +107,19 @@ orc::v1::Rated RunDaNmp(const DaNmpOptions& options, const DaNmpInput& input,
   // RS (5.1.2) and NMP (3.7) both raise the predicted speed.
   const double base = (1 + input.rs_percent / 100) * (1 + nmp.penalty_percent() / 100);
 
-  const std::vector<orc::v1::DaRatioCredit> credits = DaCredits(
-      rules.da(), {input.imsl_m, input.volume_m3, input.wetted_surface_m2, input.beating_sail_area_m2,
-                   input.running_sail_area_m2, input.main_foretriangle_area_m2});
+  const std::vector<orc::v1::DaRatioCredit> credits =
+      DaCredits(rules.da(),
+                {input.imsl_m, input.volume_m3, input.wetted_surface_m2, input.beating_sail_area_m2,
+                 input.running_sail_area_m2, input.main_foretriangle_area_m2});
   const DaCreditField field(rules.da(), credits);
   DaApplication application = DaApplicationOf(input, rules);
   bool applied = application != DaApplication::DA_APPLICATION_NOT_APPLIED;
   if (options.da == DaNmpOptions::Da::kAlways) applied = true;
   if (options.da == DaNmpOptions::Da::kNever) applied = false;
   auto credit = [&](const orc::v1::WindPolar& w, double twa) {
-    return applied ? field.At(units::MsToKnots(w.tws_ms()), twa, w.beat().twa_rad(), w.run().twa_rad())
-                   : 0.0;
+    return applied
+               ? field.At(units::MsToKnots(w.tws_ms()), twa, w.beat().twa_rad(), w.run().twa_rad())
+               : 0.0;
   };
 
   // 3.6.2: the polar without credit, then with it; DA as the ratio of GPH.
@@ -139,7 +143,8 @@ orc::v1::Rated RunDaNmp(const DaNmpOptions& options, const DaNmpInput& input,
   da->set_age_years(rules.rating_year() - input.age_year);
   da->set_gph_uncredited_s_per_nm(GphOfRated(rules, uncredited));
   da->set_gph_credited_s_per_nm(GphOfRated(rules, rated));
-  da->set_displayed_percent(100 * (da->gph_credited_s_per_nm() / da->gph_uncredited_s_per_nm() - 1));
+  da->set_displayed_percent(100 *
+                            (da->gph_credited_s_per_nm() / da->gph_uncredited_s_per_nm() - 1));
   *rated.mutable_nmp() = nmp;
   orc::v1::RsAssessment* rs = rated.mutable_rs();
   double sum = 0;

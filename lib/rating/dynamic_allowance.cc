@@ -26,8 +26,7 @@ double Ratio(const orc::v1::DynamicAllowanceRules& rules, const std::string& nam
 
 std::vector<orc::v1::DaRatioCredit> DaCredits(const orc::v1::DynamicAllowanceRules& rules,
                                               const DaMeasures& m) {
-  Check(m.imsl_m > 0 && m.volume_m3 > 0 && m.wetted_surface_m2 > 0,
-        "DA measures must be positive");
+  Check(m.imsl_m > 0 && m.volume_m3 > 0 && m.wetted_surface_m2 > 0, "DA measures must be positive");
   std::vector<orc::v1::DaRatioCredit> out;
   for (const auto& r : rules.ratios()) {
     orc::v1::DaRatioCredit c;
@@ -37,7 +36,8 @@ std::vector<orc::v1::DaRatioCredit> DaCredits(const orc::v1::DynamicAllowanceRul
     c.set_cruiser_line(r.cruiser_slope() * m.imsl_m + r.cruiser_intercept());
     const double span = c.racer_line() - c.cruiser_line();
     // eq 3.20; lines crossed at this L would make the credit meaningless: none.
-    const double credit = span > 0 ? r.max_credit_percent() * (c.racer_line() - c.ratio()) / span : 0;
+    const double credit =
+        span > 0 ? r.max_credit_percent() * (c.racer_line() - c.ratio()) / span : 0;
     c.set_credit_percent(std::clamp(credit, 0.0, r.max_credit_percent()));
     out.push_back(c);
   }
@@ -79,12 +79,13 @@ double DaCreditField::At(double tws_kt, double twa_rad, double beat_twa_rad,
   // Full at the optimum, linear to zero at the fade angle.
   const double beating =
       twa_rad <= beat_twa_rad ? 1
-      : beat_zero > beat_twa_rad ? std::clamp((beat_zero - twa_rad) / (beat_zero - beat_twa_rad), 0.0, 1.0)
-                                 : 0;
-  const double running =
-      twa_rad >= run_twa_rad ? 1
-      : run_twa_rad > run_zero ? std::clamp((twa_rad - run_zero) / (run_twa_rad - run_zero), 0.0, 1.0)
-                               : 0;
+      : beat_zero > beat_twa_rad
+          ? std::clamp((beat_zero - twa_rad) / (beat_zero - beat_twa_rad), 0.0, 1.0)
+          : 0;
+  const double running = twa_rad >= run_twa_rad ? 1
+                         : run_twa_rad > run_zero
+                             ? std::clamp((twa_rad - run_zero) / (run_twa_rad - run_zero), 0.0, 1.0)
+                             : 0;
   return beating * Beating(tws_kt) + running * Running(tws_kt) + Credit("L/vol");
 }
 

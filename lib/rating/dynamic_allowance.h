@@ -9,12 +9,12 @@ namespace orc::rating {
 
 // The yacht's measures the five ratios of 3.6.1 are made of.
 struct DaMeasures {
-  double imsl_m = 0;                      // IMS L
-  double volume_m3 = 0;                   // displacement volume, sailing trim
-  double wetted_surface_m2 = 0;           // ws
-  double beating_sail_area_m2 = 0;        // btgsa: mainsail + genoa
-  double running_sail_area_m2 = 0;        // runsa: mainsail + spinnaker
-  double main_foretriangle_area_m2 = 0;   // BSA: mainsail + foretriangle
+  double imsl_m = 0;                     // IMS L
+  double volume_m3 = 0;                  // displacement volume, sailing trim
+  double wetted_surface_m2 = 0;          // ws
+  double beating_sail_area_m2 = 0;       // btgsa: mainsail + genoa
+  double running_sail_area_m2 = 0;       // runsa: mainsail + spinnaker
+  double main_foretriangle_area_m2 = 0;  // BSA: mainsail + foretriangle
 };
 
 // The five credits of eq 3.20, in the rules' order of ratios: Credit =

@@ -20,7 +20,9 @@ constexpr double kAngleSlackRad = 1e-9;
 // at 138.000028 deg after 136) still leaves a step the rule's width.
 constexpr double kStepSlackDeg = 1e-3;
 
-std::string Degrees(double rad) { return FormatNumber(std::round(units::Degrees(rad) * 1e6) / 1e6); }
+std::string Degrees(double rad) {
+  return FormatNumber(std::round(units::Degrees(rad) * 1e6) / 1e6);
+}
 
 // One wind of a polar or of a rated polar, as the checks see it.
 struct CurveView {
@@ -58,14 +60,17 @@ void CheckCurve(const CurveView& wind, double end_rad, double previous_tws_ms, i
   for (int i = 0; i < n; ++i) {
     const double a = wind.twa_rad[size_t(i)], v = wind.speed_ms[size_t(i)];
     const std::string pt = at + ": twa_rad[" + std::to_string(i) + "]";
-    if (!(a > 0 && a <= units::kPi + kAngleSlackRad)) fail(pt, Degrees(a) + " deg — expected (0, 180]");
-    if (i > 0 && !(a > wind.twa_rad[size_t(i) - 1])) fail(pt, "not increasing — expected a strictly increasing grid");
+    if (!(a > 0 && a <= units::kPi + kAngleSlackRad))
+      fail(pt, Degrees(a) + " deg — expected (0, 180]");
+    if (i > 0 && !(a > wind.twa_rad[size_t(i) - 1]))
+      fail(pt, "not increasing — expected a strictly increasing grid");
     if (i > 0 && a - wind.twa_rad[size_t(i) - 1] > max_step) {
       fail(pt, "step of " + Degrees(a - wind.twa_rad[size_t(i) - 1]) + " deg — expected " +
                    FormatNumber(rules.polar_max_angle_step_deg()) + " deg or finer");
     }
     if (!(v > 0) || !std::isfinite(v)) {
-      fail(at + ": speed_ms[" + std::to_string(i) + "]", FormatNumber(v) + " — expected a positive speed");
+      fail(at + ": speed_ms[" + std::to_string(i) + "]",
+           FormatNumber(v) + " — expected a positive speed");
     }
     if (wind.configuration.size() != 0 &&
         (wind.configuration[size_t(i)] < 0 || wind.configuration[size_t(i)] >= configurations)) {
@@ -76,19 +81,22 @@ void CheckCurve(const CurveView& wind, double end_rad, double previous_tws_ms, i
   }
   if (end_rad < units::Radians(last_straight) - kAngleSlackRad) {
     fail(at, "the polar (best curve and converged configuration points) ends at " +
-                 Degrees(end_rad) + " deg — expected it to reach " +
-                 FormatNumber(last_straight) + " deg (straight-line allowance DW" +
-                 FormatNumber(last_straight) + ")");
+                 Degrees(end_rad) + " deg — expected it to reach " + FormatNumber(last_straight) +
+                 " deg (straight-line allowance DW" + FormatNumber(last_straight) + ")");
   }
   if (!(wind.beat_speed_ms > 0 && std::isfinite(wind.beat_speed_ms) && wind.beat_twa_rad > 0 &&
-        wind.beat_twa_rad < units::kPi / 2 && wind.beat_twa_rad >= wind.twa_rad[0] - kAngleSlackRad)) {
-    fail(at + ": beat", "at " + Degrees(wind.beat_twa_rad) + " deg, " + FormatNumber(wind.beat_speed_ms) +
-                            " m/s — expected a positive speed at an angle below 90 deg within the grid");
+        wind.beat_twa_rad < units::kPi / 2 &&
+        wind.beat_twa_rad >= wind.twa_rad[0] - kAngleSlackRad)) {
+    fail(at + ": beat",
+         "at " + Degrees(wind.beat_twa_rad) + " deg, " + FormatNumber(wind.beat_speed_ms) +
+             " m/s — expected a positive speed at an angle below 90 deg within the grid");
   }
-  if (!(wind.run_speed_ms > 0 && std::isfinite(wind.run_speed_ms) && wind.run_twa_rad > units::kPi / 2 &&
+  if (!(wind.run_speed_ms > 0 && std::isfinite(wind.run_speed_ms) &&
+        wind.run_twa_rad > units::kPi / 2 &&
         wind.run_twa_rad <= wind.twa_rad[size_t(n) - 1] + kAngleSlackRad)) {
-    fail(at + ": run", "at " + Degrees(wind.run_twa_rad) + " deg, " + FormatNumber(wind.run_speed_ms) +
-                           " m/s — expected a positive speed at an angle above 90 deg within the grid");
+    fail(at + ": run",
+         "at " + Degrees(wind.run_twa_rad) + " deg, " + FormatNumber(wind.run_speed_ms) +
+             " m/s — expected a positive speed at an angle above 90 deg within the grid");
   }
 }
 
@@ -110,7 +118,8 @@ void CheckWinds(const Winds& winds, const orc::v1::RatingRules& rules,
       found = found || std::abs(units::MsToKnots(wind.tws_ms()) - w) < kWindToleranceKt;
     }
     if (!found) {
-      fail("winds", "no " + FormatNumber(w) + " kt — expected every wind of the certificate table " +
+      fail("winds", "no " + FormatNumber(w) +
+                        " kt — expected every wind of the certificate table " +
                         "(4..24 kt) and of GPH's wind averaging (2..20 kt, 8.1.2)");
     }
   }
@@ -133,7 +142,8 @@ std::vector<std::string> CheckPolar(const orc::v1::Polar& polar, const orc::v1::
                 Span(wind.configuration()), wind.beat().twa_rad(), wind.beat().speed_ms(),
                 wind.run().twa_rad(), wind.run().speed_ms()},
                best.twa_rad.empty() ? 0 : best.twa_rad.back(),
-               w > 0 ? polar.winds(w - 1).tws_ms() : 0, polar.configurations_size(), rules, at, fail);
+               w > 0 ? polar.winds(w - 1).tws_ms() : 0, polar.configurations_size(), rules, at,
+               fail);
     int unconverged = 0;
     for (const auto& c : wind.configurations()) {
       for (const auto& p : c.points()) unconverged += !p.converged();
@@ -155,12 +165,12 @@ void CheckRated(const orc::v1::Rated& rated, const orc::v1::RatingRules& rules,
   if (rated.winds().empty()) fail("winds", "none — expected the rated polar of every wind speed");
   for (int w = 0; w < rated.winds_size(); ++w) {
     const auto& wind = rated.winds(w);
-    CheckCurve({wind.tws_ms(), Span(wind.twa_rad()), Span(wind.speed_ms()),
-                Span(wind.configuration()), wind.beat_twa_rad(), wind.beat_speed_ms(),
-                wind.run_twa_rad(), wind.run_speed_ms()},
-               wind.twa_rad().empty() ? 0 : wind.twa_rad(wind.twa_rad_size() - 1),
-               w > 0 ? rated.winds(w - 1).tws_ms() : 0, rated.configuration_names_size(), rules,
-               WindName(w, wind.tws_ms()), fail);
+    CheckCurve(
+        {wind.tws_ms(), Span(wind.twa_rad()), Span(wind.speed_ms()), Span(wind.configuration()),
+         wind.beat_twa_rad(), wind.beat_speed_ms(), wind.run_twa_rad(), wind.run_speed_ms()},
+        wind.twa_rad().empty() ? 0 : wind.twa_rad(wind.twa_rad_size() - 1),
+        w > 0 ? rated.winds(w - 1).tws_ms() : 0, rated.configuration_names_size(), rules,
+        WindName(w, wind.tws_ms()), fail);
   }
   CheckWinds(rated.winds(), rules, fail);
 }

@@ -18,7 +18,8 @@ ContinuousPolar PolarOfRatedWind(const orc::v1::RatedWind& wind, double step_rad
                                   {wind.run_twa_rad(), wind.run_speed_ms()}};
   for (int i = 0; i < wind.twa_rad_size(); ++i) {
     const double a = wind.twa_rad(i);
-    if (std::abs(a - wind.beat_twa_rad()) < kYieldRad || std::abs(a - wind.run_twa_rad()) < kYieldRad) {
+    if (std::abs(a - wind.beat_twa_rad()) < kYieldRad ||
+        std::abs(a - wind.run_twa_rad()) < kYieldRad) {
       continue;
     }
     knots.push_back({a, wind.speed_ms(i)});
@@ -33,8 +34,8 @@ std::vector<WindAllowance> AllPurposeByWind(const orc::v1::RatingRules& rules,
   const double step = units::Radians(rules.continuous_polar_step_deg());
   std::vector<WindAllowance> out;
   for (const auto& wind : rated.winds()) {
-    out.push_back({units::MsToKnots(wind.tws_ms()),
-                   AllPurposeAllowance(PolarOfRatedWind(wind, step))});
+    out.push_back(
+        {units::MsToKnots(wind.tws_ms()), AllPurposeAllowance(PolarOfRatedWind(wind, step))});
   }
   return out;
 }

@@ -54,8 +54,8 @@ RatingHull FromLpp(const orc::v1::Lpp& lpp) {
 
 LoadedRatingHull ReadRatingHull(const std::string& path) {
   LoadedRatingHull loaded;
-  std::unique_ptr<google::protobuf::Message> file = io::ReadStageOf(
-      path, {orc::v1::Lpp::descriptor(), orc::v1::RatingHullInputs::descriptor()});
+  std::unique_ptr<google::protobuf::Message> file =
+      io::ReadStageOf(path, {orc::v1::Lpp::descriptor(), orc::v1::RatingHullInputs::descriptor()});
   loaded.sha256 = Sha256Hex(ReadFileBytes(path));
   loaded.provenance = io::ProvenanceOf(*file);
   if (dynamic_cast<const orc::v1::Lpp*>(file.get()) != nullptr) {
@@ -78,14 +78,17 @@ LoadedRatingHull ReadRatingHull(const std::string& path) {
       {"wetted_surface_m2", h.wetted_surface_m2}};
   for (const auto& [name, value] : positive) {
     if (!(value > 0) || !std::isfinite(value)) {
-      throw InputError(path, 0, std::string(name) + ": " + FormatNumber(value) +
-                                    " — expected a positive quantity (SI)");
+      throw InputError(
+          path, 0,
+          std::string(name) + ": " + FormatNumber(value) + " — expected a positive quantity (SI)");
     }
   }
-  for (const auto& [name, value] : {std::pair{"stability_index", h.stability_index},
-                                    std::pair{"default_crew_weight_kg", h.default_crew_weight_kg}}) {
+  for (const auto& [name, value] :
+       {std::pair{"stability_index", h.stability_index},
+        std::pair{"default_crew_weight_kg", h.default_crew_weight_kg}}) {
     if (!(value >= 0) || !std::isfinite(value)) {
-      throw InputError(path, 0, std::string(name) + ": " + FormatNumber(value) + " — expected >= 0");
+      throw InputError(path, 0,
+                       std::string(name) + ": " + FormatNumber(value) + " — expected >= 0");
     }
   }
   return loaded;

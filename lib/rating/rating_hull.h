@@ -12,20 +12,20 @@ namespace orc::rating {
 // What da-nmp and certify take from the hull (lpp.pb), SI.
 struct RatingHull {
   double loa_m = 0;
-  double imsl_m = 0;                  // IMS L
+  double imsl_m = 0;  // IMS L
   double draft_m = 0;
   double max_beam_m = 0;
-  double displacement_kg = 0;         // measurement trim
+  double displacement_kg = 0;  // measurement trim
   double sailing_displacement_kg = 0;
-  double sailing_volume_m3 = 0;       // DA ratios (3.6.1)
-  double wetted_surface_m2 = 0;       // hull and appendages, sailing trim
+  double sailing_volume_m3 = 0;  // DA ratios (3.6.1)
+  double wetted_surface_m2 = 0;  // hull and appendages, sailing trim
   double stability_index = 0;
   double default_crew_weight_kg = 0;  // eq 4.1
 };
 
 struct LoadedRatingHull {
   RatingHull hull;
-  std::string sha256;  // of the file's bytes
+  std::string sha256;              // of the file's bytes
   orc::v1::Provenance provenance;  // the file's own, for io::CheckPartners
   // The whole file when it is lpp.pb (the certificate prints more of it);
   // null for a RatingHullInputs file.

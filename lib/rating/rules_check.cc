@@ -45,8 +45,9 @@ void CheckColumn(const RatingRules& rules, const std::string& name, bool measure
                  const std::string& field) {
   auto column = ParseColumn(name);
   const char* expected =
-      measured_only ? " — expected Beat, Run, R<fixed angle> or DW<straight-line angle>"
-                    : " — expected Beat, Run, R<fixed angle>, DW<straight-line angle>, WL, CR or OC";
+      measured_only
+          ? " — expected Beat, Run, R<fixed angle> or DW<straight-line angle>"
+          : " — expected Beat, Run, R<fixed angle>, DW<straight-line angle>, WL, CR or OC";
   if (!column) Fail(field, "unknown column " + Quote(name) + expected);
   using Kind = Column::Kind;
   if (column->kind == Kind::kFixedAngle && !Contains(rules.fixed_angles_deg(), column->twa_deg)) {
@@ -63,8 +64,9 @@ void CheckColumn(const RatingRules& rules, const std::string& name, bool measure
 
 void CheckWind(const RatingRules& rules, double tws_kt, const std::string& field) {
   if (!Contains(rules.certificate_wind_speeds_kt(), tws_kt)) {
-    Fail(field, FormatNumber(tws_kt) + " kt is not a wind speed of the table — expected one of "
-                                       "certificate_wind_speeds_kt");
+    Fail(field, FormatNumber(tws_kt) +
+                    " kt is not a wind speed of the table — expected one of "
+                    "certificate_wind_speeds_kt");
   }
 }
 
@@ -142,10 +144,12 @@ void CheckDa(const orc::v1::DynamicAllowanceRules& da) {
   if (!(da.blend_upper_tws_kt() > da.blend_lower_tws_kt())) {
     Fail("da.blend_upper_tws_kt", "expected more than blend_lower_tws_kt");
   }
-  if (!(da.blend_volume_zero_tws_kt() >= 0 && da.blend_volume_zero_tws_kt() <= da.blend_lower_tws_kt())) {
+  if (!(da.blend_volume_zero_tws_kt() >= 0 &&
+        da.blend_volume_zero_tws_kt() <= da.blend_lower_tws_kt())) {
     Fail("da.blend_volume_zero_tws_kt", "expected a wind in [0, blend_lower_tws_kt]");
   }
-  if (da.older_than_years() <= 0) Fail("da.older_than_years", "expected a positive number of years");
+  if (da.older_than_years() <= 0)
+    Fail("da.older_than_years", "expected a positive number of years");
 }
 
 }  // namespace
@@ -170,7 +174,8 @@ void CheckRatingRules(const RatingRules& rules) {
 
   const auto& gph = rules.gph();
   CheckColumn(rules, gph.column(), false, "gph.column");
-  if (gph.wind_average().empty()) Fail("gph.wind_average", "is empty — expected the weights of 8.1.2");
+  if (gph.wind_average().empty())
+    Fail("gph.wind_average", "is empty — expected the weights of 8.1.2");
   if (gph.winds().empty()) Fail("gph.winds", "is empty — expected the GPH winds (8 and 12 kt)");
   for (int i = 0; i < gph.winds_size(); ++i) {
     for (const auto& p : gph.wind_average()) {

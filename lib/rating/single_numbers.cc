@@ -48,7 +48,7 @@ double ClassDivisionLength(const RatingRules& rules, const TimeAllowances& table
   const double vmg_ms = 3600.0 / up * cdl.knot_ms();  // 8.2.4: VMG_UP12
   const double fn = cdl.froude_number();
   const double rated_length_m = vmg_ms * vmg_ms / (fn * fn * cdl.gravity_ms2());  // RL
-  return (imsl_m + rated_length_m) / 2;                                            // eq 8.5
+  return (imsl_m + rated_length_m) / 2;                                           // eq 8.5
 }
 
 orc::v1::Scoring ScoringFromAllowances(const RatingRules& rules, const TimeAllowances& table,

@@ -13,8 +13,8 @@ orc::v1::SingleNumber MakeSingleNumber(const orc::v1::RatingRules& rules, double
 
 // Class Division Length (8.2.4, eq 8.5): (IMSL + RL)/2 with RL = VMG^2 /
 // (Fn^2 g) and VMG the beat VMG at 12 kt in m/s.
-double ClassDivisionLength(const orc::v1::RatingRules& rules,
-                           const orc::v1::TimeAllowances& table, double imsl_m);
+double ClassDivisionLength(const orc::v1::RatingRules& rules, const orc::v1::TimeAllowances& table,
+                           double imsl_m);
 
 // Every single and triple number derivable from the table alone, and CDL:
 // All Purpose (on CR), Windward/Leeward (on WL), Coastal (OSN, on OC),

@@ -40,12 +40,9 @@ Column ColumnOf(const orc::v1::Stays& s) {
     return Column::kFixed;
   }
   switch (s.forestay().adjusted_at()) {
-    case orc::v1::FORESTAY_END_AFT:
-      return Column::kAft;
-    case orc::v1::FORESTAY_END_FORWARD_AND_AFT:
-      return Column::kForwardAndAft;
-    default:
-      return Column::kForward;
+    case orc::v1::FORESTAY_END_AFT: return Column::kAft;
+    case orc::v1::FORESTAY_END_FORWARD_AND_AFT: return Column::kForwardAndAft;
+    default: return Column::kForward;
   }
 }
 

@@ -16,8 +16,8 @@ namespace orc::rig {
 // for any other schema.
 struct LoadedHullInputs {
   HullInputs hull;
-  std::string sha256;  // of the file's bytes
-  std::string schema;  // the schema read
+  std::string sha256;              // of the file's bytes
+  std::string schema;              // the schema read
   orc::v1::Provenance provenance;  // the file's own, for io::CheckPartners
 };
 LoadedHullInputs ReadHullInputs(const std::string& path, double x_mizzen_m = 0);

@@ -41,8 +41,9 @@ void CheckSchema(const orc::v1::Rules& rules, const std::string& path) {
 const LoadedRules& DefaultRules() {
   static const LoadedRules rules = [] {
     LoadedRules loaded;
-    Check(loaded.rules.ParseFromArray(kDefaultRulesBinary, static_cast<int>(kDefaultRulesBinarySize)),
-          "the compiled-in rules data does not parse");
+    Check(
+        loaded.rules.ParseFromArray(kDefaultRulesBinary, static_cast<int>(kDefaultRulesBinarySize)),
+        "the compiled-in rules data does not parse");
     CheckSchema(loaded.rules, std::string(kDefaultRulesPath));
     loaded.id = Identity(loaded.rules, kDefaultRulesSha256);
     return loaded;

@@ -48,8 +48,7 @@ CourseCurve::CourseCurve(const orc::v1::RatingRules& rules, const Certificate& c
     case CourseKind::COURSE_KIND_CONSTRUCTED:
       allowances_ = ConstructedCourse(rules, t, course);
       break;
-    default:
-      throw InternalError("a course curve of a course without allowances");
+    default: throw InternalError("a course curve of a course without allowances");
   }
   spline_ = CubicSpline(winds_, allowances_);
 }

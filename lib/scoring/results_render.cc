@@ -10,8 +10,8 @@
 namespace orc::scoring {
 namespace {
 
-using orc::v1::Result;
 using certificate::HtmlEscape;
+using orc::v1::Result;
 
 bool Finished(const Result& r) { return r.status() == orc::v1::ENTRY_STATUS_FINISHED; }
 bool Pcs(const orc::v1::Results& results) { return !results.scratch_ref_no().empty(); }
@@ -36,15 +36,16 @@ std::vector<std::string> Cells(const orc::v1::Results& results, const Result& r)
       Finished(r) || !pcs ? Fixed(r.coefficient(), tot ? 4 : 1) : "",
   };
   if (pcs) {
-    cells.push_back(Finished(r) ? Fixed(r.implied_wind_kt(), 2) + (r.implied_wind_held() ? "*" : "") : "");
+    cells.push_back(Finished(r) ? Fixed(r.implied_wind_kt(), 2) + (r.implied_wind_held() ? "*" : "")
+                                : "");
   }
   cells.push_back(FormatNumber(r.points()));
   return cells;
 }
 
 std::vector<std::string> Header(const orc::v1::Results& results) {
-  std::vector<std::string> h = {"Place", "Sail", "Yacht", "RefNo", "Elapsed", "Corrected",
-                                results.coefficient_name()};
+  std::vector<std::string> h = {
+      "Place", "Sail", "Yacht", "RefNo", "Elapsed", "Corrected", results.coefficient_name()};
   if (Pcs(results)) h.push_back("Implied wind kt");
   h.push_back("Points");
   return h;
@@ -71,7 +72,8 @@ std::string ResultsText(const orc::v1::Results& results) {
     out += line + "\n";
   }
   for (const auto& r : results.results()) {
-    if (Finished(r) && !r.note().empty()) out += "\n" + r.yacht_name() + " (" + r.ref_no() + "): " + r.note();
+    if (Finished(r) && !r.note().empty())
+      out += "\n" + r.yacht_name() + " (" + r.ref_no() + "): " + r.note();
   }
   bool held = false;
   for (const auto& r : results.results()) held = held || r.implied_wind_held();

@@ -1,8 +1,8 @@
 #include "lib/scoring/score.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 
@@ -149,8 +149,9 @@ CertificatesByRef IndexCertificates(const std::vector<RaceCertificate>& certific
     if (ref.empty()) throw InputError(c.path, 0, "no RefNo — expected identity.ref_no");
     auto [it, fresh] = by_ref.emplace(ref, &c);
     if (!fresh) {
-      throw InputError(c.path, 0, "RefNo " + ref + " is also that of " + it->second->path +
-                                      " — expected one certificate per boat");
+      throw InputError(c.path, 0,
+                       "RefNo " + ref + " is also that of " + it->second->path +
+                           " — expected one certificate per boat");
     }
     const std::string problem = rating::TableProblem(c.certificate.allowances());
     if (!problem.empty()) throw InputError(c.path, 0, "allowance table: " + problem);
@@ -163,11 +164,13 @@ void CheckCourse(const io::TextInput& input, const Race& race) {
   const auto& course = race.course();
   using K = CourseKind;
   if (course.kind() == K::COURSE_KIND_UNSPECIFIED) {
-    input.Fail("course.kind", "missing — expected WINDWARD_LEEWARD, ALL_PURPOSE, COASTAL, "
-                              "CONSTRUCTED or SINGLE_NUMBER (as COURSE_KIND_...)");
+    input.Fail("course.kind",
+               "missing — expected WINDWARD_LEEWARD, ALL_PURPOSE, COASTAL, "
+               "CONSTRUCTED or SINGLE_NUMBER (as COURSE_KIND_...)");
   }
   if (course.kind() == K::COURSE_KIND_CONSTRUCTED) {
-    if (course.legs().empty()) input.Fail("course", "a constructed course without legs — expected legs");
+    if (course.legs().empty())
+      input.Fail("course", "a constructed course without legs — expected legs");
     if (course.distance_nm() != 0) {
       input.Fail("course.distance_nm", "given for a constructed course — its length is its legs'");
     }
@@ -184,7 +187,8 @@ void CheckCourse(const io::TextInput& input, const Race& race) {
       }
     }
   } else if (!course.legs().empty()) {
-    input.Fail("course.legs", "legs on a course that is not constructed — expected kind COURSE_KIND_CONSTRUCTED");
+    input.Fail("course.legs",
+               "legs on a course that is not constructed — expected kind COURSE_KIND_CONSTRUCTED");
   }
 }
 
@@ -194,19 +198,22 @@ void CheckMethod(const io::TextInput& input, const Race& race, const RatingRules
   const ScoringMethod method = race.method();
   using K = CourseKind;
   if (method == ScoringMethod::SCORING_METHOD_UNSPECIFIED) {
-    input.Fail("method", "missing — expected SCORING_METHOD_TIME_ON_DISTANCE, _TIME_ON_TIME, "
-                         "_TRIPLE_NUMBER or _PERFORMANCE_CURVE");
+    input.Fail("method",
+               "missing — expected SCORING_METHOD_TIME_ON_DISTANCE, _TIME_ON_TIME, "
+               "_TRIPLE_NUMBER or _PERFORMANCE_CURVE");
   }
   const bool single = course.kind() == K::COURSE_KIND_SINGLE_NUMBER;
   if (single && course.single_number().empty()) {
-    input.Fail("course.single_number", "missing — expected the name of a certificate number, e.g. APHD");
+    input.Fail("course.single_number",
+               "missing — expected the name of a certificate number, e.g. APHD");
   }
   if (!single && !course.single_number().empty()) {
     input.Fail("course.single_number", "given on a course that is not SINGLE_NUMBER");
   }
   if (single && (method == ScoringMethod::SCORING_METHOD_PERFORMANCE_CURVE ||
                  method == ScoringMethod::SCORING_METHOD_TRIPLE_NUMBER)) {
-    input.Fail("method", "a single-number course is scored by Time on Distance or Time on Time only");
+    input.Fail("method",
+               "a single-number course is scored by Time on Distance or Time on Time only");
   }
   const bool needs_distance = method == ScoringMethod::SCORING_METHOD_TIME_ON_DISTANCE ||
                               method == ScoringMethod::SCORING_METHOD_PERFORMANCE_CURVE;
@@ -220,15 +227,18 @@ void CheckMethod(const io::TextInput& input, const Race& race, const RatingRules
   const auto& winds = rules.certificate_wind_speeds_kt();
   if (race.wind_speed_kt() != 0 &&
       !(race.wind_speed_kt() >= winds[0] && race.wind_speed_kt() <= winds[winds.size() - 1])) {
-    input.Fail("wind_speed_kt", FormatNumber(race.wind_speed_kt()) + " — expected a wind within the "
-                                "certificates' table, " + FormatNumber(winds[0]) + " to " +
-                                FormatNumber(winds[winds.size() - 1]) + " kt");
+    input.Fail("wind_speed_kt", FormatNumber(race.wind_speed_kt()) +
+                                    " — expected a wind within the "
+                                    "certificates' table, " +
+                                    FormatNumber(winds[0]) + " to " +
+                                    FormatNumber(winds[winds.size() - 1]) + " kt");
   }
   if (course.kind() == K::COURSE_KIND_CONSTRUCTED && race.wind_speed_kt() == 0 &&
       (method == ScoringMethod::SCORING_METHOD_TIME_ON_DISTANCE ||
        method == ScoringMethod::SCORING_METHOD_TIME_ON_TIME)) {
-    input.Fail("wind_speed_kt", "missing — a constructed course has no single number: expected the "
-                                "wind at which to take its allowance");
+    input.Fail("wind_speed_kt",
+               "missing — a constructed course has no single number: expected the "
+               "wind at which to take its allowance");
   }
   if (method == ScoringMethod::SCORING_METHOD_TRIPLE_NUMBER &&
       race.triple() == TripleRange::TRIPLE_RANGE_UNSPECIFIED && race.wind_speed_kt() == 0) {
@@ -239,7 +249,8 @@ void CheckMethod(const io::TextInput& input, const Race& race, const RatingRules
 // Every entry names one given certificate once, with a time if it finished
 // and none if not, and the scratch boat is entered.
 void CheckEntries(const io::TextInput& input, const Race& race,
-                  const std::vector<RaceCertificate>& certificates, const CertificatesByRef& by_ref) {
+                  const std::vector<RaceCertificate>& certificates,
+                  const CertificatesByRef& by_ref) {
   const auto& course = race.course();
   const bool single = course.kind() == CourseKind::COURSE_KIND_SINGLE_NUMBER;
   if (race.entries().empty()) input.Fail("entries", "none — expected at least one boat");
@@ -249,12 +260,14 @@ void CheckEntries(const io::TextInput& input, const Race& race,
     const std::string at = "entries[" + std::to_string(i) + "]";
     auto found = by_ref.find(e.certificate());
     if (found == by_ref.end()) {
-      input.Fail(at + ".certificate", Quote(e.certificate()) + " is not among the " +
-                                          std::to_string(certificates.size()) +
-                                          " certificates given — expected the RefNo of one of them");
+      input.Fail(at + ".certificate",
+                 Quote(e.certificate()) + " is not among the " +
+                     std::to_string(certificates.size()) +
+                     " certificates given — expected the RefNo of one of them");
     }
     if (!entered.insert(e.certificate()).second) {
-      input.Fail(at + ".certificate", Quote(e.certificate()) + " is entered twice — expected one entry per boat");
+      input.Fail(at + ".certificate",
+                 Quote(e.certificate()) + " is entered twice — expected one entry per boat");
     }
     const bool has_text = !e.elapsed().empty(), has_seconds = e.elapsed_s() != 0;
     if (Finished(e)) {
@@ -283,7 +296,8 @@ void CheckEntries(const io::TextInput& input, const Race& race,
     }
   }
   if (!race.scratch().empty() && !entered.count(race.scratch())) {
-    input.Fail("scratch", Quote(race.scratch()) + " is not entered — expected the RefNo of an entry");
+    input.Fail("scratch",
+               Quote(race.scratch()) + " is not entered — expected the RefNo of an entry");
   }
 }
 
@@ -325,10 +339,10 @@ void CorrectByCoefficient(const RatingRules& rules, const Race& race, const ByRe
                           : coefficient[i] * et);                      // eq 8.3, 8.4
   }
   out->set_coefficient_name(tod ? "ToD s/NM" : "ToT");
-  out->set_method(std::string(tod ? "Time on Distance" : "Time on Time") + ", " + what +
-                  (tod ? ", " + Words(distance) + " NM, against the lowest ToD " + Words(lowest) +
-                             " s/NM"
-                       : ""));
+  out->set_method(
+      std::string(tod ? "Time on Distance" : "Time on Time") + ", " + what +
+      (tod ? ", " + Words(distance) + " NM, against the lowest ToD " + Words(lowest) + " s/NM"
+           : ""));
 }
 
 // Performance-curve scoring: each finisher's implied wind on its course
@@ -391,7 +405,8 @@ void PlaceAndList(std::vector<orc::v1::Result>* rows_in, orc::v1::Results* out) 
     const int place = same_as_before ? rows[finishers[k - 1]].place() : int(k) + 1;
     r.set_place(place);
     r.set_points(place);
-    const bool same_as_next = k + 1 < finishers.size() && second(finishers[k]) == second(finishers[k + 1]);
+    const bool same_as_next =
+        k + 1 < finishers.size() && second(finishers[k]) == second(finishers[k + 1]);
     r.set_tied(same_as_before || same_as_next);
   }
   for (size_t i : finishers) *out->add_results() = rows[i];
@@ -429,7 +444,8 @@ void CheckRace(const io::TextInput& input, const Race& race,
 orc::v1::Results RunScore(const RatingRules& rules, const Race& race,
                           const std::vector<RaceCertificate>& certificates) {
   ByRef by_ref;
-  for (const RaceCertificate& c : certificates) by_ref[c.certificate.identity().ref_no()] = &c.certificate;
+  for (const RaceCertificate& c : certificates)
+    by_ref[c.certificate.identity().ref_no()] = &c.certificate;
   const double distance = CourseDistance(race.course());
   orc::v1::Results out;
   out.set_race_name(race.name());

@@ -24,8 +24,7 @@ struct RaceCertificate {
 // (distance, wind speed, triple range), a single number some certificate
 // lacks; "cert.pb: ..." for two certificates of one RefNo.
 void CheckRace(const io::TextInput& input, const orc::v1::Race& race,
-               const std::vector<RaceCertificate>& certificates,
-               const orc::v1::RatingRules& rules);
+               const std::vector<RaceCertificate>& certificates, const orc::v1::RatingRules& rules);
 
 // Corrected times and places of a checked race (8.2.1-8.2.3, or
 // performance-curve scoring):

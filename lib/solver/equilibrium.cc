@@ -219,9 +219,12 @@ double UprightSpeed(const BoatModel& model, const Wind& wind, std::span<const do
 
 bool EquilibriumOptions::IsValid(std::string* why) const {
   std::string problem;
-  if (!(force_tolerance > 0 && moment_tolerance > 0)) problem = "tolerances must be > 0";
-  else if (max_newton_iterations < 0) problem = "max_newton_iterations must be >= 0";
-  else if (!(min_speed_ms > 0)) problem = "min_speed_ms must be > 0";
+  if (!(force_tolerance > 0 && moment_tolerance > 0))
+    problem = "tolerances must be > 0";
+  else if (max_newton_iterations < 0)
+    problem = "max_newton_iterations must be >= 0";
+  else if (!(min_speed_ms > 0))
+    problem = "min_speed_ms must be > 0";
   if (why) *why = problem;
   return problem.empty();
 }
@@ -246,7 +249,8 @@ EquilibriumStatus Classify(const BoatModel& model, const Wind& wind, const Motio
     if (std::fabs(r.moment_nm) <= mtol) return EquilibriumStatus::kBalanced;
     if (motion.heel_rad == 0 && r.moment_nm < 0) return EquilibriumStatus::kUpright;
   }
-  if (motion.heel_rad >= model.MaxHeel() && r.moment_nm > mtol) return EquilibriumStatus::kOverpowered;
+  if (motion.heel_rad >= model.MaxHeel() && r.moment_nm > mtol)
+    return EquilibriumStatus::kOverpowered;
   if (motion.speed_ms <= options.min_speed_ms && r.drive_n < 0) return EquilibriumStatus::kNoDrive;
   return EquilibriumStatus::kFailed;
 }
@@ -265,11 +269,14 @@ Equilibrium SolveEquilibrium(const BoatModel& model, const Wind& wind,
     const Motion larger = LargestNearby(p, m);
     if (larger.speed_ms > m.speed_ms) {
       Motion polished;
-      m = Newton(p, larger, &polished) && polished.speed_ms >= larger.speed_ms * (1 - 1e-6) ? polished : larger;
+      m = Newton(p, larger, &polished) && polished.speed_ms >= larger.speed_ms * (1 - 1e-6)
+              ? polished
+              : larger;
     }
   }
   Equilibrium e;
-  if (m.heel_rad < 0) m = {UprightSpeed(model, wind, controls, m.speed_ms, options, &p.evaluations), 0.0};
+  if (m.heel_rad < 0)
+    m = {UprightSpeed(model, wind, controls, m.speed_ms, options, &p.evaluations), 0.0};
   e.motion = {m.speed_ms, std::max(m.heel_rad, 0.0)};
   ++p.evaluations;
   e.residuals = model.Evaluate(wind, e.motion, controls);

@@ -24,11 +24,11 @@ struct EquilibriumOptions {
 // righting moment exceeds the heeling moment (the crew would move in), and
 // only the force balance holds.
 enum class EquilibriumStatus {
-  kBalanced,      // both equations hold
-  kUpright,       // drive balanced at zero heel, righting moment to spare
-  kOverpowered,   // the heeling moment exceeds the righting moment at MaxHeel
-  kNoDrive,       // thrust below drag at every speed
-  kFailed,        // no state met the equations within tolerance
+  kBalanced,     // both equations hold
+  kUpright,      // drive balanced at zero heel, righting moment to spare
+  kOverpowered,  // the heeling moment exceeds the righting moment at MaxHeel
+  kNoDrive,      // thrust below drag at every speed
+  kFailed,       // no state met the equations within tolerance
 };
 
 const char* StatusName(EquilibriumStatus status);

@@ -70,7 +70,8 @@ class Problem {
       : model_(model), request_(request), layout_(layout), controls_(layout.controls) {}
 
   Wind WindAt(const Eigen::VectorXd& phys) const {
-    return {request_.wind.tws_ms, layout_.angle ? phys(layout_.angle_index()) : request_.wind.twa_rad};
+    return {request_.wind.tws_ms,
+            layout_.angle ? phys(layout_.angle_index()) : request_.wind.twa_rad};
   }
   std::span<const double> ControlsAt(const Eigen::VectorXd& phys) {
     for (size_t i = 0; i < controls_.size(); ++i) controls_[i] = phys(2 + long(i));
@@ -102,7 +103,8 @@ class Problem {
       const Wind wind = WindAt(phys);
       const Motion motion{phys(0), layout_.mode == Mode::kHeeled ? phys(1) : 0.0};
       Residuals d;
-      if (!model_.ControlDerivative(wind, motion, ControlsAt(phys), size_t(i - 2), &d)) return false;
+      if (!model_.ControlDerivative(wind, motion, ControlsAt(phys), size_t(i - 2), &d))
+        return false;
       (*dc)(0) = d.drive_n / model_.ForceScale(wind) * layout_.scale(i);
       (*dc)(1) = d.moment_nm / model_.MomentScale(wind) * layout_.scale(i);
       return true;
@@ -153,7 +155,8 @@ Optimum Finish(const BoatModel& model, const Request& request, const Layout& lay
     // Stopped short of the tolerance (stalled, or out of iterations), near
     // a neighbour's optimum: the equilibrium at these controls, which are
     // often worth more than a cold start's.
-    const Equilibrium polished = SolveEquilibrium(model, wind, o.controls, motion, options.equilibrium);
+    const Equilibrium polished =
+        SolveEquilibrium(model, wind, o.controls, motion, options.equilibrium);
     o.evaluations += polished.evaluations;
     if (polished.ok()) e = polished;
   }
@@ -179,8 +182,10 @@ Optimum Finish(const BoatModel& model, const Request& request, const Layout& lay
 
 bool OptimizerOptions::IsValid(std::string* why) const {
   std::string problem;
-  if (!sqp.IsValid(&problem)) problem = "sqp: " + problem;
-  else if (!equilibrium.IsValid(&problem)) problem = "equilibrium: " + problem;
+  if (!sqp.IsValid(&problem))
+    problem = "sqp: " + problem;
+  else if (!equilibrium.IsValid(&problem))
+    problem = "equilibrium: " + problem;
   if (why) *why = problem;
   return problem.empty();
 }
@@ -217,8 +222,8 @@ const Optimum& Better(const Request& request, const Optimum& a, const Optimum& b
 
 // Infeasible at zero heel with righting moment to spare: the boat is upright.
 bool LooksUpright(const SqpResult& r) {
-  return r.status == SqpStatus::kInfeasible && r.x.size() > 1 && r.x(1) <= 1e-6 && r.c.size() == 2 &&
-         r.c(1) < 0;
+  return r.status == SqpStatus::kInfeasible && r.x.size() > 1 && r.x(1) <= 1e-6 &&
+         r.c.size() == 2 && r.c(1) < 0;
 }
 
 Optimum OptimizeOnce(const BoatModel& model, const Request& request,
@@ -234,10 +239,12 @@ Optimum OptimizeOnce(const BoatModel& model, const Request& request,
     phys(1) = heel;
     for (size_t i = 0; i < layout.controls; ++i) phys(2 + long(i)) = controls[i];
     if (layout.angle) phys(layout.angle_index()) = twa;
-    return Eigen::VectorXd(phys.cwiseMax(layout.lower).cwiseMin(layout.upper).cwiseQuotient(layout.scale));
+    return Eigen::VectorXd(
+        phys.cwiseMax(layout.lower).cwiseMin(layout.upper).cwiseQuotient(layout.scale));
   };
-  const double twa0 = layout.angle ? std::clamp(request.wind.twa_rad, request.twa_min_rad, request.twa_max_rad)
-                                   : request.wind.twa_rad;
+  const double twa0 =
+      layout.angle ? std::clamp(request.wind.twa_rad, request.twa_min_rad, request.twa_max_rad)
+                   : request.wind.twa_rad;
   int spent = 0;
   std::optional<Optimum> best;
   int runs = 0;
@@ -252,7 +259,8 @@ Optimum OptimizeOnce(const BoatModel& model, const Request& request,
     const double twa = layout.angle ? start->twa_rad : twa0;
     warm.x = scaled(start->equilibrium.motion.speed_ms, start->equilibrium.motion.heel_rad,
                     start->controls, twa);
-    if (warm.hessian.rows() != n || start->upright != (mode == Mode::kUpright)) warm = {warm.x, {}, {}};
+    if (warm.hessian.rows() != n || start->upright != (mode == Mode::kUpright))
+      warm = {warm.x, {}, {}};
     const SqpResult r = SolveSqp(sqp, warm, options.sqp);
     if (mode == Mode::kHeeled && LooksUpright(r)) {
       // No cold start: the upright problem is the one to solve.
@@ -269,7 +277,8 @@ Optimum OptimizeOnce(const BoatModel& model, const Request& request,
     // de-powering.
     const Motion guess = start && start->ok() ? start->equilibrium.motion : Motion{1.0, 0.1};
     bool depowerable = false;
-    for (const ControlSpec& c : bounds) depowerable |= !std::isnan(c.depowered) && c.depowered != c.start;
+    for (const ControlSpec& c : bounds)
+      depowerable |= !std::isnan(c.depowered) && c.depowered != c.start;
     std::optional<Optimum> first;
     for (double t : {0.0, 0.5, 1.0}) {
       if (t > 0 && !depowerable) break;
@@ -317,7 +326,8 @@ Optimum OptimizeOnce(const BoatModel& model, const Request& request,
       const ControlSpec& c = bounds[i];
       for (double bp : c.breakpoints) {
         const double range = c.upper - c.lower;
-        if (!(bp > c.lower && bp < c.upper) || std::fabs(best->controls[i] - bp) > 1e-3 * range) continue;
+        if (!(bp > c.lower && bp < c.upper) || std::fabs(best->controls[i] - bp) > 1e-3 * range)
+          continue;
         const Optimum here = *best;
         for (int side = 0; side < 2; ++side) {
           std::vector<ControlSpec> narrow(bounds.begin(), bounds.end());
@@ -353,7 +363,8 @@ Optimum Optimize(const BoatModel& model, const Request& request,
   // A verdict of the cold start's equilibrium (which searches every heel
   // from upright to MaxHeel) holds for the upright problem too.
   const EquilibriumStatus s = o.equilibrium.status;
-  if (first == Mode::kHeeled && !hint && (s == EquilibriumStatus::kNoDrive || s == EquilibriumStatus::kOverpowered)) {
+  if (first == Mode::kHeeled && !hint &&
+      (s == EquilibriumStatus::kNoDrive || s == EquilibriumStatus::kOverpowered)) {
     return o;
   }
   const Mode other = first == Mode::kHeeled ? Mode::kUpright : Mode::kHeeled;
@@ -366,9 +377,8 @@ Optimum Optimize(const BoatModel& model, const Request& request,
   return out;
 }
 
-Optimum MaximizeSpeed(const BoatModel& model, const Wind& wind,
-                      std::span<const ControlSpec> bounds, const Optimum* start,
-                      const OptimizerOptions& options) {
+Optimum MaximizeSpeed(const BoatModel& model, const Wind& wind, std::span<const ControlSpec> bounds,
+                      const Optimum* start, const OptimizerOptions& options) {
   return Optimize(model, {wind, Objective::kSpeed, 0, 0}, bounds, start, options);
 }
 

@@ -33,13 +33,13 @@ struct Request {
 struct Optimum {
   Equilibrium equilibrium;
   std::vector<double> controls;
-  double twa_rad = 0;    // the angle sailed
-  bool optimal = false;  // the optimiser ended at a KKT point of the problem
+  double twa_rad = 0;      // the angle sailed
+  bool optimal = false;    // the optimiser ended at a KKT point of the problem
   std::string unsailable;  // BoatModel::Unsailable of a state rejected for it
   bool upright = false;    // solved upright, the righting moment to spare taken up by a slack
-  int evaluations = 0;   // boat-model evaluations, in all
-  int sqp_runs = 0;      // SQP solves it took (cold starts, breakpoint branches)
-  SqpStart warm;         // the solution as a start for a neighbouring problem
+  int evaluations = 0;     // boat-model evaluations, in all
+  int sqp_runs = 0;        // SQP solves it took (cold starts, breakpoint branches)
+  SqpStart warm;           // the solution as a start for a neighbouring problem
   bool ok() const { return equilibrium.ok(); }
 };
 
@@ -60,8 +60,7 @@ Optimum Optimize(const BoatModel& model, const Request& request,
 // or narrower ones.
 Optimum MaximizeSpeed(const BoatModel& model, const Wind& wind, const Optimum* start = nullptr,
                       const OptimizerOptions& options = {});
-Optimum MaximizeSpeed(const BoatModel& model, const Wind& wind,
-                      std::span<const ControlSpec> bounds, const Optimum* start = nullptr,
-                      const OptimizerOptions& options = {});
+Optimum MaximizeSpeed(const BoatModel& model, const Wind& wind, std::span<const ControlSpec> bounds,
+                      const Optimum* start = nullptr, const OptimizerOptions& options = {});
 
 }  // namespace orc::solver

@@ -30,7 +30,8 @@ std::span<const ControlSpec> BoundsOf(const Run& r) {
 std::string PointName(const Configuration& c, const Run& r, double tws, double twa) {
   char buf[256];
   std::snprintf(buf, sizeof(buf), "%s%s%s at TWS %.1f kt, TWA %.1f deg", c.name.c_str(),
-                r.name.empty() ? "" : ", run ", r.name.c_str(), units::MsToKnots(tws), Degrees(twa));
+                r.name.empty() ? "" : ", run ", r.name.c_str(), units::MsToKnots(tws),
+                Degrees(twa));
   return buf;
 }
 
@@ -41,8 +42,12 @@ class WindSolver {
  public:
   WindSolver(const std::vector<Configuration>& configurations, const PolarOptions& options,
              double tws, std::vector<std::vector<RunPolar>>* previous, PolarSummary* summary)
-      : configs_(configurations), options_(options), tws_(tws), previous_(*previous),
-        summary_(*summary), solved_(configurations.size()) {
+      : configs_(configurations),
+        options_(options),
+        tws_(tws),
+        previous_(*previous),
+        summary_(*summary),
+        solved_(configurations.size()) {
     for (size_t c = 0; c < configs_.size(); ++c) solved_[c].resize(configs_[c].runs.size());
   }
 
@@ -113,7 +118,8 @@ class WindSolver {
   std::vector<double> CoarseAngles(const Configuration& cfg) const {
     std::vector<double> out;
     const double step = options_.coarse_step_rad;
-    for (long k = long(std::ceil(cfg.twa_min_rad / step - 1e-9)); k * step <= cfg.twa_max_rad + 1e-9; ++k) {
+    for (long k = long(std::ceil(cfg.twa_min_rad / step - 1e-9));
+         k * step <= cfg.twa_max_rad + 1e-9; ++k) {
       if (k * step >= options_.beat_min_rad - 1e-9) out.push_back(k * step);
     }
     if (out.empty() || out.back() < cfg.twa_max_rad - 1e-9) out.push_back(cfg.twa_max_rad);
@@ -206,7 +212,8 @@ class WindSolver {
     double best = 0;
     for (const RunPolar& p : solved_[c]) {
       auto it = p.find(key);
-      if (it != p.end() && it->second.ok()) best = std::max(best, it->second.equilibrium.motion.speed_ms);
+      if (it != p.end() && it->second.ok())
+        best = std::max(best, it->second.equilibrium.motion.speed_ms);
     }
     return best;
   }
@@ -250,7 +257,8 @@ class WindSolver {
     const Configuration& cfg = configs_[c];
     std::vector<long> keys;
     const double step = options_.twa_step_rad;
-    for (long k = long(std::ceil(from / step - 1e-9)); k * step <= to + 1e-9; ++k) keys.push_back(Key(k * step));
+    for (long k = long(std::ceil(from / step - 1e-9)); k * step <= to + 1e-9; ++k)
+      keys.push_back(Key(k * step));
     for (double a : options_.fixed_twa_rad) {
       if (a >= from - 1e-9 && a <= to + 1e-9) keys.push_back(Key(a));
     }
@@ -266,7 +274,8 @@ class WindSolver {
     for (size_t i = 0; i < angles.size(); ++i) {
       auto it = solved_[c][r].find(Key(angles[i]));
       if (it == solved_[c][r].end() || !it->second.ok()) continue;
-      if (!found || std::fabs(angles[i] - 0.5 * (from + to)) < std::fabs(angles[home] - 0.5 * (from + to))) {
+      if (!found ||
+          std::fabs(angles[i] - 0.5 * (from + to)) < std::fabs(angles[home] - 0.5 * (from + to))) {
         home = i;
         found = true;
       }
@@ -285,7 +294,8 @@ class WindSolver {
         if (NotSailed(o)) continue;
         auto it = best.find(key);
         const bool better = it == best.end() || (o.ok() && !it->second.second->ok()) ||
-                            (o.ok() && o.equilibrium.motion.speed_ms > it->second.second->equilibrium.motion.speed_ms);
+                            (o.ok() && o.equilibrium.motion.speed_ms >
+                                           it->second.second->equilibrium.motion.speed_ms);
         if (better) best[key] = {r, &o};
       }
     }
@@ -333,7 +343,8 @@ class WindSolver {
           const double twa = Angle(key);
           if (!o.ok() || twa < a - 1e-9 || twa > b + 1e-9) continue;
           const double v = sign * o.equilibrium.motion.speed_ms * std::cos(twa);
-          if (!seed || v > sign * seed->equilibrium.motion.speed_ms * std::cos(seed->twa_rad)) seed = &o;
+          if (!seed || v > sign * seed->equilibrium.motion.speed_ms * std::cos(seed->twa_rad))
+            seed = &o;
         }
         if (!seed) continue;
         // Only runs whose grid VMG comes near the best so far are refined.
@@ -446,9 +457,9 @@ bool PolarOptions::IsValid(std::string* why) const {
   if (problem.empty() && !(twa_step_rad > 0 && twa_step_rad <= Radians(2) + 1e-12)) {
     problem = "twa_step_rad must be in (0, 2 degrees]";
   }
-  if (problem.empty() && !(0 < beat_min_rad && beat_min_rad < beat_max_rad &&
-                           beat_max_rad < run_min_rad && run_min_rad < run_max_rad &&
-                           run_max_rad <= units::kPi + 1e-12)) {
+  if (problem.empty() &&
+      !(0 < beat_min_rad && beat_min_rad < beat_max_rad && beat_max_rad < run_min_rad &&
+        run_min_rad < run_max_rad && run_max_rad <= units::kPi + 1e-12)) {
     problem = "VMG search ranges must be ordered within (0, 180] degrees";
   }
   for (double a : fixed_twa_rad) {
@@ -473,7 +484,8 @@ orc::v1::Polar SolvePolar(const std::vector<Configuration>& configurations,
   if (!options.IsValid(&why)) throw InternalError("SolvePolar: " + why);
   for (const Configuration& c : configurations) {
     for (const Run& r : c.runs) {
-      if (!r.model) throw InternalError("SolvePolar: configuration " + c.name + " has a run without a model");
+      if (!r.model)
+        throw InternalError("SolvePolar: configuration " + c.name + " has a run without a model");
     }
   }
   orc::v1::Polar polar;

@@ -14,7 +14,7 @@ namespace orc::solver {
 // or full, ...), with bounds on its controls when they differ from the
 // model's (such as Flat_MIN of 5.1.3).
 struct Run {
-  std::string name;                 // "" for a boat with one run
+  std::string name;  // "" for a boat with one run
   const BoatModel* model = nullptr;
   std::vector<ControlSpec> bounds;  // empty: the model's own
 };
@@ -56,11 +56,11 @@ struct PolarOptions {
 
 // What the solver did, beside the polar (Ceres-style summary).
 struct PolarSummary {
-  long points = 0;          // optima solved
-  long not_converged = 0;   // of them, kept and marked
-  long not_optimal = 0;     // of the points kept, balanced but short of the optimiser's tolerance
-  long evaluations = 0;     // boat-model evaluations
-  long sqp_runs = 0;        // SQP solves (more than the points: cold starts, breakpoint branches)
+  long points = 0;         // optima solved
+  long not_converged = 0;  // of them, kept and marked
+  long not_optimal = 0;    // of the points kept, balanced but short of the optimiser's tolerance
+  long evaluations = 0;    // boat-model evaluations
+  long sqp_runs = 0;       // SQP solves (more than the points: cold starts, breakpoint branches)
   std::vector<std::string> warnings;  // one per point not converged
 };
 

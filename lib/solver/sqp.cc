@@ -29,7 +29,8 @@ void DampedBfgs(const Eigen::VectorXd& s, const Eigen::VectorXd& y, Eigen::Matri
   *B += r * r.transpose() / sr - Bs * Bs.transpose() / sBs;
 }
 
-Eigen::VectorXd Clamp(const Eigen::VectorXd& x, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+Eigen::VectorXd Clamp(const Eigen::VectorXd& x, const Eigen::VectorXd& lo,
+                      const Eigen::VectorXd& hi) {
   return x.cwiseMax(lo).cwiseMin(hi);
 }
 
@@ -37,13 +38,20 @@ Eigen::VectorXd Clamp(const Eigen::VectorXd& x, const Eigen::VectorXd& lo, const
 
 bool SqpOptions::IsValid(std::string* why) const {
   std::string problem;
-  if (max_iterations < 1) problem = "max_iterations must be >= 1";
-  else if (!(constraint_tolerance > 0)) problem = "constraint_tolerance must be > 0";
-  else if (!(step_tolerance > 0)) problem = "step_tolerance must be > 0";
-  else if (!(objective_tolerance > 0)) problem = "objective_tolerance must be > 0";
-  else if (!(difference_step > 0 && difference_step < 1e-2)) problem = "difference_step must be in (0, 0.01)";
-  else if (!(armijo > 0 && armijo < 0.5)) problem = "armijo must be in (0, 0.5)";
-  else if (max_backtracks < 1) problem = "max_backtracks must be >= 1";
+  if (max_iterations < 1)
+    problem = "max_iterations must be >= 1";
+  else if (!(constraint_tolerance > 0))
+    problem = "constraint_tolerance must be > 0";
+  else if (!(step_tolerance > 0))
+    problem = "step_tolerance must be > 0";
+  else if (!(objective_tolerance > 0))
+    problem = "objective_tolerance must be > 0";
+  else if (!(difference_step > 0 && difference_step < 1e-2))
+    problem = "difference_step must be in (0, 0.01)";
+  else if (!(armijo > 0 && armijo < 0.5))
+    problem = "armijo must be in (0, 0.5)";
+  else if (max_backtracks < 1)
+    problem = "max_backtracks must be >= 1";
   if (why) *why = problem;
   return problem.empty();
 }
@@ -103,7 +111,8 @@ SqpResult SolveSqp(const SqpProblem& problem, const SqpStart& start, const SqpOp
     return out;
   }
   Eigen::MatrixXd B = start.hessian.rows() == n ? start.hessian : Eigen::MatrixXd::Identity(n, n);
-  Eigen::VectorXd lambda = start.multipliers.size() == m ? start.multipliers : Eigen::VectorXd::Zero(m);
+  Eigen::VectorXd lambda =
+      start.multipliers.size() == m ? start.multipliers : Eigen::VectorXd::Zero(m);
   double mu = 0;
   double last_violation = HUGE_VAL;
   int slow_restorations = 0;
@@ -116,8 +125,12 @@ SqpResult SolveSqp(const SqpProblem& problem, const SqpStart& start, const SqpOp
     if (restoration) {
       // Least violation of the linearised constraints within the bounds,
       // lightly regularised by the Hessian.
-      QpProblem r{J.transpose() * J + 1e-8 * B, J.transpose() * cur.c, Eigen::MatrixXd(0, n),
-                  Eigen::VectorXd(0), qp.lower, qp.upper};
+      QpProblem r{J.transpose() * J + 1e-8 * B,
+                  J.transpose() * cur.c,
+                  Eigen::MatrixXd(0, n),
+                  Eigen::VectorXd(0),
+                  qp.lower,
+                  qp.upper};
       step = SolveQp(r);
       if (!step.feasible) {
         out.status = SqpStatus::kInfeasible;
@@ -130,12 +143,13 @@ SqpResult SolveSqp(const SqpProblem& problem, const SqpStart& start, const SqpOp
     if (options.trace) {
       std::ostringstream line;
       line << "sqp " << out.iterations << (restoration ? " restoration" : "") << ": f " << cur.f
-           << " c [" << cur.c.transpose() << "] |c| " << violation << " |d| " << step_size << " x [" << cur.x.transpose() << "] d ["
-           << d.transpose() << "] evaluations " << out.evaluations;
+           << " c [" << cur.c.transpose() << "] |c| " << violation << " |d| " << step_size << " x ["
+           << cur.x.transpose() << "] d [" << d.transpose() << "] evaluations " << out.evaluations;
       options.trace(line.str());
     }
     if (!restoration && violation <= options.constraint_tolerance &&
-        (step_size <= options.step_tolerance || std::fabs(cur.g.dot(d)) <= options.objective_tolerance)) {
+        (step_size <= options.step_tolerance ||
+         std::fabs(cur.g.dot(d)) <= options.objective_tolerance)) {
       lambda = step.y;
       out.status = SqpStatus::kConverged;
       break;
@@ -188,7 +202,8 @@ SqpResult SolveSqp(const SqpProblem& problem, const SqpStart& start, const SqpOp
       std::ostringstream line;
       line << "  line search: merit " << merit0 << " slope " << slope << " mu " << mu
            << (accepted ? " accepted alpha " : " rejected, last alpha ") << alpha << " trial merit "
-           << (trial.ok ? merit(trial) : std::nan("")) << " |c| " << trial.c.lpNorm<Eigen::Infinity>();
+           << (trial.ok ? merit(trial) : std::nan("")) << " |c| "
+           << trial.c.lpNorm<Eigen::Infinity>();
       options.trace(line.str());
     }
     if (!accepted) {
@@ -209,7 +224,8 @@ SqpResult SolveSqp(const SqpProblem& problem, const SqpStart& start, const SqpOp
       // y of the BFGS pair: the change of the Lagrangian's gradient with the
       // new multipliers (G d + g = J' y + z: grad L = g - J' y).
       const Eigen::VectorXd s = trial.x - cur.x;
-      const Eigen::VectorXd y = (trial.g - Jn.transpose() * step.y) - (cur.g - J.transpose() * step.y);
+      const Eigen::VectorXd y =
+          (trial.g - Jn.transpose() * step.y) - (cur.g - J.transpose() * step.y);
       DampedBfgs(s, y, &B);
       lambda = step.y;
     }

@@ -34,7 +34,7 @@ struct SqpOptions {
   // (a control that hardly matters wanders far for nothing).
   double step_tolerance = 1e-7;
   double objective_tolerance = 1e-9;
-  double difference_step = 1e-7;        // forward-difference step in x
+  double difference_step = 1e-7;  // forward-difference step in x
   // Merit-function line search (L1 penalty): sufficient decrease and the
   // number of halvings tried.
   double armijo = 1e-4;

@@ -15,18 +15,23 @@ orc::v1::SailSetKind KindOf(ConfigurationKind k) {
     case orc::v1::CONFIGURATION_KIND_UPWIND: return orc::v1::SAIL_SET_KIND_UPWIND;
     case orc::v1::CONFIGURATION_KIND_WHISKER_POLE: return orc::v1::SAIL_SET_KIND_WHISKER_POLE;
     case orc::v1::CONFIGURATION_KIND_JIB_DOWNWIND: return orc::v1::SAIL_SET_KIND_JIB_DOWNWIND;
-    case orc::v1::CONFIGURATION_KIND_SYMMETRIC_POLE: return orc::v1::SAIL_SET_KIND_SYMMETRIC_SPINNAKER;
-    case orc::v1::CONFIGURATION_KIND_ASYMMETRIC_POLE: return orc::v1::SAIL_SET_KIND_ASYMMETRIC_ON_POLE;
+    case orc::v1::CONFIGURATION_KIND_SYMMETRIC_POLE:
+      return orc::v1::SAIL_SET_KIND_SYMMETRIC_SPINNAKER;
+    case orc::v1::CONFIGURATION_KIND_ASYMMETRIC_POLE:
+      return orc::v1::SAIL_SET_KIND_ASYMMETRIC_ON_POLE;
     case orc::v1::CONFIGURATION_KIND_ASYMMETRIC_CENTRELINE:
       return orc::v1::SAIL_SET_KIND_ASYMMETRIC_ON_CENTERLINE;
-    case orc::v1::CONFIGURATION_KIND_FLYING_HEADSAIL: return orc::v1::SAIL_SET_KIND_HEADSAIL_SET_FLYING;
-    case orc::v1::CONFIGURATION_KIND_SPINNAKER_AS_FLYING: return orc::v1::SAIL_SET_KIND_SPINNAKER_AS_FLYING;
+    case orc::v1::CONFIGURATION_KIND_FLYING_HEADSAIL:
+      return orc::v1::SAIL_SET_KIND_HEADSAIL_SET_FLYING;
+    case orc::v1::CONFIGURATION_KIND_SPINNAKER_AS_FLYING:
+      return orc::v1::SAIL_SET_KIND_SPINNAKER_AS_FLYING;
     default: return orc::v1::SAIL_SET_KIND_UNSPECIFIED;
   }
 }
 
 bool Spinnaker(ConfigurationKind k) {
-  return k == orc::v1::CONFIGURATION_KIND_SYMMETRIC_POLE || k == orc::v1::CONFIGURATION_KIND_ASYMMETRIC_POLE ||
+  return k == orc::v1::CONFIGURATION_KIND_SYMMETRIC_POLE ||
+         k == orc::v1::CONFIGURATION_KIND_ASYMMETRIC_POLE ||
          k == orc::v1::CONFIGURATION_KIND_ASYMMETRIC_CENTRELINE;
 }
 
@@ -37,7 +42,8 @@ VppModels::VppModels(const VppSolveInputs& in, const orc::v1::Rules& rules,
     : lpp_(*in.lpp), rig_(*in.rig), rules_(rules) {
   Check(in.lpp && in.rig && in.boat, "VppModels: an input is missing");
   if (rig_.configurations_size() == 0) {
-    throw InputError(in.rig_path + ": configurations: empty — expected the sail configurations of riganal");
+    throw InputError(in.rig_path +
+                     ": configurations: empty — expected the sail configurations of riganal");
   }
   const aero::HeeledSideArea side = aero::HeeledSideAreaFromLpp(lpp_, in.lpp_path);
   for (int c = 0; c < rig_.configurations_size(); ++c) {
@@ -47,8 +53,8 @@ VppModels::VppModels(const VppSolveInputs& in, const orc::v1::Rules& rules,
   }
   runs_ = RunsOf(*in.boat, lpp_, in.lpp_path);
   for (const VppRun& run : runs_) {
-    hydro_.push_back(
-        std::make_unique<hydro::HydroModel>(hydro::HydroParametersFrom(lpp_, *in.boat, rig_, run.hydro), rules));
+    hydro_.push_back(std::make_unique<hydro::HydroModel>(
+        hydro::HydroParametersFrom(lpp_, *in.boat, rig_, run.hydro), rules));
     righting_.push_back(std::make_unique<RightingMoment>(lpp_, run.curve, in.lpp_path));
   }
 
@@ -63,8 +69,9 @@ VppModels::VppModels(const VppSolveInputs& in, const orc::v1::Rules& rules,
     if (o.ok()) {
       flat8_ = o.controls[YachtModel::kFlat];
     } else {
-      warnings_.push_back("Flat_8 (5.1.3): the jib upwind found no equilibrium at 8 kt, 52 deg; Flat_MIN "
-                          "takes Flat_8 = 1");
+      warnings_.push_back(
+          "Flat_8 (5.1.3): the jib upwind found no equilibrium at 8 kt, 52 deg; Flat_MIN "
+          "takes Flat_8 = 1");
     }
     break;
   }
@@ -104,7 +111,8 @@ std::vector<solver::Configuration> VppModels::SolverConfigurations() const {
     cfg.twa_min_rad = set.limits().min_twa_rad();
     cfg.twa_max_rad = set.limits().max_twa_rad();
     cfg.non_spinnaker = set.non_spinnaker();
-    for (size_t r = 0; r < runs_.size(); ++r) cfg.runs.push_back({runs_[r].name, yacht_[size_t(c)][r].get(), {}});
+    for (size_t r = 0; r < runs_.size(); ++r)
+      cfg.runs.push_back({runs_[r].name, yacht_[size_t(c)][r].get(), {}});
     out.push_back(std::move(cfg));
   }
   return out;
@@ -112,7 +120,8 @@ std::vector<solver::Configuration> VppModels::SolverConfigurations() const {
 
 std::vector<double> VppModels::ControlsOf(size_t c, const orc::v1::PolarPoint& point) const {
   const bool jib = aero_[c]->configuration().depowering == aero::Depowering::kJibRed;
-  std::vector<double> u = {point.flat(), jib ? 2 * point.reef() : point.reef(), point.crew_position()};
+  std::vector<double> u = {point.flat(), jib ? 2 * point.reef() : point.reef(),
+                           point.crew_position()};
   if (yacht_[c].front()->Controls().size() > YachtModel::kFoilCl) u.push_back(point.foil_cl());
   return u;
 }

@@ -39,7 +39,9 @@ class VppModels {
 
   size_t configurations() const { return yacht_.size(); }
   const std::vector<VppRun>& runs() const { return runs_; }
-  const YachtModel& model(size_t configuration, size_t run) const { return *yacht_[configuration][run]; }
+  const YachtModel& model(size_t configuration, size_t run) const {
+    return *yacht_[configuration][run];
+  }
   double flat8() const { return flat8_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
 
@@ -58,9 +60,9 @@ class VppModels {
   const orc::v1::RigAnalysis& rig_;
   const orc::v1::Rules& rules_;
   std::vector<VppRun> runs_;
-  std::vector<std::unique_ptr<aero::AeroModel>> aero_;        // by configuration
-  std::vector<std::unique_ptr<hydro::HydroModel>> hydro_;     // by run
-  std::vector<std::unique_ptr<RightingMoment>> righting_;     // by run
+  std::vector<std::unique_ptr<aero::AeroModel>> aero_;           // by configuration
+  std::vector<std::unique_ptr<hydro::HydroModel>> hydro_;        // by run
+  std::vector<std::unique_ptr<RightingMoment>> righting_;        // by run
   std::vector<std::vector<std::unique_ptr<YachtModel>>> yacht_;  // [configuration][run]
   double flat8_ = 1;
   std::vector<std::string> warnings_;

@@ -15,15 +15,16 @@ using units::MsToKnots;
 constexpr auto Line = AppendLine;
 
 std::string ConfigurationName(const orc::v1::Polar& polar, int index) {
-  return index >= 0 && index < polar.configurations_size() ? polar.configurations(index).name() : "?";
+  return index >= 0 && index < polar.configurations_size() ? polar.configurations(index).name()
+                                                           : "?";
 }
 
 }  // namespace
 
 std::string PolarReport(const orc::v1::Polar& polar) {
   std::string out;
-  Line(&out, "Velocity prediction: %d sail configurations, %d wind speeds", polar.configurations_size(),
-       polar.winds_size());
+  Line(&out, "Velocity prediction: %d sail configurations, %d wind speeds",
+       polar.configurations_size(), polar.winds_size());
   for (const auto& c : polar.configurations()) {
     std::string runs;
     for (const std::string& r : c.runs()) {
@@ -50,24 +51,28 @@ std::string PolarReport(const orc::v1::Polar& polar) {
       Line(&out, "  %s", config.name().c_str());
       Line(&out,
            "    %5s %6s %5s %5s %5s %5s %5s %5s %5s %7s %7s | %6s %6s %6s %6s %6s %6s %6s %6s%s",
-           "TWA", "Vs", "heel", "leew", "flat", "reef", "crew", "AWA", "AWS", "thrust", "side", "Rf hul",
-           "Rf app", "Rr hul", "Rr app", "Ri", "Raw", "other", "total", config.runs_size() > 1 ? "  run" : "");
-      Line(&out, "    %5s %6s %5s %5s %5s %5s %5s %5s %5s %7s %7s | %6s", "deg", "kt", "deg", "deg", "",
-           "", "m", "deg", "kt", "N", "N", "N");
+           "TWA", "Vs", "heel", "leew", "flat", "reef", "crew", "AWA", "AWS", "thrust", "side",
+           "Rf hul", "Rf app", "Rr hul", "Rr app", "Ri", "Raw", "other", "total",
+           config.runs_size() > 1 ? "  run" : "");
+      Line(&out, "    %5s %6s %5s %5s %5s %5s %5s %5s %5s %7s %7s | %6s", "deg", "kt", "deg", "deg",
+           "", "", "m", "deg", "kt", "N", "N", "N");
       for (const auto& p : cp.points()) {
         const auto& d = p.drag();
         const double other = d.total_n() - d.viscous_hull_n() - d.viscous_appendages_n() -
                              d.residuary_hull_n() - d.residuary_appendages_n() - d.induced_n() -
                              d.added_waves_n();
-        const std::string run =
-            config.runs_size() > 1 && p.run() < config.runs_size() ? "  " + config.runs(p.run()) : "";
+        const std::string run = config.runs_size() > 1 && p.run() < config.runs_size()
+                                    ? "  " + config.runs(p.run())
+                                    : "";
         Line(&out,
-             "    %5.1f %6.3f %5.1f %5.1f %5.3f %5.3f %5.2f %5.1f %5.2f %7.0f %7.0f | %6.0f %6.0f %6.0f "
+             "    %5.1f %6.3f %5.1f %5.1f %5.3f %5.3f %5.2f %5.1f %5.2f %7.0f %7.0f | %6.0f %6.0f "
+             "%6.0f "
              "%6.0f %6.0f %6.0f %6.0f %6.0f%s%s",
-             Degrees(p.twa_rad()), MsToKnots(p.speed_ms()), Degrees(p.heel_rad()), Degrees(p.leeway_rad()),
-             p.flat(), p.reef(), p.crew_arm_m(), Degrees(p.awa_rad()), MsToKnots(p.aws_ms()), p.thrust_n(),
-             p.side_force_n(), d.viscous_hull_n(), d.viscous_appendages_n(), d.residuary_hull_n(),
-             d.residuary_appendages_n(), d.induced_n(), d.added_waves_n(), other, d.total_n(), run.c_str(),
+             Degrees(p.twa_rad()), MsToKnots(p.speed_ms()), Degrees(p.heel_rad()),
+             Degrees(p.leeway_rad()), p.flat(), p.reef(), p.crew_arm_m(), Degrees(p.awa_rad()),
+             MsToKnots(p.aws_ms()), p.thrust_n(), p.side_force_n(), d.viscous_hull_n(),
+             d.viscous_appendages_n(), d.residuary_hull_n(), d.residuary_appendages_n(),
+             d.induced_n(), d.added_waves_n(), other, d.total_n(), run.c_str(),
              p.converged() ? "" : "  NOT CONVERGED");
       }
     }

@@ -10,10 +10,12 @@
 namespace orc::vpp {
 namespace {
 
-CubicSpline CurveOf(const orc::v1::Lpp& lpp, RightingMoment::Curve which, const std::string& where) {
+CubicSpline CurveOf(const orc::v1::Lpp& lpp, RightingMoment::Curve which,
+                    const std::string& where) {
   const bool ballast = which == RightingMoment::Curve::kBallastToWindward;
   const auto& curve = ballast ? lpp.stability().movable_ballast().curve() : lpp.stability().curve();
-  const std::string field = where + (ballast ? ": stability.movable_ballast.curve" : ": stability.curve");
+  const std::string field =
+      where + (ballast ? ": stability.movable_ballast.curve" : ": stability.curve");
   std::vector<double> heels, moments;
   // The ballasted curve runs from -180 to 180 degrees, the ballast to
   // windward on the positive side (4.4.1), which is the side sailed.
@@ -44,13 +46,14 @@ RightingMoment::RightingMoment(const orc::v1::Lpp& lpp, Curve curve, const std::
       crew_upright_nm_(lpp.stability().crew().crew_rm_upright_nm()),
       crew_arm_m_(lpp.stability().crew().crew_arm_m()) {
   const double lsm1 = lpp.sailing_trim().lengths().lsm1_m();
-  if (!(lsm1 > 0)) throw InputError(where + ": sailing_trim.lengths.lsm1_m: not positive — expected LSM1");
+  if (!(lsm1 > 0))
+    throw InputError(where + ": sailing_trim.lengths.lsm1_m: not positive — expected LSM1");
   if (!std::isfinite(rmv_coefficient_nm_)) {
     throw InputError(where + ": stability.rmv.coefficient_nm: not a finite number");
   }
   if (!(crew_upright_nm_ >= 0) || !std::isfinite(crew_upright_nm_)) {
-    throw InputError(where + ": stability.crew.crew_rm_upright_nm: " + FormatNumber(crew_upright_nm_) +
-                     " — expected zero or more");
+    throw InputError(where + ": stability.crew.crew_rm_upright_nm: " +
+                     FormatNumber(crew_upright_nm_) + " — expected zero or more");
   }
   sqrt_lsm1_ft_ = std::sqrt(units::MetresToFeet(lsm1));
 }

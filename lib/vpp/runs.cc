@@ -4,7 +4,8 @@
 
 namespace orc::vpp {
 
-std::vector<VppRun> RunsOf(const orc::v1::Boat& boat, const orc::v1::Lpp& lpp, const std::string& lpp_path) {
+std::vector<VppRun> RunsOf(const orc::v1::Boat& boat, const orc::v1::Lpp& lpp,
+                           const std::string& lpp_path) {
   const bool canting = boat.movable_ballast().has_canting_keel();
   const bool tanks = boat.movable_ballast().water_ballast_size() > 0;
   bool boards = false;
@@ -13,8 +14,9 @@ std::vector<VppRun> RunsOf(const orc::v1::Boat& boat, const orc::v1::Lpp& lpp, c
 
   const bool ballast = canting || tanks;
   if (ballast && lpp.stability().movable_ballast().curve_size() == 0) {
-    throw InputError(lpp_path + ": stability.movable_ballast.curve: empty — expected the ballasted "
-                                "righting-arm curve of 4.4.1 for a boat with movable ballast");
+    throw InputError(lpp_path +
+                     ": stability.movable_ballast.curve: empty — expected the ballasted "
+                     "righting-arm curve of 4.4.1 for a boat with movable ballast");
   }
   const auto base = RightingMoment::Curve::kSailing;
   const auto moved = ballast ? RightingMoment::Curve::kBallastToWindward : base;

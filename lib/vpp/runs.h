@@ -31,6 +31,7 @@ struct VppRun {
 //   "keel on centreline, tanks empty" and "keel canted, tanks full".
 // InputError naming lpp.pb when a run needs the ballasted curve and lpp.pb
 // has none.
-std::vector<VppRun> RunsOf(const orc::v1::Boat& boat, const orc::v1::Lpp& lpp, const std::string& lpp_path);
+std::vector<VppRun> RunsOf(const orc::v1::Boat& boat, const orc::v1::Lpp& lpp,
+                           const std::string& lpp_path);
 
 }  // namespace orc::vpp

@@ -36,9 +36,11 @@ VppSolveResult RunVppSolve(const VppSolveOptions& options, const VppSolveInputs&
   result.warnings = models.warnings();
   result.polar = solver::SolvePolar(models.SolverConfigurations(), options.polar, &result.summary);
   for (int c = 0; c < in.rig->configurations_size(); ++c) {
-    result.polar.mutable_configurations(c)->set_non_spinnaker(in.rig->configurations(c).non_spinnaker());
+    result.polar.mutable_configurations(c)->set_non_spinnaker(
+        in.rig->configurations(c).non_spinnaker());
   }
-  result.warnings.insert(result.warnings.end(), result.summary.warnings.begin(), result.summary.warnings.end());
+  result.warnings.insert(result.warnings.end(), result.summary.warnings.begin(),
+                         result.summary.warnings.end());
   return result;
 }
 

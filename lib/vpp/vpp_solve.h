@@ -31,7 +31,7 @@ struct VppSolveOptions {
 struct VppSolveResult {
   orc::v1::Polar polar;  // Provenance left to the caller
   solver::PolarSummary summary;
-  double flat8 = 1;      // Flat_8 of 5.1.3
+  double flat8 = 1;                   // Flat_8 of 5.1.3
   std::vector<std::string> warnings;  // to record in the Provenance
 };
 

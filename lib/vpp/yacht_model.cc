@@ -11,7 +11,8 @@
 
 namespace orc::vpp {
 
-YachtModel::YachtModel(const YachtParts& parts, const orc::v1::VppRules& rules, const std::string& name)
+YachtModel::YachtModel(const YachtParts& parts, const orc::v1::VppRules& rules,
+                       const std::string& name)
     : parts_(parts), name_(name) {
   Check(parts.aero && parts.hydro && parts.righting, "YachtModel: a part is missing");
   const aero::TrimLimits lim = parts.aero->Limits(parts.flat8);
@@ -26,8 +27,13 @@ YachtModel::YachtModel(const YachtParts& parts, const orc::v1::VppRules& rules, 
   }
   const hydro::HydroParameters& p = parts.hydro->parameters();
   if (!p.foils.empty()) {
-    controls_.push_back({"foil_cl", 0.0, parts.foil_cl_max, 0.5 * parts.foil_cl_max, 1e-6,
-                         std::numeric_limits<double>::quiet_NaN(), {}});
+    controls_.push_back({"foil_cl",
+                         0.0,
+                         parts.foil_cl_max,
+                         0.5 * parts.foil_cl_max,
+                         1e-6,
+                         std::numeric_limits<double>::quiet_NaN(),
+                         {}});
   }
 
   weight_n_ = p.displacement_kg * units::kGravity;
@@ -48,7 +54,8 @@ YachtModel::YachtModel(const YachtParts& parts, const orc::v1::VppRules& rules, 
   heel_onset_rad_ = units::Radians(rules.spinnaker_heel_onset_deg());
   heel_drag_per_deg2_ = rules.spinnaker_heel_drag_per_deg2();
   if (!(weight_n_ > 0 && force_per_q_m2_ > 0 && force_arm_m_ > 0 && max_speed_ms_ > 0)) {
-    throw InputError(name + ": displacement, LSM1 or righting moment not positive — expected a floating yacht");
+    throw InputError(
+        name + ": displacement, LSM1 or righting moment not positive — expected a floating yacht");
   }
 }
 
@@ -85,7 +92,8 @@ YachtModel::State YachtModel::Compute(const solver::Wind& wind, const solver::Mo
   // Flying (3.5.3), the hull's stability is gone: the foils' roll moment
   // alone holds the boat, and the solver de-powers to match it.
   s.righting_moment_nm = s.hydro.foil_roll_moment_nm;
-  if (!s.hydro.flying) s.righting_moment_nm += parts_.righting->Total(heel, motion.speed_ms, u[kCrew]);  // eq 3.8
+  if (!s.hydro.flying)
+    s.righting_moment_nm += parts_.righting->Total(heel, motion.speed_ms, u[kCrew]);  // eq 3.8
   s.residuals = {s.aero.thrust_n - s.drag_n, s.heeling_moment_nm - s.righting_moment_nm};
   return s;
 }
@@ -113,7 +121,8 @@ std::string YachtModel::Unsailable(const solver::Wind& wind, const solver::Motio
                                    std::span<const double> controls) const {
   const State s = Compute(wind, motion, controls);
   if (std::fabs(s.hydro.induced.leeway_rad) > max_leeway_rad_) {
-    return "leeway " + FormatNumber(std::round(units::Degrees(s.hydro.induced.leeway_rad) * 10) / 10) +
+    return "leeway " +
+           FormatNumber(std::round(units::Degrees(s.hydro.induced.leeway_rad) * 10) / 10) +
            " deg, beyond the stall at " + FormatNumber(units::Degrees(max_leeway_rad_)) + " deg";
   }
   return "";

@@ -17,11 +17,11 @@ struct YachtParts {
   const aero::AeroModel* aero = nullptr;
   const hydro::HydroModel* hydro = nullptr;
   const RightingMoment* righting = nullptr;
-  double rm4_m = 0;           // eq 4.29: vertical centre of lateral resistance below the water
-  bool upwind = false;        // the upwind sail set (material length factor of 6.9)
-  bool heel_limit = false;    // spinnaker set: the soft heel limit of 5.2.3
-  double flat8 = 1;           // Flat_8 of 5.1.3 (jib configurations scale Flat_MIN by it)
-  double foil_cl_max = 0;     // 3.5.2: the foils' lift coefficient is at most this
+  double rm4_m = 0;         // eq 4.29: vertical centre of lateral resistance below the water
+  bool upwind = false;      // the upwind sail set (material length factor of 6.9)
+  bool heel_limit = false;  // spinnaker set: the soft heel limit of 5.2.3
+  double flat8 = 1;         // Flat_8 of 5.1.3 (jib configurations scale Flat_MIN by it)
+  double foil_cl_max = 0;   // 3.5.2: the foils' lift coefficient is at most this
 };
 
 // The boat model of chapter 3 for one sail configuration and one VPP run:
@@ -51,7 +51,9 @@ class YachtModel : public solver::BoatModel {
   // The sails' force at the true wind (0.5 rho TWS^2 A_ref, TWS at least 1
   // m/s) and its moment about the water at the sails' centre of effort.
   double ForceScale(const solver::Wind& wind) const override;
-  double MomentScale(const solver::Wind& wind) const override { return ForceScale(wind) * force_arm_m_; }
+  double MomentScale(const solver::Wind& wind) const override {
+    return ForceScale(wind) * force_arm_m_;
+  }
   double MaxHeel() const override { return max_heel_rad_; }
   double MaxSpeed() const override { return max_speed_ms_; }
   void Describe(const solver::Wind& wind, const solver::Motion& motion,
@@ -69,10 +71,10 @@ class YachtModel : public solver::BoatModel {
   struct State {
     aero::AeroForces aero;
     hydro::HydroForces hydro;
-    double heel_limit_n = 0;    // 5.2.3
-    double drag_n = 0;          // FRW with the heel limit
-    double heeling_moment_nm = 0;  // HM_total, eq 3.5
-    double righting_moment_nm = 0; // RM_total, eq 3.8, with the foils' roll moment
+    double heel_limit_n = 0;        // 5.2.3
+    double drag_n = 0;              // FRW with the heel limit
+    double heeling_moment_nm = 0;   // HM_total, eq 3.5
+    double righting_moment_nm = 0;  // RM_total, eq 3.8, with the foils' roll moment
     solver::Residuals residuals;
   };
   State Compute(const solver::Wind& wind, const solver::Motion& motion,

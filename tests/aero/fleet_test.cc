@@ -39,14 +39,10 @@ class Fleet : public ::testing::TestWithParam<std::string> {
 double SailedTwaDeg(const AeroConfiguration& c) {
   const SailRole headsail = c.sails.size() > 1 ? c.sails[1].role : SailRole::kMainsail;
   switch (headsail) {
-    case SailRole::kSpinnaker:
-      return 140;
-    case SailRole::kFlyingHeadsail:
-      return 90;
-    case SailRole::kJibDownwind:
-      return 120;
-    default:
-      return 45;
+    case SailRole::kSpinnaker: return 140;
+    case SailRole::kFlyingHeadsail: return 90;
+    case SailRole::kJibDownwind: return 120;
+    default: return 45;
   }
 }
 

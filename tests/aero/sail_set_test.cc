@@ -114,7 +114,7 @@ TEST(SailDrag, FcdmultReproducesItsTable) {
   // harmonic mean of the chords), so f = 0.5 (1.000 + 1.004) - 0.125 x
   // 0.05 x 0.149333.
   EXPECT_NEAR(f(0.925), 1.002 - 0.125 * 0.05 * 2 / (1 / 0.08 + 1 / 1.12), 1e-12);
-  EXPECT_DOUBLE_EQ(f(0.05), 1.06);      // held below 0.1
+  EXPECT_DOUBLE_EQ(f(0.05), 1.06);  // held below 0.1
 }
 
 TEST(SailDrag, TotalCoefficientsHandWorked) {

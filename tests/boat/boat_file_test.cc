@@ -163,8 +163,10 @@ TEST(BoatFile, NegativeAbsurdAndNonFiniteNumbers) {
                     " m is out of range — expected more than 1 and at most 80 m");
   }
   // A length without a range of its own still has its unit's.
-  text = Edit(MinimalText(), "fam_m: 0.8", "fam_m: 0.8\n  inclining { readings { weight_kg: 50 arm_m: -2 heel_deg: 1 } }");
-  ExpectError(text, LineOf(text, "arm_m"), "afloat.inclining.readings[0].arm_m: -2 m is out of range");
+  text = Edit(MinimalText(), "fam_m: 0.8",
+              "fam_m: 0.8\n  inclining { readings { weight_kg: 50 arm_m: -2 heel_deg: 1 } }");
+  ExpectError(text, LineOf(text, "arm_m"),
+              "afloat.inclining.readings[0].arm_m: -2 m is out of range");
   text = Edit(MinimalText(), "p_m: 11.5", "p_m: 115");
   ExpectError(text, LineOf(text, "p_m: 115"), "rig.p_m: 115 m is out of range");
   text = Edit(MinimalText(), "ffm_m: 1.0", "ffm_m: nan");

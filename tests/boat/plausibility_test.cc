@@ -22,8 +22,8 @@ orc::v1::Boat SampleBoat(const std::string& name) {
 
 // LOA from the boat's hullgen.args ("--loa 12 ...").
 double SampleLoa(const std::string& name) {
-  const std::string args =
-      ReadFileBytes(orc::testing::FixturePath("../../pipelines/sample-fleet/" + name + "/hullgen.args"));
+  const std::string args = ReadFileBytes(
+      orc::testing::FixturePath("../../pipelines/sample-fleet/" + name + "/hullgen.args"));
   const auto fields = SplitBlanks(args);
   for (size_t i = 0; i + 1 < fields.size(); ++i) {
     if (fields[i] == "--loa") return ParseNumber(fields[i + 1]).value_or(0);
@@ -76,8 +76,9 @@ TEST(RigPlausibility, PFarAboveIgIsFlagged) {
   orc::v1::Boat boat = SampleBoat("rc12");
   boat.mutable_rig()->set_p_m(79);
   const std::string w = Joined(RigPlausibility(boat, 12, nullptr, "rc12/boat.txtpb"));
-  EXPECT_NE(w.find("rc12/boat.txtpb: rig.p_m: P 79 m is 5.2 IG (15.2 m), more than a yacht's 0.6 to 1.7"),
-            std::string::npos)
+  EXPECT_NE(
+      w.find("rc12/boat.txtpb: rig.p_m: P 79 m is 5.2 IG (15.2 m), more than a yacht's 0.6 to 1.7"),
+      std::string::npos)
       << w;
   EXPECT_NE(w.find("(P + BAS) is"), std::string::npos) << w;  // and the mast against LOA
 }
@@ -85,18 +86,21 @@ TEST(RigPlausibility, PFarAboveIgIsFlagged) {
 TEST(RigPlausibility, SwappedOrSlippedMeasuresAreFlagged) {
   orc::v1::Boat boat = SampleBoat("rc12");
   boat.mutable_rig()->set_e_m(boat.rig().e_m() * 10);  // a slipped decimal point
-  EXPECT_NE(Joined(RigPlausibility(boat, 12, nullptr, "b")).find("rig.e_m: E 56 m is 13.02 J"), std::string::npos)
+  EXPECT_NE(Joined(RigPlausibility(boat, 12, nullptr, "b")).find("rig.e_m: E 56 m is 13.02 J"),
+            std::string::npos)
       << Joined(RigPlausibility(boat, 12, nullptr, "b"));
   boat = SampleBoat("rc12");
   boat.mutable_rig()->set_isp_m(boat.rig().ig_m() * 2);
   EXPECT_NE(Joined(RigPlausibility(boat, 12, nullptr, "b")).find("rig.isp_m"), std::string::npos);
   boat = SampleBoat("rc12");
   boat.mutable_sails()->mutable_headsails(0)->set_hlp_m(boat.rig().j_m() * 2);
-  EXPECT_NE(Joined(RigPlausibility(boat, 12, nullptr, "b")).find("more than a 180 % genoa"), std::string::npos);
+  EXPECT_NE(Joined(RigPlausibility(boat, 12, nullptr, "b")).find("more than a 180 % genoa"),
+            std::string::npos);
   boat = SampleBoat("rc12");
   auto* main = boat.mutable_sails()->mutable_mainsails(0);
   main->set_mqw_m(0.3 * boat.rig().e_m());  // a girth of another sail
-  EXPECT_NE(Joined(RigPlausibility(boat, 12, nullptr, "b")).find("sails.mainsails[0].mqw_m"), std::string::npos)
+  EXPECT_NE(Joined(RigPlausibility(boat, 12, nullptr, "b")).find("sails.mainsails[0].mqw_m"),
+            std::string::npos)
       << Joined(RigPlausibility(boat, 12, nullptr, "b"));
 }
 
@@ -113,8 +117,9 @@ TEST(RigPlausibility, RatedAreasAgainstTheirTriangles) {
   EXPECT_EQ(Joined(RigPlausibility(boat, 12, &areas, "b")), "");
   areas.set_main_m2(655);
   const std::string w = Joined(RigPlausibility(boat, 12, &areas, "b"));
-  EXPECT_NE(w.find("b: sails.mainsails: the rated mainsail area 655 m2 is 14.71 times 0.5 P E (44.5 m2)"),
-            std::string::npos)
+  EXPECT_NE(
+      w.find("b: sails.mainsails: the rated mainsail area 655 m2 is 14.71 times 0.5 P E (44.5 m2)"),
+      std::string::npos)
       << w;
 }
 
@@ -130,9 +135,10 @@ TEST(HullPlausibility, ACrewOfFiftySixPersonsIsFlagged) {
   HullFacts hull = Rc12Hull();
   hull.crew_count = 4999 / 89.0;
   const std::string w = Joined(HullPlausibility(boat, hull, "rc12/boat.txtpb"));
-  EXPECT_NE(w.find("rc12/boat.txtpb: crew.crew_weight_kg: a declared crew of 4999 kg (56.17 persons) "
-                   "is 75 % of the light displacement (6645 kg)"),
-            std::string::npos)
+  EXPECT_NE(
+      w.find("rc12/boat.txtpb: crew.crew_weight_kg: a declared crew of 4999 kg (56.17 persons) "
+             "is 75 % of the light displacement (6645 kg)"),
+      std::string::npos)
       << w;
 }
 
@@ -144,19 +150,22 @@ TEST(HullPlausibility, StabilityAgainstTheHullIsChecked) {
       << Joined(HullPlausibility(boat, deep, "b"));
   HullFacts high = Rc12Hull();
   high.g_below_sheer_m = -0.2;
-  EXPECT_NE(Joined(HullPlausibility(boat, high, "b")).find("above the lowest sheer"), std::string::npos);
+  EXPECT_NE(Joined(HullPlausibility(boat, high, "b")).find("above the lowest sheer"),
+            std::string::npos);
   HullFacts stiff = Rc12Hull();
   stiff.gm_m = 3.8;
   EXPECT_NE(Joined(HullPlausibility(boat, stiff, "b")).find("GM 3.8 m is more than the beam"),
             std::string::npos);
   HullFacts tender = Rc12Hull();
   tender.lps_rad = 1.2;
-  EXPECT_NE(Joined(HullPlausibility(boat, tender, "b")).find("limit of positive stability is 68.8 deg"),
-            std::string::npos);
+  EXPECT_NE(
+      Joined(HullPlausibility(boat, tender, "b")).find("limit of positive stability is 68.8 deg"),
+      std::string::npos);
   HullFacts sunk = Rc12Hull();
   sunk.light_displacement_kg = 40000;  // freeboards of another boat
-  EXPECT_NE(Joined(HullPlausibility(boat, sunk, "b")).find("b: afloat: the freeboards float the hull"),
-            std::string::npos);
+  EXPECT_NE(
+      Joined(HullPlausibility(boat, sunk, "b")).find("b: afloat: the freeboards float the hull"),
+      std::string::npos);
 }
 
 TEST(HullPlausibility, InclingReadingsThatDisagreeAreFlagged) {

@@ -90,7 +90,8 @@ TEST(Certify, TableFromTheRatedContinuousPolar) {
     EXPECT_NEAR(t.straight_line(2).s_per_nm(i), 1852 / polar.Speed(units::kPi), 0.05) << tws;
     // R150 beyond the gybe angle is gybing.
     if (t.gybe_angle_deg(i) < 149.9) {
-      EXPECT_NEAR(t.fixed_angles(7).s_per_nm(i), t.run_s_per_nm(i) * std::cos(Radians(30)), 0.1) << tws;
+      EXPECT_NEAR(t.fixed_angles(7).s_per_nm(i), t.run_s_per_nm(i) * std::cos(Radians(30)), 0.1)
+          << tws;
     }
     EXPECT_NEAR(t.wl_s_per_nm(i), (t.beat_s_per_nm(i) + t.run_s_per_nm(i)) / 2, 0.1) << tws;
     EXPECT_EQ(t.cr_s_per_nm(i), std::round(t.cr_s_per_nm(i) * 10) / 10);  // published to 0.1
@@ -129,14 +130,16 @@ TEST(Certify, RatedPolarLackingAWindIsAnInputError) {
     Certify(rated);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("rated.pb: winds: no 2 kt"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rated.pb: winds: no 2 kt"), std::string::npos)
+        << e.what();
   }
 }
 
 TEST(CertificateHtml, SelfContainedWithTablesAndPlots) {
   const orc::v1::Certificate c = Certify();
   const std::string html = CertificateHtml(c, Rules());
-  EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org/2000/svg"));  // only the SVG namespace
+  EXPECT_EQ(html.find("http://"),
+            html.find("http://www.w3.org/2000/svg"));  // only the SVG namespace
   EXPECT_EQ(html.find("https://"), std::string::npos);
   EXPECT_EQ(html.find("<script"), std::string::npos);
   EXPECT_EQ(html.find(" src="), std::string::npos);
@@ -174,7 +177,8 @@ TEST(Certify, RatedVelocitiesFromTheUnroundedAllowances) {
     check(v.beat_vmg_kt(i), t.beat_s_per_nm(i), "beat " + std::to_string(i));
     check(v.run_vmg_kt(i), t.run_s_per_nm(i), "run " + std::to_string(i));
     for (int a = 0; a < t.fixed_angles_size(); ++a) {
-      check(v.fixed_angles(a).speed_kt(i), t.fixed_angles(a).s_per_nm(i), "angle " + std::to_string(a));
+      check(v.fixed_angles(a).speed_kt(i), t.fixed_angles(a).s_per_nm(i),
+            "angle " + std::to_string(a));
     }
   }
   // The page prints these, not 3600 / the rounded allowance.
@@ -192,15 +196,17 @@ TEST(Certify, TheFaceSaysWhatThePredictionAndInputsAre) {
   orc::v1::Certificate c = RunCertify({}, in, rated, Rules(), "rated.pb");
   EXPECT_EQ(c.polar_tool(), "write_synthetic_polar");
   ASSERT_EQ(c.notes_size(), 3);
-  EXPECT_EQ(c.notes(0),
-            "Not a rating of this boat: the velocity prediction was written by write_synthetic_polar, "
-            "not by vpp-solve.");
+  EXPECT_EQ(
+      c.notes(0),
+      "Not a rating of this boat: the velocity prediction was written by write_synthetic_polar, "
+      "not by vpp-solve.");
   EXPECT_EQ(c.notes(1), "Warning, velocity prediction: 12 kt: 2 points did not converge");
   EXPECT_EQ(c.notes(2), "Warning, lpp.pb: righting arm at 95 deg did not converge");
   const std::string html = CertificateHtml(c, Rules());
   EXPECT_LT(html.find("Read before use"), html.find("Rated boat velocities"));
   EXPECT_NE(html.find("written by write_synthetic_polar, not by vpp-solve"), std::string::npos);
-  EXPECT_NE(CertificateText(c, Rules()).find("12 kt: 2 points did not converge"), std::string::npos);
+  EXPECT_NE(CertificateText(c, Rules()).find("12 kt: 2 points did not converge"),
+            std::string::npos);
 
   rated.set_polar_tool("vpp-solve");
   rated.clear_polar_warnings();
@@ -236,7 +242,8 @@ TEST(Certify, ValidityDates) {
   EXPECT_EQ(v.validity[1].value, "14 Mar 2026");
   EXPECT_EQ(v.validity[2].value, "31 Dec 2026");
   options.valid_until = "2027-06-30";
-  EXPECT_EQ(RunCertify(options, Boat(), Rated(), Rules(), "rated.pb").identity().valid_until(), "2027-06-30");
+  EXPECT_EQ(RunCertify(options, Boat(), Rated(), Rules(), "rated.pb").identity().valid_until(),
+            "2027-06-30");
 
   std::string why;
   options.valid_until = "2026-01-01";
@@ -282,13 +289,13 @@ TEST(CertificateHtml, TwoA4PagesWithTheBlocksOfAnOrcCertificate) {
   const size_t second = html.find("<div class=\"page\">", first + 1);
   ASSERT_NE(second, std::string::npos);
   EXPECT_EQ(html.find("<div class=\"page\">", second + 1), std::string::npos);
-  for (const char* part : {"Yacht", "Hull", "Stability and crew", "Rig", "Propeller", "Ratings", "Sails",
-                           "Rated boat velocities in knots"}) {
+  for (const char* part : {"Yacht", "Hull", "Stability and crew", "Rig", "Propeller", "Ratings",
+                           "Sails", "Rated boat velocities in knots"}) {
     const size_t at = html.find("<h2>" + std::string(part) + "</h2>");
     EXPECT_LT(at, second) << part;
   }
-  for (const char* part : {"Single number scoring options", "Triple number", "Time allowances in secs/NM",
-                           "Polar curves"}) {
+  for (const char* part : {"Single number scoring options", "Triple number",
+                           "Time allowances in secs/NM", "Polar curves"}) {
     const size_t at = html.find("<h2>" + std::string(part) + "</h2>");
     EXPECT_NE(at, std::string::npos) << part;
     EXPECT_GT(at, second) << part;
@@ -331,7 +338,8 @@ TEST(CertificateHtml, ImportedCertificateShowsTheFeedAndSaysWhatItLacks) {
   for (const auto& item : v.hull.items) EXPECT_NE(item.label, "LSM0");
   const std::string html = CertificateHtml(c, Rules());
   const std::string text = CertificateText(c, Rules());
-  for (const char* part : {"Satusaari", "Not in ORC's feed", "Scoring options of FIN", "20 Jul 2026"}) {
+  for (const char* part :
+       {"Satusaari", "Not in ORC's feed", "Scoring options of FIN", "20 Jul 2026"}) {
     EXPECT_NE(html.find(HtmlEscape(part)), std::string::npos) << part;
     EXPECT_NE(text.find(part), std::string::npos) << part;
   }

@@ -42,12 +42,13 @@ TEST_P(CertificateFleet, PrintsTheMeasurementsBehindTheRating) {
   ASSERT_TRUE(hull.lpp != nullptr);  // lpp.pb is kept whole for the certificate
   std::vector<std::string> warnings;
   const orc::v1::Rated rated =
-      rating::RunDaNmp({}, rating::DaNmpInputOf(s.boat, s.rig, hull.hull), orc::testing::SyntheticPolar(),
-                       Rules(), "polar.pb", &warnings);
+      rating::RunDaNmp({}, rating::DaNmpInputOf(s.boat, s.rig, hull.hull),
+                       orc::testing::SyntheticPolar(), Rules(), "polar.pb", &warnings);
   CertifyOptions options;
   options.issue_date = "2026-09-01";
   const orc::v1::Certificate c =
-      RunCertify(options, CertifyInputOf(s.boat, s.rig, hull.hull, hull.lpp.get()), rated, Rules(), "rated.pb");
+      RunCertify(options, CertifyInputOf(s.boat, s.rig, hull.hull, hull.lpp.get()), rated, Rules(),
+                 "rated.pb");
 
   // Copied values are the inputs' own: exact.
   const auto& m = c.measurements();
@@ -92,9 +93,9 @@ TEST_P(CertificateFleet, PrintsTheMeasurementsBehindTheRating) {
   const std::string html = CertificateHtml(c, Rules());
   const std::string text = CertificateText(c, Rules());
   for (const std::string& part :
-       {std::string("Read before use"), v.hull.title, v.stability.title, v.rig.title, v.propeller.title,
-        v.sails.title, std::string("LPS"), std::string("RM at 25\u00b0"), std::string("1 Sep 2026"),
-        std::string("31 Dec 2026"), Decimals(s.rig.ig_m(), 3) + " m"}) {
+       {std::string("Read before use"), v.hull.title, v.stability.title, v.rig.title,
+        v.propeller.title, v.sails.title, std::string("LPS"), std::string("RM at 25\u00b0"),
+        std::string("1 Sep 2026"), std::string("31 Dec 2026"), Decimals(s.rig.ig_m(), 3) + " m"}) {
     EXPECT_NE(html.find(part), std::string::npos) << part;
     EXPECT_NE(text.find(part), std::string::npos) << part;
   }
@@ -106,7 +107,8 @@ TEST_P(CertificateFleet, PrintsTheMeasurementsBehindTheRating) {
   std::ofstream(dir + "/cert.txt") << text;
 }
 
-INSTANTIATE_TEST_SUITE_P(SampleFleet, CertificateFleet, ::testing::ValuesIn(orc::testing::kSampleBoats));
+INSTANTIATE_TEST_SUITE_P(SampleFleet, CertificateFleet,
+                         ::testing::ValuesIn(orc::testing::kSampleBoats));
 
 }  // namespace
 }  // namespace orc::certificate

@@ -85,7 +85,8 @@ TEST(CubicWeights, ExactC1AndLinearPreserving) {
   // second-order truncation (a kink would differ by O(1)).
   for (size_t i = 1; i + 1 < xs.size(); ++i) {
     const double h = 1e-7, x = xs[i];
-    const double left = (value(ys, x) - value(ys, x - h)) / h, right = (value(ys, x + h) - value(ys, x)) / h;
+    const double left = (value(ys, x) - value(ys, x - h)) / h,
+                 right = (value(ys, x + h) - value(ys, x)) / h;
     EXPECT_NEAR(left, right, 1e-4 * (1 + std::fabs(left))) << "at " << x;
   }
   EXPECT_DOUBLE_EQ(value(ys, -1), ys.front());

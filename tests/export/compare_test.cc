@@ -40,7 +40,8 @@ TEST(PolarCompare, SideBySideAtTheSharedWinds) {
     EXPECT_EQ(w.speeds[3].label, "60\u00b0");
     for (size_t b = 0; b < 3; ++b) {
       EXPECT_NEAR(*w.speeds[0].values[b], MsToKnots(w.curves[b]->beat().vmg_ms()), 1e-12);
-      EXPECT_NEAR(*w.speeds[3].values[b], MsToKnots(w.curves[b]->Speed(units::Radians(60)).speed_ms), 1e-12);
+      EXPECT_NEAR(*w.speeds[3].values[b],
+                  MsToKnots(w.curves[b]->Speed(units::Radians(60)).speed_ms), 1e-12);
     }
   }
   // 40 deg in 4 kt is upwind of the published certificate's beat angle: no
@@ -93,7 +94,8 @@ TEST(PolarCompare, PageForPhoneAndDesktop) {
   const std::vector<SailingPolar> boats = Boats();
   const Comparison c = CompareOf(boats, {});
   const std::string html = ComparisonHtml(c);
-  EXPECT_NE(html.find("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"), std::string::npos);
+  EXPECT_NE(html.find("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"),
+            std::string::npos);
   EXPECT_EQ(Count(html, "<polyline"), 3 * c.winds.size());  // a curve per boat per wind
   EXPECT_EQ(Count(html, "id=\"tws-"), c.winds.size());
   EXPECT_NE(html.find("Synthetic &quot;Test&quot; GER 4711"), std::string::npos);  // escaped
@@ -107,8 +109,8 @@ TEST(PolarCompare, PageForPhoneAndDesktop) {
 // The difference printed is B less A, with its sign; a rounded zero has none.
 TEST(PolarCompare, DifferencesCarryTheirSign) {
   orc::v1::Polar faster = testing::SyntheticPolar(1.05);
-  const std::vector<SailingPolar> boats = {testing::SyntheticVpp(),
-                                           SailingPolarOf(faster, testing::Rules(), "fast/polar.pb")};
+  const std::vector<SailingPolar> boats = {
+      testing::SyntheticVpp(), SailingPolarOf(faster, testing::Rules(), "fast/polar.pb")};
   const Comparison c = CompareOf(boats, {});
   const std::string svg = OverlaySvg(c.winds[4]);
   EXPECT_EQ(Count(svg, "<circle"), 4u);

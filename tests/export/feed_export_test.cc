@@ -25,7 +25,8 @@ TEST(FeedExport, EveryPublishedCertificateExports) {
   for (const auto& entry : std::filesystem::directory_iterator(feed_dir)) {
     const std::string ext = entry.path().extension().string();
     if (ext != ".json" && ext != ".csv") continue;
-    const feed::FeedContents feed = feed::ReadFeedFile(io::LoadFile(entry.path().string()), testing::Rules());
+    const feed::FeedContents feed =
+        feed::ReadFeedFile(io::LoadFile(entry.path().string()), testing::Rules());
     for (const feed::FeedCertificate& fc : feed.certificates) {
       const std::string ref = fc.certificate.identity().ref_no();
       SCOPED_TRACE(entry.path().filename().string() + " " + ref);

@@ -145,7 +145,9 @@ TEST(PolarFormats, JsonReadsBack) {
   constexpr double kJsonAngle = 0.005 + 1e-9, kJsonSpeed = 0.00005 + 1e-9;
   for (const SailingPolar& p : Sources()) {
     google::protobuf::Struct json;
-    ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(Export(p, PolarFormat::kJson, 0.9), &json).ok());
+    ASSERT_TRUE(
+        google::protobuf::util::JsonStringToMessage(Export(p, PolarFormat::kJson, 0.9), &json)
+            .ok());
     EXPECT_EQ(Field(json, "polar").string_value(), p.label);
     EXPECT_EQ(Num(json, "efficiency"), 0.9);
     const PolarGrid g = GridOf(p, {DefaultAngles(), false});
@@ -185,7 +187,8 @@ TEST(PolarFormats, JsonReadsBack) {
 // The efficiency scales every speed and no angle.
 TEST(PolarFormats, EfficiencyScalesSpeedsOnly) {
   const SailingPolar p = SailingPolarOf(testing::SyntheticCertificate(), "cert.pb");
-  const std::vector<testing::ReadLine> full = testing::ReadExpedition(Export(p, PolarFormat::kExpedition));
+  const std::vector<testing::ReadLine> full =
+      testing::ReadExpedition(Export(p, PolarFormat::kExpedition));
   const std::string text = Export(p, PolarFormat::kExpedition, 0.85);
   EXPECT_NE(text.find("boat speed in knots x 0.85"), std::string::npos);
   const std::vector<testing::ReadLine> scaled = testing::ReadExpedition(text);
@@ -205,7 +208,8 @@ TEST(PolarFormats, EfficiencyScalesSpeedsOnly) {
 
 TEST(PolarFormats, SameInputSameBytes) {
   const SailingPolar p = testing::SyntheticVpp();
-  for (PolarFormat f : {PolarFormat::kCsv, PolarFormat::kExpedition, PolarFormat::kGrid, PolarFormat::kJson}) {
+  for (PolarFormat f :
+       {PolarFormat::kCsv, PolarFormat::kExpedition, PolarFormat::kGrid, PolarFormat::kJson}) {
     EXPECT_EQ(Export(p, f), Export(testing::SyntheticVpp(), f)) << FormatName(f);
   }
 }
@@ -221,7 +225,9 @@ TEST(PolarFormats, TheFileNameOrTheOptionChoosesTheFormat) {
     FormatForOutput("b.json", "expedition");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "-o b.json: a expedition polar is written here, so the file name must end in .txt");
+    EXPECT_STREQ(
+        e.what(),
+        "-o b.json: a expedition polar is written here, so the file name must end in .txt");
   }
   EXPECT_THROW(FormatForOutput("b.pb", ""), InputError);
   EXPECT_THROW(FormatForOutput("b.csv", "excel"), InputError);

@@ -59,9 +59,9 @@ TEST(PolarGrid, RowsAtTenthsWithTheOptima) {
 // most f''h^2/8 = (1 + sin^2)/cos^2 x h^2/8 of it, 0.25 % for rows 5 deg
 // apart near 40 and 140 deg: the bound of the interpolated VMG.
 TEST(PolarGrid, InterpolationMeetsTheOptimaAndNeverBeatsThem) {
-  for (const SailingPolar& p : {SailingPolarOf(testing::SyntheticCertificate(), "cert.pb"),
-                                SailingPolarOf(testing::PublishedCertificate(), "feed.pb"),
-                                testing::SyntheticVpp()}) {
+  for (const SailingPolar& p :
+       {SailingPolarOf(testing::SyntheticCertificate(), "cert.pb"),
+        SailingPolarOf(testing::PublishedCertificate(), "feed.pb"), testing::SyntheticVpp()}) {
     const PolarGrid with = GridOf(p, {DefaultAngles(), true});
     const PolarGrid without = GridOf(p, {{52, 60, 75, 90, 110, 120, 135, 150, 165, 180}, false});
     double worst_miss = 0;

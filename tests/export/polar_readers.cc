@@ -32,7 +32,8 @@ std::vector<std::string> Lines(const std::string& text) {
   return lines;
 }
 
-ReadGrid ReadSeparated(const std::string& text, char separator, const std::string& corner, bool labels) {
+ReadGrid ReadSeparated(const std::string& text, char separator, const std::string& corner,
+                       bool labels) {
   ReadGrid grid;
   const std::vector<std::string> lines = Lines(text);
   if (lines.empty()) throw std::runtime_error("empty grid");
@@ -93,7 +94,8 @@ std::vector<ReadLine> ReadExpedition(const std::string& text) {
     if (f.size() % 2 != 1) throw std::runtime_error("odd count of pair fields: " + line);
     ReadLine read;
     read.tws = Number(f[0]);
-    for (size_t i = 1; i + 1 < f.size(); i += 2) read.pairs.emplace_back(Number(f[i]), Number(f[i + 1]));
+    for (size_t i = 1; i + 1 < f.size(); i += 2)
+      read.pairs.emplace_back(Number(f[i]), Number(f[i + 1]));
     out.push_back(read);
   }
   return out;

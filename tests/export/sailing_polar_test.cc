@@ -52,7 +52,8 @@ TEST(SailingPolar, VelocityPredictionFollowsTheSolvedSpeeds) {
       const double want = testing::SyntheticSpeedKt(tws, a);
       const SpeedSample s = w.Speed(Radians(a));
       EXPECT_EQ(s.basis, Basis::kData);
-      EXPECT_NEAR(MsToKnots(s.speed_ms), want, 0.005 * want + 0.002) << tws << " kt, " << a << " deg";
+      EXPECT_NEAR(MsToKnots(s.speed_ms), want, 0.005 * want + 0.002)
+          << tws << " kt, " << a << " deg";
     }
   }
   // Sails by configuration name: the genoa to windward, the spinnaker to leeward.
@@ -147,7 +148,8 @@ TEST(SailingPolar, PublishedCertificateUsesItsPoints) {
     for (const auto& row : t.straight_line()) {
       if (row.twa_deg() > t.gybe_angle_deg(i) + 0.1) {
         ++expected;
-        EXPECT_NEAR(MsToKnots(w.Speed(Radians(row.twa_deg())).speed_ms), 3600 / row.s_per_nm(i), 1e-9);
+        EXPECT_NEAR(MsToKnots(w.Speed(Radians(row.twa_deg())).speed_ms), 3600 / row.s_per_nm(i),
+                    1e-9);
       }
     }
     EXPECT_EQ(w.points().size(), expected) << t.wind_speed_kt(i);
@@ -162,7 +164,9 @@ TEST(SailingPolar, BadPolarsAreRefusedWithWhereAndWhat) {
     SailingPolarOf(polar, testing::Rules(), "boat/polar.pb");
     FAIL() << "accepted a negative speed";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("boat/polar.pb: 10 kt: boat speed -1.94"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("boat/polar.pb: 10 kt: boat speed -1.94"),
+              std::string::npos)
+        << e.what();
   }
   orc::v1::Certificate c = testing::PublishedCertificate();
   c.mutable_allowances()->set_beat_angle_deg(2, std::nan(""));
@@ -179,13 +183,16 @@ TEST(SailingPolar, ReadsEveryKindOfFileAndRefusesOthers) {
   c.mutable_provenance()->set_schema("orc.v1.Certificate");
   c.mutable_provenance()->set_schema_major(1);
   io::WriteStage(dir + "/cert.json", c);
-  EXPECT_EQ(ReadSailingPolar(dir + "/polar.pb", testing::Rules()).source, PolarSource::kVelocityPrediction);
-  EXPECT_EQ(ReadSailingPolar(dir + "/cert.json", testing::Rules()).source, PolarSource::kCertificate);
+  EXPECT_EQ(ReadSailingPolar(dir + "/polar.pb", testing::Rules()).source,
+            PolarSource::kVelocityPrediction);
+  EXPECT_EQ(ReadSailingPolar(dir + "/cert.json", testing::Rules()).source,
+            PolarSource::kCertificate);
   try {
     ReadSailingPolar(testing::FixturePath("rating/cr10_rating_hull.txtpb"), testing::Rules());
     FAIL() << "read a file of hull quantities as a polar";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("cert.pb (orc.v1.Certificate)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cert.pb (orc.v1.Certificate)"), std::string::npos)
+        << e.what();
   }
 }
 

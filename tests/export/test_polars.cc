@@ -18,8 +18,8 @@ polars::SailingPolar SyntheticVpp() {
 
 orc::v1::Certificate SyntheticCertificate() {
   std::vector<std::string> warnings;
-  const orc::v1::Rated rated =
-      rating::RunDaNmp({}, SyntheticCruiserRacer(), SyntheticPolar(), Rules(), "polar.pb", &warnings);
+  const orc::v1::Rated rated = rating::RunDaNmp({}, SyntheticCruiserRacer(), SyntheticPolar(),
+                                                Rules(), "polar.pb", &warnings);
   certificate::CertifyInput in;
   in.yacht_name = "Synthetic \"Test\"";
   in.sail_no = "GER 4711";

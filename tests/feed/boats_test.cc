@@ -46,7 +46,9 @@ Pipeline RunPipeline(const std::string& folder) {
   const lpp::SailAreas areas = rig::InventoryAreasOf(p.boat, Rules().rules.rig());
   const lpp::LppInputs inputs = lpp::InputsFromBoat(p.boat, areas, boat_path, Rules().rules.lpp());
   p.lpp = lpp::RunLpp(hull, "boat.off", inputs, lpp::LppOptions(), Rules().rules.lpp()).lpp;
-  p.rig = rig::RunRiganal(rig::RiganalOptions(), p.boat, rig::HullInputsFromLpp(p.lpp), Rules().rules.rig()).rig;
+  p.rig = rig::RunRiganal(rig::RiganalOptions(), p.boat, rig::HullInputsFromLpp(p.lpp),
+                          Rules().rules.rig())
+              .rig;
   p.published = io::ReadStage<orc::v1::Certificate>(folder + "/published.pb");
   return p;
 }
@@ -67,9 +69,10 @@ void ExpectMatchesCertificate(const Pipeline& p, const std::string& ref) {
   EXPECT_NEAR(p.lpp.hull().bmax_m(), d.max_beam_m(), 2e-4);
   EXPECT_NEAR(p.lpp.measurement_trim().tmax_m(), d.draft_m(), 2e-4);
   EXPECT_NEAR(p.lpp.sailing_trim().lengths().imsl_m(), d.imsl_m(), 0.01 * d.imsl_m());
-  EXPECT_NEAR(p.lpp.measurement_trim().displacement_kg(), d.displacement_kg(), 0.01 * d.displacement_kg());
-  const double wss =
-      p.lpp.sailing_trim().wetted_area_canoe_m2() + p.lpp.sailing_trim().wetted_area_appendages_m2();
+  EXPECT_NEAR(p.lpp.measurement_trim().displacement_kg(), d.displacement_kg(),
+              0.01 * d.displacement_kg());
+  const double wss = p.lpp.sailing_trim().wetted_area_canoe_m2() +
+                     p.lpp.sailing_trim().wetted_area_appendages_m2();
   EXPECT_NEAR(wss, d.wetted_surface_m2(), 0.03 * d.wetted_surface_m2());
   const auto& rated = p.rig.rated_areas();
   EXPECT_NEAR(rated.main_measured_m2(), d.area_main_m2(), 0.02 * d.area_main_m2());
@@ -84,7 +87,8 @@ void ExpectMatchesCertificate(const Pipeline& p, const std::string& ref) {
   if (!id.division().empty() && id.division() != " ") {
     EXPECT_EQ(divisions[p.boat.identity().division()], id.division());
   }
-  EXPECT_EQ(p.boat.identity().certificate_type() == orc::v1::CERTIFICATE_TYPE_CLUB, id.cert_type() == "CLUB");
+  EXPECT_EQ(p.boat.identity().certificate_type() == orc::v1::CERTIFICATE_TYPE_CLUB,
+            id.cert_type() == "CLUB");
   // The stability of the type, or of the published stability index: the
   // fit stops within 2 degrees on lpp's 5 degree curve; the stage's 2 degree
   // curve may place the LPS up to 2 degrees away from that.
@@ -124,11 +128,13 @@ TEST(Boats, FolderHoldsTheBoatFilesAndThePublishedCertificate) {
     EXPECT_TRUE(fs::exists(folder + "/" + name)) << name;
   }
   const std::string text = ReadFileBytes(folder + "/boat.txtpb");
-  EXPECT_NE(text.find("derived from ORC certificate RefNo 04140004VE8 of fin-excerpt.json (line 2)"),
-            std::string::npos);
+  EXPECT_NE(
+      text.find("derived from ORC certificate RefNo 04140004VE8 of fin-excerpt.json (line 2)"),
+      std::string::npos);
   EXPECT_NE(text.find("derived_from {"), std::string::npos);
   // The certificate as orcfeed import writes it.
-  const orc::v1::Certificate published = io::ReadStage<orc::v1::Certificate>(folder + "/published.pb");
+  const orc::v1::Certificate published =
+      io::ReadStage<orc::v1::Certificate>(folder + "/published.pb");
   EXPECT_EQ(published.source(), orc::v1::CERTIFICATE_SOURCE_ORC_FEED);
   EXPECT_EQ(published.provenance().tool(), "orcfeed");
   EXPECT_EQ(published.identity().yacht_name(), "Satusaari");
@@ -148,7 +154,8 @@ TEST(Boats, FolderHoldsTheBoatFilesAndThePublishedCertificate) {
 TEST(Boats, WritingTheSameFleetAgainChangesNoFile) {
   const Made& m = FixtureBoats();
   std::map<std::string, fs::file_time_type> before;
-  for (const auto& e : fs::recursive_directory_iterator(m.fleet)) before[e.path()] = e.last_write_time();
+  for (const auto& e : fs::recursive_directory_iterator(m.fleet))
+    before[e.path()] = e.last_write_time();
   WriteFleet(m.result, m.fleet);
   for (const auto& e : fs::recursive_directory_iterator(m.fleet)) {
     EXPECT_EQ(e.last_write_time(), before.at(e.path())) << e.path();
@@ -158,8 +165,8 @@ TEST(Boats, WritingTheSameFleetAgainChangesNoFile) {
 TEST(Boats, SameBytesWhateverTheNumberOfJobs) {
   BoatsOptions two;
   two.jobs = 2;
-  const BoatsResult r =
-      RunBoats({FixturePath("feed/fin-excerpt.json")}, two, Rules(), orc::testing::TempDir("boats-jobs"));
+  const BoatsResult r = RunBoats({FixturePath("feed/fin-excerpt.json")}, two, Rules(),
+                                 orc::testing::TempDir("boats-jobs"));
   const Made& m = FixtureBoats();
   ASSERT_EQ(r.boats.size(), m.result.boats.size());
   for (size_t i = 0; i < r.boats.size(); ++i) {
@@ -178,7 +185,7 @@ TEST(Boats, UnrepresentableCertificatesAreListedNeverHalfWritten) {
     ASSERT_NE(at, std::string::npos) << from;
     json.replace(at, from.size(), to);
   };
-  replace("\"MB\":3.44", "\"MB\":6.9");      // 04140004VE8: 65 % of LOA
+  replace("\"MB\":3.44", "\"MB\":6.9");         // 04140004VE8: 65 % of LOA
   replace("\"Draft\":1.685", "\"Draft\":0.4");  // 04140004WH2: a centreboarder
   const std::string dir = orc::testing::TempDir("boats-odd");
   std::ofstream(dir + "/odd.json") << json;
@@ -188,11 +195,14 @@ TEST(Boats, UnrepresentableCertificatesAreListedNeverHalfWritten) {
   EXPECT_TRUE(r.boats.empty());
   std::string listed;
   for (const auto& b : r.left_out) listed += b.Describe() + "\n";
-  EXPECT_NE(listed.find("RefNo 04140004VE8: cannot be represented: beam 6.9 m is 65 % of LOA: a multihull"),
+  EXPECT_NE(listed.find(
+                "RefNo 04140004VE8: cannot be represented: beam 6.9 m is 65 % of LOA: a multihull"),
             std::string::npos)
       << listed;
-  EXPECT_NE(listed.find("RefNo 04140004WH2: cannot be represented: draft 0.4 m"), std::string::npos) << listed;
-  EXPECT_NE(listed.find("RefNo NOSUCHREF: no certificate of this RefNo in the feeds"), std::string::npos)
+  EXPECT_NE(listed.find("RefNo 04140004WH2: cannot be represented: draft 0.4 m"), std::string::npos)
+      << listed;
+  EXPECT_NE(listed.find("RefNo NOSUCHREF: no certificate of this RefNo in the feeds"),
+            std::string::npos)
       << listed;
   WriteFleet(r, dir + "/fleet");
   EXPECT_FALSE(fs::exists(dir + "/fleet/04140004VE8"));
@@ -220,7 +230,8 @@ TEST(Boats, SharedFeedSampleMatchesThroughLppAndRiganal) {
     for (const auto& b : r.left_out) left += b.Describe() + "\n";
     ASSERT_EQ(r.boats.size(), refs.size()) << left;
     WriteFleet(r, fleet);
-    for (const std::string& ref : refs) ExpectMatchesCertificate(RunPipeline(fleet + "/" + ref), ref);
+    for (const std::string& ref : refs)
+      ExpectMatchesCertificate(RunPipeline(fleet + "/" + ref), ref);
   }
 }
 

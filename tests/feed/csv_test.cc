@@ -8,8 +8,9 @@ namespace orc::feed {
 namespace {
 
 TEST(Csv, QuotesCommasAndLineEnds) {
-  auto rows = ParseCsv("\xEF\xBB\xBFNAT,NAME,TYPE\r\nNOR,\"ELVSTR\xC3\x98M 10,5\",\"a \"\"b\"\"\"\n\nFIN,,x",
-                       "t.csv");
+  auto rows = ParseCsv(
+      "\xEF\xBB\xBFNAT,NAME,TYPE\r\nNOR,\"ELVSTR\xC3\x98M 10,5\",\"a \"\"b\"\"\"\n\nFIN,,x",
+      "t.csv");
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[0].fields, (std::vector<std::string>{"NAT", "NAME", "TYPE"}));
   EXPECT_EQ(rows[1].fields[1], "ELVSTR\xC3\x98M 10,5");

@@ -64,8 +64,7 @@ TEST(FeedAgreement, EveryFileEveryFieldWithinRounding) {
               << " certificates\n"
               << agreement.Table();
   }
-  std::cout << "all files (FIN counted in both forms): " << all.certificates()
-            << " certificates\n"
+  std::cout << "all files (FIN counted in both forms): " << all.certificates() << " certificates\n"
             << all.Table();
   ASSERT_EQ(all.fields().size(), 25u);
   for (const auto& f : all.fields()) {

@@ -113,15 +113,16 @@ TEST(FeedReader, MalformedValuesAreNamed) {
     RunImport({path}, rules::DefaultRules());
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("m.json:1: record RefNo A1: field"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("m.json:1: record RefNo A1: field"), std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find("and 2 more bad records"), std::string::npos) << e.what();
   }
 }
 
 TEST(Import, DuplicateRefNoKeepsTheFirst) {
-  const ImportResult result = RunImport(
-      {FixturePath("feed/fin-excerpt.json"), FixturePath("feed/fin-excerpt.csv")},
-      rules::DefaultRules());
+  const ImportResult result =
+      RunImport({FixturePath("feed/fin-excerpt.json"), FixturePath("feed/fin-excerpt.csv")},
+                rules::DefaultRules());
   EXPECT_EQ(result.certificates.size(), 2u);
   ASSERT_EQ(result.bad.size(), 4u);  // one bad record in each file, two duplicates
   int duplicates = 0;

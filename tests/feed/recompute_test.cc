@@ -26,12 +26,31 @@ CertificateComparison First(const RecomputeOptions& options = {}) {
 TEST(Recompute, FieldsInTheIssueOrder) {
   std::vector<std::string> names;
   for (const auto& f : First().fields) names.push_back(f.field);
-  const std::vector<std::string> expected = {
-      "WL", "OC", "APHD", "APHT", "ILCWA", "TMF_Inshore", "OSN", "TMF_Offshore", "Pred_Up_TOD",
-      "Pred_Up_TOT", "Pred_Down_TOD", "Pred_Down_TOT", "TND_Offshore_Low", "TN_Offshore_Low",
-      "TND_Offshore_Medium", "TN_Offshore_Medium", "TND_Offshore_High", "TN_Offshore_High",
-      "TND_Inshore_Low", "TN_Inshore_Low", "TND_Inshore_Medium", "TN_Inshore_Medium",
-      "TND_Inshore_High", "TN_Inshore_High", "CDL"};
+  const std::vector<std::string> expected = {"WL",
+                                             "OC",
+                                             "APHD",
+                                             "APHT",
+                                             "ILCWA",
+                                             "TMF_Inshore",
+                                             "OSN",
+                                             "TMF_Offshore",
+                                             "Pred_Up_TOD",
+                                             "Pred_Up_TOT",
+                                             "Pred_Down_TOD",
+                                             "Pred_Down_TOT",
+                                             "TND_Offshore_Low",
+                                             "TN_Offshore_Low",
+                                             "TND_Offshore_Medium",
+                                             "TN_Offshore_Medium",
+                                             "TND_Offshore_High",
+                                             "TN_Offshore_High",
+                                             "TND_Inshore_Low",
+                                             "TN_Inshore_Low",
+                                             "TND_Inshore_Medium",
+                                             "TN_Inshore_Medium",
+                                             "TND_Inshore_High",
+                                             "TN_Inshore_High",
+                                             "CDL"};
   EXPECT_EQ(names, expected);
 }
 
@@ -58,9 +77,10 @@ TEST(Recompute, JsonLineFormat) {
   c.ref_no = "X\"1";
   c.fields.push_back({"WL", true, {1, 2.5}, {1.25, 2}, {0.1, 0.1}});
   c.fields.push_back({"CDL", false, {8.721}, {8.72134}, {0.001}});
-  EXPECT_EQ(ComparisonJson(c),
-            "{\"RefNo\":\"X\\\"1\",\"values\":{\"WL\":{\"published\":[1,2.5],\"computed\":[1.25,2]},"
-            "\"CDL\":{\"published\":8.721,\"computed\":8.72134}}}");
+  EXPECT_EQ(
+      ComparisonJson(c),
+      "{\"RefNo\":\"X\\\"1\",\"values\":{\"WL\":{\"published\":[1,2.5],\"computed\":[1.25,2]},"
+      "\"CDL\":{\"published\":8.721,\"computed\":8.72134}}}");
 }
 
 TEST(Recompute, CrRebuildIsOptional) {

@@ -46,7 +46,8 @@ orc::v1::Certificate Computed(orc::v1::Certificate c, double time, double gph) {
   return c;
 }
 
-FleetRun MakeRun(const std::vector<orc::v1::Certificate>& computed, const std::vector<orc::v1::Certificate>& published) {
+FleetRun MakeRun(const std::vector<orc::v1::Certificate>& computed,
+                 const std::vector<orc::v1::Certificate>& published) {
   FleetRun run;
   run.out_dir = "out";
   for (size_t i = 0; i < published.size(); ++i) {
@@ -88,7 +89,7 @@ TEST(Stats, QuantilesAndTheWorst) {
 TEST(Svg, HistogramCountsEveryValueAndMarksTheClipped) {
   std::vector<double> v;
   for (int i = 0; i < 100; ++i) v.push_back(i * 0.01);  // 0 .. 0.99
-  v.push_back(50);                                     // a wild one
+  v.push_back(50);                                      // a wild one
   HistogramSpec spec{"title <x>", "x, %", 10, 0.01};
   const std::string svg = HistogramSvg(v, spec);
   EXPECT_EQ(svg.rfind("<svg", 0), 0u);
@@ -96,7 +97,8 @@ TEST(Svg, HistogramCountsEveryValueAndMarksTheClipped) {
   EXPECT_NE(svg.find("1 beyond"), std::string::npos);
   int counted = 0;
   const std::regex bar(": ([0-9]+)</title></rect>");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), bar); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), bar); it != std::sregex_iterator();
+       ++it) {
     counted += std::stoi((*it)[1]);
   }
   EXPECT_EQ(counted, 101);
@@ -110,7 +112,8 @@ TEST(Svg, ScatterHasEveryPointAndTheIdentityLine) {
   EXPECT_NE(svg.find("<title>b &amp; c</title>"), std::string::npos);
   EXPECT_NE(svg.find("stroke-dasharray"), std::string::npos);
   size_t circles = 0;
-  for (size_t at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1)) ++circles;
+  for (size_t at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1))
+    ++circles;
   EXPECT_EQ(circles, 2u);
 }
 
@@ -126,7 +129,8 @@ TEST(Report, ComputedAgainstPublished) {
   ASSERT_EQ(published.size(), 2u);
   // Boat 1: allowances 2 % shorter (speeds +2.0408 %), GPH 1 % higher; boat
   // 2: allowances 1 % longer (speeds -0.9901 %), GPH unchanged.
-  const FleetRun run = MakeRun({Computed(published[0], 0.98, 1.01), Computed(published[1], 1.01, 1.0)}, published);
+  const FleetRun run =
+      MakeRun({Computed(published[0], 0.98, 1.01), Computed(published[1], 1.01, 1.0)}, published);
   const FleetReport r = BuildReport(run);
   EXPECT_EQ(r.computed, 2);
   EXPECT_EQ(r.compared, 2);
@@ -151,7 +155,8 @@ TEST(Report, ComputedAgainstPublished) {
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
   EXPECT_GE(std::count(html.begin(), html.end(), 'g') > 0, true);
   size_t svgs = 0;
-  for (size_t at = html.find("<svg"); at != std::string::npos; at = html.find("<svg", at + 1)) ++svgs;
+  for (size_t at = html.find("<svg"); at != std::string::npos; at = html.find("<svg", at + 1))
+    ++svgs;
   EXPECT_EQ(svgs, Quantities().size() + 2);  // a histogram each, speeds, the GPH scatter
   EXPECT_NE(html.find("Satusaari"), std::string::npos);
   EXPECT_EQ(html, ReportHtml(BuildReport(run)));
@@ -206,7 +211,8 @@ TEST(FleetRunTest, ReadsTheFoldersOfARun) {
 
 TEST(Diff, TheSameRunChangesNothing) {
   const auto published = Published();
-  const FleetRun a = MakeRun({Computed(published[0], 1, 1), Computed(published[1], 1, 1)}, published);
+  const FleetRun a =
+      MakeRun({Computed(published[0], 1, 1), Computed(published[1], 1, 1)}, published);
   const FleetDiff d = BuildDiff(a, a);
   EXPECT_EQ(d.in_both, 2);
   EXPECT_EQ(d.changed, 0);
@@ -218,8 +224,10 @@ TEST(Diff, TheSameRunChangesNothing) {
 TEST(Diff, ChangesRanksAndTheLargestSpeedChange) {
   auto published = Published();
   for (auto& c : published) c.mutable_identity()->set_division("C");  // one division
-  const FleetRun a = MakeRun({Computed(published[0], 1, 1), Computed(published[1], 1, 1)}, published);
-  const double gph0 = published[0].scoring().gph_s_per_nm(), gph1 = published[1].scoring().gph_s_per_nm();
+  const FleetRun a =
+      MakeRun({Computed(published[0], 1, 1), Computed(published[1], 1, 1)}, published);
+  const double gph0 = published[0].scoring().gph_s_per_nm(),
+               gph1 = published[1].scoring().gph_s_per_nm();
   ASSERT_NE(gph0, gph1);
   // B: the first boat's GPH moved past the second's, one cell of its table
   // 5 % slower (allowance 5 % longer at 12 kt, 90 degrees).
@@ -245,7 +253,8 @@ TEST(Diff, ChangesRanksAndTheLargestSpeedChange) {
 
 TEST(Diff, BoatsInOneRunOnly) {
   const auto published = Published();
-  const FleetRun a = MakeRun({Computed(published[0], 1, 1), Computed(published[1], 1, 1)}, published);
+  const FleetRun a =
+      MakeRun({Computed(published[0], 1, 1), Computed(published[1], 1, 1)}, published);
   const FleetRun b = MakeRun({Computed(published[0], 1, 1)}, published);
   const FleetDiff d = BuildDiff(a, b);
   EXPECT_EQ(d.in_both, 1);

@@ -56,7 +56,8 @@ TEST(RatingSensitivity, TheSignsADesignerExpects) {
   // A variant the pipeline refuses is a row with the stage and its message, last.
   EXPECT_FALSE(r.rows.back().ok);
   EXPECT_EQ(r.rows.back().failure.rfind("lpp.pb: ", 0), 0u) << r.rows.back().failure;
-  EXPECT_NE(r.rows.back().failure.find("crew.crew_weight_kg"), std::string::npos) << r.rows.back().failure;
+  EXPECT_NE(r.rows.back().failure.find("crew.crew_weight_kg"), std::string::npos)
+      << r.rows.back().failure;
   for (double base : r.base) EXPECT_GT(base, 400);
   const SensitivityRow& p = RowOf(r, "P");
   const SensitivityRow& crew = RowOf(r, "crew");
@@ -102,7 +103,8 @@ TEST(RatingSensitivity, TheSignsADesignerExpects) {
   // is whatever lpp made of sb8's boat file).
   bool refused_row = false;
   for (std::string_view line : SplitLines(csv)) {
-    refused_row |= line.rfind("crew,kg,", 0) == 0 && line.find(",6000,failed: lpp.pb:") != std::string::npos;
+    refused_row |=
+        line.rfind("crew,kg,", 0) == 0 && line.find(",6000,failed: lpp.pb:") != std::string::npos;
   }
   EXPECT_TRUE(refused_row) << csv;
   EXPECT_NE(html.find("failed: lpp.pb:"), std::string::npos);
@@ -120,14 +122,16 @@ TEST(RatingSensitivity, BadFoldersAndBaseFailuresSayWhy) {
   }
   // A boat the pipeline refuses: the base run's failure, with its stage.
   const std::string broken = testing::TempDir("broken-boat");
-  fs::copy_file(std::string(ORC_SOURCE_DIR) + "/pipelines/sample-fleet/sb8/boat.off", broken + "/boat.off");
+  fs::copy_file(std::string(ORC_SOURCE_DIR) + "/pipelines/sample-fleet/sb8/boat.off",
+                broken + "/boat.off");
   std::ofstream(broken + "/boat.txtpb") << "identity { name: \"Broken\" }\n";
   o.boat_dir = broken;
   try {
     RunSensitivity(o);
     FAIL() << "ran a broken boat";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("has no certificate: lpp.pb:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("has no certificate: lpp.pb:"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -26,7 +26,8 @@ std::string SampleDir(const std::string& name) {
 BaseBoat Base(const std::string& name) {
   BaseBoat b;
   const std::string dir = SampleDir(name);
-  EXPECT_TRUE(google::protobuf::TextFormat::ParseFromString(ReadFileBytes(dir + "boat.txtpb"), &b.raw));
+  EXPECT_TRUE(
+      google::protobuf::TextFormat::ParseFromString(ReadFileBytes(dir + "boat.txtpb"), &b.raw));
   b.defaulted = testing::SampleBoatStages(name).boat;
   b.off_bytes = ReadFileBytes(dir + "boat.off");
   b.off_name = dir + "boat.off";
@@ -41,7 +42,8 @@ orc::v1::Lpp LppOf(const Variant& v) {
   const orc::v1::Hull hull = offsets::ParseOffsetFile(v.off_bytes, "variant/boat.off", &warnings);
   orc::v1::Boat boat = v.boat;
   boat::ApplyBoatDefaults(rules.rig(), &boat);
-  const lpp::LppInputs in = lpp::InputsFromBoat(boat, rig::InventoryAreasOf(boat, rules.rig()), "variant", rules.lpp());
+  const lpp::LppInputs in =
+      lpp::InputsFromBoat(boat, rig::InventoryAreasOf(boat, rules.rig()), "variant", rules.lpp());
   return lpp::RunLpp(hull, "variant/boat.off", in, lpp::LppOptions{}, rules.lpp()).lpp;
 }
 
@@ -70,8 +72,10 @@ TEST(Variation, RefusesWhatIsNotAChange) {
   }
   const BaseBoat base = Base("sb8");
   EXPECT_THROW(MakeVariant(ParseVariation("P=-100%"), base), InputError);
-  EXPECT_THROW(MakeVariant(ParseVariation("draft=-2"), base), InputError);  // more than half the keel
-  EXPECT_THROW(MakeVariant(ParseVariation("SPL=0.1"), base), InputError);   // no pole on an asymmetric-only boat
+  EXPECT_THROW(MakeVariant(ParseVariation("draft=-2"), base),
+               InputError);  // more than half the keel
+  EXPECT_THROW(MakeVariant(ParseVariation("SPL=0.1"), base),
+               InputError);  // no pole on an asymmetric-only boat
 }
 
 TEST(Variation, RigAndSailsChangeOnlyWhatIsAsked) {
@@ -112,9 +116,11 @@ TEST(Variation, DisplacementThroughFreeboardsAndInclining) {
   EXPECT_LT(v.boat.afloat().ffm_m(), base.raw.afloat().ffm_m());
   EXPECT_NEAR(base.raw.afloat().ffm_m() - v.boat.afloat().ffm_m(),
               base.raw.afloat().fam_m() - v.boat.afloat().fam_m(), 1e-12);
-  EXPECT_LT(v.boat.afloat().inclining().readings(0).heel_deg(), base.raw.afloat().inclining().readings(0).heel_deg());
+  EXPECT_LT(v.boat.afloat().inclining().readings(0).heel_deg(),
+            base.raw.afloat().inclining().readings(0).heel_deg());
   const orc::v1::Lpp lpp = LppOf(v);
-  const double gained = *MeasuredByLpp("displacement", lpp) - *MeasuredByLpp("displacement", base.lpp);
+  const double gained =
+      *MeasuredByLpp("displacement", lpp) - *MeasuredByLpp("displacement", base.lpp);
   EXPECT_NEAR(gained, 50, 1.0);
   EXPECT_NEAR(lpp.inputs().inclining_gm_m(), base.lpp.inputs().inclining_gm_m(),
               0.005 * base.lpp.inputs().inclining_gm_m());
@@ -128,7 +134,8 @@ TEST(Variation, DraftThroughTheKeel) {
     const Variant v = MakeVariant(ParseVariation("draft=0.05"), base);
     EXPECT_NE(v.off_bytes, base.off_bytes);
     const orc::v1::Lpp lpp = LppOf(v);
-    EXPECT_NEAR(lpp.measurement_trim().tmax_m() - base.lpp.measurement_trim().tmax_m(), 0.05, 0.001) << name;
+    EXPECT_NEAR(lpp.measurement_trim().tmax_m() - base.lpp.measurement_trim().tmax_m(), 0.05, 0.001)
+        << name;
     EXPECT_NEAR(lpp.measurement_trim().tc_m(), base.lpp.measurement_trim().tc_m(), 1e-4) << name;
     EXPECT_EQ(v.boat.SerializeAsString(), base.raw.SerializeAsString());
   }

@@ -111,15 +111,17 @@ Hull BoxHull(const BoxSpec& b) {
     }
   }
   std::sort(xs.begin(), xs.end());
-  xs.erase(std::unique(xs.begin(), xs.end(), [](double a, double c) { return std::fabs(a - c) < 1e-9; }),
-           xs.end());
+  xs.erase(
+      std::unique(xs.begin(), xs.end(), [](double a, double c) { return std::fabs(a - c) < 1e-9; }),
+      xs.end());
   const double bottom = -b.draft, sheer = b.depth - b.draft;
   for (double x : xs) {
     Station* s = hull.add_stations();
     s->set_x_m(x);
     const bool keel = b.keel_span > 0 && x >= b.keel_x0 - 1e-9 && x <= b.keel_x1 + 1e-9;
     const bool bulb_only = b.keel_span > 0 && b.bulb_overhang > 0 && !keel &&
-                           x >= b.keel_x0 - b.bulb_overhang - 1e-9 && x <= b.keel_x1 + b.bulb_overhang + 1e-9;
+                           x >= b.keel_x0 - b.bulb_overhang - 1e-9 &&
+                           x <= b.keel_x1 + b.bulb_overhang + 1e-9;
     const bool rudder = b.rudder_span > 0 && x >= b.rudder_x0 - 1e-9 && x <= b.rudder_x1 + 1e-9;
     double root_y = 0;
     if (keel) {
@@ -128,8 +130,9 @@ Hull BoxHull(const BoxSpec& b) {
       const double tip = bottom - b.keel_span;
       double fin_from = tip;  // where the fin's flat sides start
       Add(s, 0, tip);
-      const double r = b.bulb_overhang > 0 ? b.bulb_radius
-                                           : b.bulb_radius * std::sqrt(std::max(0.0, 4.0 * xi * (1.0 - xi)));
+      const double r = b.bulb_overhang > 0
+                           ? b.bulb_radius
+                           : b.bulb_radius * std::sqrt(std::max(0.0, 4.0 * xi * (1.0 - xi)));
       if (r > t) {
         // Half circle of radius r centred r above the tip, up to the fin.
         const double zc = tip + r, top = std::asin(t / r);
@@ -143,7 +146,8 @@ Hull BoxHull(const BoxSpec& b) {
         Add(s, b.winglet_span, tip + b.winglet_thickness);
         fin_from = tip + b.winglet_thickness;
       }
-      for (int k = 0; k < b.keel_points; ++k) Add(s, t, fin_from + (bottom - fin_from) * k / (b.keel_points - 1));
+      for (int k = 0; k < b.keel_points; ++k)
+        Add(s, t, fin_from + (bottom - fin_from) * k / (b.keel_points - 1));
       root_y = t;
     } else if (bulb_only) {
       // The bulb ahead of or behind the fin, severed from the hull by a gap;
@@ -173,7 +177,8 @@ Hull BoxHull(const BoxSpec& b) {
       const double y = root_y + (0.5 * b.beam - root_y) * k / b.bottom_points;
       Add(s, y, bottom);
     }
-    for (int k = 1; k <= b.side_points; ++k) Add(s, 0.5 * b.beam, bottom + (sheer - bottom) * k / b.side_points);
+    for (int k = 1; k <= b.side_points; ++k)
+      Add(s, 0.5 * b.beam, bottom + (sheer - bottom) * k / b.side_points);
     Finish(&hull, s);
   }
   hull.mutable_header()->set_nst(hull.stations_size());

@@ -71,7 +71,7 @@ struct BoxSpec {
   // A bulb of circular section at the fin's tip, its radius bulb_radius at
   // mid-chord tapering as sqrt(4 xi (1 - xi)) to the edges (0: none).
   double bulb_radius = 0;
-  int bulb_points = 12;          // round the half circle
+  int bulb_points = 12;  // round the half circle
   // The bulb reaching this far ahead of and behind the fin, at constant
   // radius bulb_radius there, below a poke-through (0: as long as the fin).
   double bulb_overhang = 0;

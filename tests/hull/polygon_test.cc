@@ -65,7 +65,8 @@ TEST(ImmersedMoments, DryAndFullyWet) {
 
 TEST(ImmersedMoments, NonConvexSectionTwoWaterlines) {
   // A U with two arms piercing the waterline: chord is the sum of both.
-  const std::vector<Point2> u{{-2, -1}, {2, -1}, {2, 1}, {1, 1}, {1, -0.5}, {-1, -0.5}, {-1, 1}, {-2, 1}};
+  const std::vector<Point2> u{{-2, -1},  {2, -1},    {2, 1},  {1, 1},
+                              {1, -0.5}, {-1, -0.5}, {-1, 1}, {-2, 1}};
   const SectionMoments m = ImmersedMoments(u, SectionFrame(Waterplane::Level(0), 0), false, 0);
   EXPECT_NEAR(m.chord, 2.0, 1e-12);
   EXPECT_NEAR(m.area, 4.0 * 0.5 + 2.0 * 0.5, 1e-12);

@@ -47,10 +47,12 @@ TEST(Stripping, FinKeelAndRudderLeaveTheBoxAsCanoeBody) {
   EXPECT_NEAR(canoe.max_depth, b.draft, 1e-9);
   // Keel: span x parabolic thickness integrated over the chord, 2/3 t c s.
   const Immersion keel = ImmerseBody(g, BodyOf(g, BodyKind::kKeel), Waterplane::Level(0), {});
-  EXPECT_NEAR(keel.volume, 2.0 / 3.0 * b.keel_thickness * (b.keel_x1 - b.keel_x0) * b.keel_span, 1e-9);
+  EXPECT_NEAR(keel.volume, 2.0 / 3.0 * b.keel_thickness * (b.keel_x1 - b.keel_x0) * b.keel_span,
+              1e-9);
   EXPECT_NEAR(keel.max_depth, b.draft + b.keel_span, 1e-9);
   const Immersion rudder = ImmerseBody(g, BodyOf(g, BodyKind::kRudder), Waterplane::Level(0), {});
-  EXPECT_NEAR(rudder.volume, b.rudder_thickness * b.rudder_span * (b.rudder_x1 - b.rudder_x0), 1e-9);
+  EXPECT_NEAR(rudder.volume, b.rudder_thickness * b.rudder_span * (b.rudder_x1 - b.rudder_x0),
+              1e-9);
 }
 
 // The naming step alone: the aftmost body centred in the aft
@@ -210,8 +212,9 @@ TEST(Stripping, PortAndStarboardStationsPairUp) {
   EXPECT_NEAR(g.stations[4].sheer_starboard.y, 0.5 * b.beam, 1e-12);
   EXPECT_NEAR(g.bmax_m, b.beam, 1e-12);
   // Its section is 0.1 m narrower on one side.
-  const SectionMoments m = ImmersedMoments(g.stations[4].pieces[0].contour,
-                                           SectionFrame(Waterplane::Level(0), g.stations[4].x), false, 0);
+  const SectionMoments m =
+      ImmersedMoments(g.stations[4].pieces[0].contour,
+                      SectionFrame(Waterplane::Level(0), g.stations[4].x), false, 0);
   EXPECT_NEAR(m.area, (b.beam - 0.1) * b.draft, 1e-9);
 }
 

@@ -13,8 +13,9 @@ namespace orc::hydro {
 namespace {
 
 orc::v1::Boat Sample(const std::string& name) {
-  return boat::ReadBoat(std::string(ORC_SOURCE_DIR) + "/pipelines/sample-fleet/" + name + "/boat.txtpb",
-                        rules::DefaultRules().rules)
+  return boat::ReadBoat(
+             std::string(ORC_SOURCE_DIR) + "/pipelines/sample-fleet/" + name + "/boat.txtpb",
+             rules::DefaultRules().rules)
       .boat;
 }
 

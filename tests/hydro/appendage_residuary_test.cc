@@ -52,7 +52,7 @@ TEST(AppendageResiduary, BulbByChordRatio) {
   const double as_keel = kRhoG * 0.1 * 0.16 * a.Line(false, 0.4, 1.0, 20);
   const double as_bulb = kRhoG * 0.1 * 0.16 * a.Line(true, 0.4, 1.0, 20);
   EXPECT_NEAR(a.KeelRr(keel, 0.4, 20, kRhoG), 2 * as_keel, 1e-9);  // ratio 1.0: keel
-  keel[0].chord_m = 0.5;                                          // ratio 1.25: halfway
+  keel[0].chord_m = 0.5;                                           // ratio 1.25: halfway
   EXPECT_NEAR(a.KeelRr(keel, 0.4, 20, kRhoG), 0.5 * as_keel + 0.5 * as_bulb + as_keel, 1e-9);
   keel[0].chord_m = 0.6;  // ratio 1.5: bulb
   EXPECT_NEAR(a.KeelRr(keel, 0.4, 20, kRhoG), as_bulb + as_keel, 1e-9);
@@ -86,7 +86,7 @@ TEST(AppendageResiduary, LongKeelHasNoneOfItsOwn) {
     s.depth_m = 1.0;
     s.chord_m = 3.0;
   }
-  EXPECT_FALSE(a.IsLongKeel(keel, 9.45));  // 3.0 < 0.5 x 9.45
+  EXPECT_FALSE(a.IsLongKeel(keel, 9.45));          // 3.0 < 0.5 x 9.45
   EXPECT_EQ(a.KeelRr(keel, 0.4, 9.45, kRhoG), 0);  // chord > 0.15 LSM1: negligible
   keel[4].chord_m = 5.0;
   EXPECT_TRUE(a.IsLongKeel(keel, 9.45));

@@ -32,8 +32,10 @@ TEST_P(Fleet, ModelOfEveryRunIsSound) {
     const HydroParameters p = HydroParametersFrom(s.lpp, s.boat, s.rig, run);
     const HydroModel m(p, rules);
     const HullCondition& up = p.conditions.front();
-    const double weight = rules.hydro().viscous().water_density_kgm3() * units::kGravity * up.canoe_volume_m3;
-    SCOPED_TRACE(std::string(GetParam()) + (run.keel_canted ? " canted" : "") + (run.boards_down ? " boards down" : ""));
+    const double weight =
+        rules.hydro().viscous().water_density_kgm3() * units::kGravity * up.canoe_volume_m3;
+    SCOPED_TRACE(std::string(GetParam()) + (run.keel_canted ? " canted" : "") +
+                 (run.boards_down ? " boards down" : ""));
     // Canoe-body residuary resistance per weight at Fn 0.3, 0.4, 0.5 (LSM1):
     // within the range of the Delft series (0.1-1.5 %, 0.5-5 %, 2-15 %).
     const double bands[][3] = {{0.30, 0.001, 0.015}, {0.40, 0.005, 0.05}, {0.50, 0.02, 0.15}};

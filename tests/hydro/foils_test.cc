@@ -41,7 +41,8 @@ TEST(Foils, FlyingClOfEq319) {
   const auto foils = testing::SysserLikeWithFoil().foils;
   const double cl = FlyingCl(foils, 9840 * 9.81, 1e5, units::Radians(10));
   EXPECT_NEAR(cl, 9840 * 9.81 / (1e5 * 1.2 * std::cos(units::Radians(10))), 1e-12);
-  EXPECT_NEAR(FoilLoads(foils, cl, 1e5, units::Radians(10), FoilRules()).vertical_force_n, 9840 * 9.81, 1e-6);
+  EXPECT_NEAR(FoilLoads(foils, cl, 1e5, units::Radians(10), FoilRules()).vertical_force_n,
+              9840 * 9.81, 1e-6);
   EXPECT_EQ(FlyingCl({}, 1, 1, 0), std::numeric_limits<double>::infinity());
 }
 
@@ -52,7 +53,8 @@ TEST(Foils, TakeoffSpeedOfEq318) {
   const double a_xfoil = 1.2 * std::cos(units::Radians(20));
   EXPECT_NEAR(TakeoffSpeed(foils, 9840 * 9.81, 1025, FoilRules()),
               std::sqrt(9840 * 9.81 / (0.5 * 1025 * 0.9 * a_xfoil)), 1e-12);
-  EXPECT_EQ(TakeoffSpeed({}, 9840 * 9.81, 1025, FoilRules()), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(TakeoffSpeed({}, 9840 * 9.81, 1025, FoilRules()),
+            std::numeric_limits<double>::infinity());
 }
 
 }  // namespace

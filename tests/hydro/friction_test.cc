@@ -21,13 +21,15 @@ TEST(CanoeFriction, HughesLineByHand) {
   // log10 Re = 7.30704, Cf = 0.066 / (7.30704 - 2.03)^2 = 0.00237008.
   const double re = 0.85 * 3 * 9.45 / Hydro().viscous().kinematic_viscosity_m2s();
   EXPECT_NEAR(re, 2.02787993e7, 1);
-  EXPECT_NEAR(CanoeFrictionCoefficient(re, Hydro().viscous()), 0.00237007885, 0.00237 * kFrictionExact);
+  EXPECT_NEAR(CanoeFrictionCoefficient(re, Hydro().viscous()), 0.00237007885,
+              0.00237 * kFrictionExact);
 }
 
 TEST(AppendageFriction, ValueByHand) {
   // Rn = 3 m/s x 1 m / nu = 2.52459e6, log10 = 6.40219:
   // 0.2539752 - 0.1363492 x + 0.0278513 x^2 - 0.0025252 x^3 + 0.0000853 x^4.
-  EXPECT_NEAR(AppendageFrictionCoefficient(2524593.75078894, App()), 0.0032716469336495, 0.00327 * kFrictionExact);
+  EXPECT_NEAR(AppendageFrictionCoefficient(2524593.75078894, App()), 0.0032716469336495,
+              0.00327 * kFrictionExact);
 }
 
 // ERRATA: eq 6.3 read with 0.0278513 (log Rn)^2 must stay close to the
@@ -57,7 +59,7 @@ TEST(AppendageFriction, PrintedReadingIsNotAFrictionLine) {
 }
 
 TEST(FormFactors, FinWithCap) {
-  EXPECT_NEAR(FinFormFactor(0.10, App()), 0.178, kFrictionExact);     // 1.75 x 0.1 + 30 x 0.1^4
+  EXPECT_NEAR(FinFormFactor(0.10, App()), 0.178, kFrictionExact);  // 1.75 x 0.1 + 30 x 0.1^4
   EXPECT_NEAR(FinFormFactor(0.18, App()), 0.3464928, kFrictionExact);
   EXPECT_NEAR(FinFormFactor(0.30, App()), 0.3464928, kFrictionExact);  // capped at 18 %
   EXPECT_EQ(FinFormFactor(0.0, App()), 0.0);
@@ -90,7 +92,8 @@ TEST(Centreboard, AreaWithAndWithoutChords) {
   b.cbtc_m = 0.5;
   b.cbmc_m = 0.6;
   b.cbrc_m = 0.7;
-  EXPECT_NEAR(CentreboardArea(b, App()), 2 * 1.2 * (0.5 + 1.2 + 0.7) / 4, kFrictionExact);  // eq 6.11
+  EXPECT_NEAR(CentreboardArea(b, App()), 2 * 1.2 * (0.5 + 1.2 + 0.7) / 4,
+              kFrictionExact);  // eq 6.11
 }
 
 }  // namespace

@@ -10,7 +10,9 @@
 namespace orc::hydro {
 namespace {
 
-const orc::v1::HydroGyradiusRules& GyradiusRules() { return rules::DefaultRules().rules.hydro().gyradius(); }
+const orc::v1::HydroGyradiusRules& GyradiusRules() {
+  return rules::DefaultRules().rules.hydro().gyradius();
+}
 
 GyradiusTerms Of(const GyradiusInputs& in) {
   return Gyradius(in, 9.45, 10.05, 9840, 0.3194, 1025, GyradiusRules());
@@ -87,7 +89,7 @@ TEST(Gyradius, AccommodationFadesWithSailAreaVolume) {
 TEST(Gyradius, AnchorAllowanceForCruiserRacers) {
   GyradiusInputs in = testing::SysserLike().gyradius;
   in.anchor_chain_kg = 40;
-  in.anchor_chain_x_m = 1.0;  // forward 30 % of LOA 11.5 m
+  in.anchor_chain_x_m = 1.0;      // forward 30 % of LOA 11.5 m
   EXPECT_EQ(Of(in).anchor, 0.0);  // not a Cruiser/Racer
   in.cruiser_racer_division = true;
   // 40 kg 4.23 m forward of the centre of gravity.
@@ -95,7 +97,7 @@ TEST(Gyradius, AnchorAllowanceForCruiserRacers) {
   in.anchor_chain_kg = 400;
   in.anchor_chain_x_m = 0;
   EXPECT_DOUBLE_EQ(Of(in).anchor, 0.013);  // capped (0.0265 uncapped)
-  in.anchor_chain_x_m = 4;  // aft of 0.3 LOA: no allowance
+  in.anchor_chain_x_m = 4;                 // aft of 0.3 LOA: no allowance
   EXPECT_EQ(Of(in).anchor, 0.0);
 }
 

@@ -171,7 +171,8 @@ TEST(HydroModel, TrimTabLowersKeelFriction) {
   const HydroModel plain(p, AllRules());
   EXPECT_EQ(plain.Evaluate(Upwind()).induced.appendage_force_n,
             tab.Evaluate(Upwind()).induced.appendage_force_n);
-  EXPECT_LT(tab.Evaluate(Upwind()).viscous_appendages_n, plain.Evaluate(Upwind()).viscous_appendages_n);
+  EXPECT_LT(tab.Evaluate(Upwind()).viscous_appendages_n,
+            plain.Evaluate(Upwind()).viscous_appendages_n);
 }
 
 TEST(HydroModel, SideForceCostsAppendageFriction) {
@@ -266,7 +267,8 @@ TEST(HydroModel, RejectsBadParametersWithTheirName) {
   };
   HydroParameters p = testing::SysserLike();
   p.conditions.pop_back();
-  EXPECT_NE(message(p).find("conditions: 4 conditions — expected 5"), std::string::npos) << message(p);
+  EXPECT_NE(message(p).find("conditions: 4 conditions — expected 5"), std::string::npos)
+      << message(p);
   p = testing::SysserLike();
   p.conditions[2].wetted_area_m2 = -1;
   EXPECT_NE(message(p).find("conditions[2].wetted_area_m2: -1"), std::string::npos) << message(p);

@@ -10,7 +10,9 @@
 namespace orc::hydro {
 namespace {
 
-const orc::v1::HydroInducedRules& InducedRules() { return rules::DefaultRules().rules.hydro().induced(); }
+const orc::v1::HydroInducedRules& InducedRules() {
+  return rules::DefaultRules().rules.hydro().induced();
+}
 
 InducedModel Model(InducedConfiguration c = InducedConfiguration::kConventional,
                    bool hull_lift = true, CanardData canard = {}) {
@@ -110,7 +112,7 @@ TEST(Induced, FunsteadyOnlyForCantingKeels) {
 TEST(Induced, MultiplierOfFigure610) {
   const InducedModel m = Model();
   EXPECT_DOUBLE_EQ(m.Multiplier(0, 0.2), 1.20);
-  EXPECT_NEAR(m.Multiplier(units::Radians(7.5), 0.2), 1.12, 1e-9);  // between 5 and 10 deg
+  EXPECT_NEAR(m.Multiplier(units::Radians(7.5), 0.2), 1.12, 1e-9);   // between 5 and 10 deg
   EXPECT_NEAR(m.Multiplier(units::Radians(7.5), 0.35), 1.06, 1e-9);  // half active
   EXPECT_DOUBLE_EQ(m.Multiplier(0, 0.4), 1.0);
   EXPECT_DOUBLE_EQ(m.Multiplier(units::Radians(25), 0.1), 1.0);
@@ -157,7 +159,8 @@ TEST(Induced, CanardDraftAndNoHullLift) {
   CanardData canard{1.8, units::Radians(10)};
   InducedInputs in = Case();
   in.canard_root_depth_m = 0.5;
-  const InducedResult r = Model(InducedConfiguration::kCantingKeelCanard, false, canard).Compute(in);
+  const InducedResult r =
+      Model(InducedConfiguration::kCantingKeelCanard, false, canard).Compute(in);
   // Eq 6.38: 0.5 + 1.8 cos(10 - 20 deg) = 2.27267 m, deeper than MHSD 1.9;
   // the 19 % LSM1 cut-off (1.7955 m) then applies to canting keels.
   EXPECT_NEAR(r.effective_draft_m, 0.19 * 9.45 * r.root_factor * r.funsteady, 1e-12);

@@ -40,15 +40,18 @@ TEST(Pipa, ShaftFeatheringThreeBladesHubCapped) {
   p.type = PropellerType::kFeathering;
   p.blades = 3;
   p.phd_m = 0.20;  // above 4.0 PSD = 0.10: taken as 0.10
-  EXPECT_NEAR(Pipa(p, 10, PropellerRules()), kIpa + 0.70 * 0.09 * 0.09, kPropellerExact);  // eq 6.19
+  EXPECT_NEAR(Pipa(p, 10, PropellerRules()), kIpa + 0.70 * 0.09 * 0.09,
+              kPropellerExact);      // eq 6.19
   p.type = PropellerType::kFolding;  // folding: 3.5 PSD = 0.0875
-  EXPECT_NEAR(Pipa(p, 10, PropellerRules()), kIpa + 0.70 * std::pow(0.9 * 0.0875, 2), kPropellerExact);
+  EXPECT_NEAR(Pipa(p, 10, PropellerRules()), kIpa + 0.70 * std::pow(0.9 * 0.0875, 2),
+              kPropellerExact);
 }
 
 TEST(Pipa, ShaftFoldingFourBlades) {
   PropellerData p = Shaft();
   p.blades = 5;  // "4 blade" line for four or more
-  EXPECT_NEAR(Pipa(p, 10, PropellerRules()), kIpa + 0.754 * 0.072 * 0.072, kPropellerExact);  // eq 6.20
+  EXPECT_NEAR(Pipa(p, 10, PropellerRules()), kIpa + 0.754 * 0.072 * 0.072,
+              kPropellerExact);  // eq 6.20
 }
 
 TEST(Pipa, ShaftSolidAndShortShaft) {
@@ -62,7 +65,8 @@ TEST(Pipa, ShaftSolidAndShortShaft) {
   p.esl_m = 0.35;  // ESL < PRD: halved; IPA changes with ESL
   const double s3 = std::pow(std::sin(units::Radians(10)), 3);
   const double ipa = (0.04 + s3) * (0.025 * (0.35 - 0.25) + 0.05 * 0.25) + 0.0013125;
-  EXPECT_NEAR(Pipa(p, 10, PropellerRules()), 0.5 * (ipa + 0.144 * 0.16), kPropellerExact);  // eq 6.23
+  EXPECT_NEAR(Pipa(p, 10, PropellerRules()), 0.5 * (ipa + 0.144 * 0.16),
+              kPropellerExact);  // eq 6.23
 }
 
 TEST(Pipa, St4LimitOfEq630) {
@@ -80,15 +84,19 @@ TEST(Pipa, StrutDrive) {
   p.st4_m = 0.15;  // above the limit 0.105 at L = 10 m
   p.blades = 3;
   // Eq 6.25: 0.06 x 0.25 x (0.20 - 0.5 x 0.105) + 0.42 (0.8 x 0.105)^2.
-  EXPECT_NEAR(Pipa(p, 10, PropellerRules()), 0.06 * 0.25 * (0.2 - 0.0525) + 0.42 * 0.084 * 0.084, kPropellerExact);
+  EXPECT_NEAR(Pipa(p, 10, PropellerRules()), 0.06 * 0.25 * (0.2 - 0.0525) + 0.42 * 0.084 * 0.084,
+              kPropellerExact);
   p.type = PropellerType::kSolid;
   p.blades = 2;
-  EXPECT_NEAR(Pipa(p, 10, PropellerRules()), 0.06 * 0.25 * (0.2 - 0.0525) + 0.10 * 0.16, kPropellerExact);  // eq 6.27
+  EXPECT_NEAR(Pipa(p, 10, PropellerRules()), 0.06 * 0.25 * (0.2 - 0.0525) + 0.10 * 0.16,
+              kPropellerExact);  // eq 6.27
   p.blades = 4;
-  EXPECT_NEAR(Pipa(p, 10, PropellerRules()), 0.06 * 0.25 * (0.2 - 0.0525) + 0.144 * 0.16, kPropellerExact);  // eq 6.29
+  EXPECT_NEAR(Pipa(p, 10, PropellerRules()), 0.06 * 0.25 * (0.2 - 0.0525) + 0.144 * 0.16,
+              kPropellerExact);  // eq 6.29
   p.type = PropellerType::kFeathering;
   p.blades = 2;
-  EXPECT_NEAR(Pipa(p, 10, PropellerRules()), 0.06 * 0.25 * (0.2 - 0.0525) + 0.40 * 0.084 * 0.084, kPropellerExact);  // eq 6.24
+  EXPECT_NEAR(Pipa(p, 10, PropellerRules()), 0.06 * 0.25 * (0.2 - 0.0525) + 0.40 * 0.084 * 0.084,
+              kPropellerExact);  // eq 6.24
 }
 
 TEST(Pipa, ApertureTakesTheLeast) {

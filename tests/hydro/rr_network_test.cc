@@ -33,10 +33,10 @@ TEST(RrNetwork, ForwardPassByHand) {
 TEST(RrNetwork, InputsHeldInTable62Ranges) {
   const RrNetwork net(NetworkRules());
   NetworkInputs outside = Typical(0.40);
-  outside[kInLvr] = 10;   // -> 9.0
-  outside[kInBtr] = 2.0;  // -> 3.1
-  outside[kInLcb] = 0.45; // -> 0.49
-  outside[kInCm] = 0.90;  // -> 0.82
+  outside[kInLvr] = 10;    // -> 9.0
+  outside[kInBtr] = 2.0;   // -> 3.1
+  outside[kInLcb] = 0.45;  // -> 0.49
+  outside[kInCm] = 0.90;   // -> 0.82
   NetworkInputs held = outside;
   held[kInLvr] = 9.0;
   held[kInBtr] = 3.1;
@@ -50,9 +50,8 @@ TEST(RrNetwork, CwpaUpperEndRisesWithFn) {
   const RrNetwork net(NetworkRules());
   // CWPA 0.76: held at 0.725 below Fn 0.34, at 0.7475 at Fn 0.35 (halfway
   // to 0.77 at 0.36), free at Fn 0.40 (upper end 0.77).
-  const double expected[][2] = {{0.30, 0.003433080990768366},
-                                {0.35, 0.008830877522562428},
-                                {0.40, 0.022922923326537618}};
+  const double expected[][2] = {
+      {0.30, 0.003433080990768366}, {0.35, 0.008830877522562428}, {0.40, 0.022922923326537618}};
   for (const auto& [fn, rr] : expected) {
     NetworkInputs x = Typical(fn);
     x[kInCwpa] = 0.76;

@@ -10,7 +10,9 @@
 namespace orc::hydro {
 namespace {
 
-const orc::v1::HydroTransomRules& TransomRules() { return rules::DefaultRules().rules.hydro().transom(); }
+const orc::v1::HydroTransomRules& TransomRules() {
+  return rules::DefaultRules().rules.hydro().transom();
+}
 
 TransomGeometry Geometry(const TransomData& t) { return {t, 9.45, 9.183}; }
 TransomData FixtureTransom() { return testing::SysserLike().transom; }
@@ -42,7 +44,8 @@ TEST(Transom, CrewShiftToTheLimit) {
   EXPECT_NEAR(t.ImmersedArea(0.35), 0.26141523221776886, 1e-12);
   EXPECT_NEAR(t.ImmersedArea(0.20), 0.016930707317073173, 1e-12);  // still water, raised stern
   EXPECT_NEAR(t.ImmersedArea(0.5), 0.4252868970877121, 1e-12);
-  EXPECT_NEAR(t.ImmersedArea(0.3625), 0.5 * (0.26141523221776886 + 0.29311349672122344), 1e-12);  // between 0.35 and 0.375
+  EXPECT_NEAR(t.ImmersedArea(0.3625), 0.5 * (0.26141523221776886 + 0.29311349672122344),
+              1e-12);  // between 0.35 and 0.375
 }
 
 // Immersed 0.06 m behind a standard-length overhang: WH_std at Fn 0.35 is

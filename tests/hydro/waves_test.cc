@@ -49,8 +49,8 @@ TEST(Waves, HeadingIsACosineAboutFortyDegrees) {
   WavesInputs in = BaseBoat();
   const double at40 = m.AddedResistance(in);
   in.twa_rad = units::Radians(60);
-  EXPECT_NEAR(m.AddedResistance(in) / at40, std::cos(units::Radians(60)) / std::cos(units::Radians(40)),
-              1e-12);
+  EXPECT_NEAR(m.AddedResistance(in) / at40,
+              std::cos(units::Radians(60)) / std::cos(units::Radians(40)), 1e-12);
   in.twa_rad = units::Radians(90);
   EXPECT_EQ(m.AddedResistance(in), 0);  // abeam and downwind: none
   in.twa_rad = units::Radians(150);

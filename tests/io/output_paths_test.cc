@@ -37,7 +37,8 @@ TEST(CheckOutputs, AcceptsNamesThatSayWhatTheyHold) {
 // HTML over the certificate.
 TEST(CheckOutputs, RefusesANameOfAnotherFormat) {
   const std::string offsets = Refusal({{"-o", "x.pb", OutputKind::kOffsets}});
-  EXPECT_NE(offsets.find("-o x.pb: an ORC offset file is written here, so the file name must end in .off"),
+  EXPECT_NE(offsets.find(
+                "-o x.pb: an ORC offset file is written here, so the file name must end in .off"),
             std::string::npos)
       << offsets;
   const std::string html = Refusal({{"--html", "c.pb", OutputKind::kHtml}});
@@ -63,8 +64,8 @@ TEST(CheckOutputs, RefusesTwoOutputsWithOnePath) {
 TEST(CheckOutputs, RefusesToReplaceAnInput) {
   const std::string dir = orc::testing::TempDir("outputs_input");
   WriteFileAtomic(dir + "/boat.txtpb", "x");
-  const std::string message =
-      Refusal({{"-o", dir + "/boat.txtpb", OutputKind::kStage}}, {dir + "/hull.pb", dir + "/boat.txtpb"});
+  const std::string message = Refusal({{"-o", dir + "/boat.txtpb", OutputKind::kStage}},
+                                      {dir + "/hull.pb", dir + "/boat.txtpb"});
   EXPECT_NE(message.find("is also an input"), std::string::npos) << message;
 }
 

@@ -35,11 +35,14 @@ Partner Boat() { return File("boat", "rc12/boat.txtpb", kBoat, {Digest("offsets"
 Partner Lpp() {
   return File("lpp", "rc12/lpp.pb", kLpp, {Digest("hull", "4011"), Digest("boat", kBoat)}, "R1");
 }
-Partner Rig() { return File("rig", "rc12/rig.pb", kRig, {Digest("boat", kBoat), Digest("lpp", kLpp)}, "R1"); }
+Partner Rig() {
+  return File("rig", "rc12/rig.pb", kRig, {Digest("boat", kBoat), Digest("lpp", kLpp)}, "R1");
+}
 Partner Rated() {
-  return File("rated", "rc12/rated.pb", "4a7e",
-              {Digest("polar", kPolar), Digest("lpp", kLpp), Digest("rig", kRig), Digest("boat", kBoat)},
-              "R1");
+  return File(
+      "rated", "rc12/rated.pb", "4a7e",
+      {Digest("polar", kPolar), Digest("lpp", kLpp), Digest("rig", kRig), Digest("boat", kBoat)},
+      "R1");
 }
 
 TEST(CheckPartners, OneBoatsFilesBelongTogether) {
@@ -81,7 +84,8 @@ TEST(CheckPartners, CountsTheMixturesBeyondTheFirst) {
   lpp.made_from[1].set_sha256("5b8-boat");
   rig.made_from = {Digest("boat", "5b8-boat"), Digest("lpp", "5b8-lpp")};
   const std::string message = Refusal({Rated(), lpp, rig, boat});
-  EXPECT_NE(message.find("rc12/rated.pb was made from another lpp.pb"), std::string::npos) << message;
+  EXPECT_NE(message.find("rc12/rated.pb was made from another lpp.pb"), std::string::npos)
+      << message;
   EXPECT_NE(message.find("(and 2 more mixtures)"), std::string::npos) << message;
 }
 

@@ -69,8 +69,8 @@ TEST(StageFile, RejectsAnotherSchemaWithAClearMessage) {
     FAIL() << "no error";
   } catch (const InputError& e) {
     // Both the expected and the found stage, in a user's words.
-    EXPECT_NE(std::string(e.what()).find(
-                  "rules.pb: expected hull.pb (orc.v1.Hull), got a rules file (orc.v1.Rules), made by test"),
+    EXPECT_NE(std::string(e.what()).find("rules.pb: expected hull.pb (orc.v1.Hull), got a rules "
+                                         "file (orc.v1.Rules), made by test"),
               std::string::npos)
         << e.what();
   }

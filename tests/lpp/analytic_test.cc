@@ -72,15 +72,18 @@ TEST(BoxStability, LimitOfPositiveStability) {
   EXPECT_TRUE(warnings.empty());
   EXPECT_NEAR(curve.front().gz_m(), 0, 1e-9);
   EXPECT_NEAR(curve[9].gz_m(), 0, 1e-6);  // 90 deg
-  EXPECT_NEAR(LimitOfPositiveStability(model, Waterplane::Level(0), load, curve), units::Radians(90), 1e-4);
+  EXPECT_NEAR(LimitOfPositiveStability(model, Waterplane::Level(0), load, curve),
+              units::Radians(90), 1e-4);
   // The deep box with G on the waterline is unstable capsized (KG 2 m from
   // the deck against KB + BM = 1.25 m): it never loses its righting arm.
   const BoxSpec deep = DeepBox();
   const HullModel deep_model = Model(orc::testing::BoxHull(deep));
   Loading deep_load{deep.length * deep.beam * deep.draft, {0.5 * deep.length, 0, 0.0}, 1025};
-  const auto deep_curve = RightingArmCurve(deep_model, Waterplane::Level(0), deep_load, heels, &warnings);
+  const auto deep_curve =
+      RightingArmCurve(deep_model, Waterplane::Level(0), deep_load, heels, &warnings);
   for (size_t i = 1; i + 1 < deep_curve.size(); ++i) EXPECT_GT(deep_curve[i].gz_m(), 0);
-  EXPECT_NEAR(LimitOfPositiveStability(deep_model, Waterplane::Level(0), deep_load, deep_curve), units::kPi, 1e-12);
+  EXPECT_NEAR(LimitOfPositiveStability(deep_model, Waterplane::Level(0), deep_load, deep_curve),
+              units::kPi, 1e-12);
 }
 
 TEST(BoxTrim, FreeTrimPutsBuoyancyUnderGravity) {
@@ -106,13 +109,15 @@ TEST(BoxLengths, SecondMomentOfAUniformBody) {
   const BoxSpec b = DeepBox();
   const HullModel model = Model(orc::testing::BoxHull(b));
   const auto& lr = Rules().lengths();
-  const hull::Immersion im = hull::ImmerseBody(model.geometry(), 0, Waterplane::Level(0), {true, 1.0});
+  const hull::Immersion im =
+      hull::ImmerseBody(model.geometry(), 0, Waterplane::Level(0), {true, 1.0});
   // Uniform s5 over [0, L]: LSM = 3.9232 L / sqrt(12) for l = 2, and with
   // the central moment of l = 2.5: 3.9232 (L/2) 3.5^-0.4.
-  EXPECT_NEAR(Lsm(im, lr.lsm_coefficient(), 0.3, true, 2.0), 3.9232 * b.length / std::sqrt(12.0), 1e-9);
+  EXPECT_NEAR(Lsm(im, lr.lsm_coefficient(), 0.3, true, 2.0), 3.9232 * b.length / std::sqrt(12.0),
+              1e-9);
   // (the kink of |x - xm|^2.5 at the centre costs the quadrature 1e-5)
-  EXPECT_NEAR(Lsm(im, lr.lsm_coefficient(), 0.25, false, 2.5), 3.9232 * 0.5 * b.length * std::pow(3.5, -0.4),
-              1e-4);
+  EXPECT_NEAR(Lsm(im, lr.lsm_coefficient(), 0.25, false, 2.5),
+              3.9232 * 0.5 * b.length * std::pow(3.5, -0.4), 1e-4);
   EXPECT_NEAR(Lsm0(model, Waterplane::Level(0), lr), 3.9232 * b.length / std::sqrt(12.0), 1e-9);
   const Flotation f = Float(model, Waterplane::Level(0), {true, 10.0 / 11.3});
   const orc::v1::Lengths l = ComputeLengths(model, f, 11.3, lr);
@@ -137,7 +142,8 @@ TEST(BoxBeamDepth, Equations4_13To4_15ByHand) {
   const BoxSpec b = DeepBox();
   const HullModel model = Model(orc::testing::BoxHull(b));
   const double k = 10.0 / 11.0;
-  const hull::Immersion im = hull::ImmerseBody(model.geometry(), 0, Waterplane::Level(0), {true, k});
+  const hull::Immersion im =
+      hull::ImmerseBody(model.geometry(), 0, Waterplane::Level(0), {true, k});
   const BeamDepth bd = ComputeBeamDepth(im, Rules().beam_depth());
   // A rectangle separates: 2 int y^2 dy / int dy = B^2 / 6, so
   // B = 3.45 B / sqrt(6); AMS2 = B (1 - e^-kT) / k; T = 2.07 AMS2 / B.
@@ -162,7 +168,8 @@ TEST(WigleyHydrostatics, FormCoefficientsAndSymmetry) {
   EXPECT_NEAR(h.lcb_fraction(), 0.5, 1e-3);
   EXPECT_NEAR(h.lcf_fraction(), 0.5, 1e-3);
   EXPECT_NEAR(h.x_max_section_fraction(), 0.5, 1e-3);
-  EXPECT_NEAR(h.displacement_kg(), 1025 * 4.0 / 9.0 * w.length * w.beam * w.draft, 1025 * 4.0 / 9.0 * 6.25e-3);
+  EXPECT_NEAR(h.displacement_kg(), 1025 * 4.0 / 9.0 * w.length * w.beam * w.draft,
+              1025 * 4.0 / 9.0 * 6.25e-3);
   EXPECT_NEAR(h.yaw_rad(), 0, 1e-12);
   // The upright sheer is the Wigley's depth everywhere.
   EXPECT_NEAR(h.freeboard_average_m(), w.depth, 1e-9);
@@ -322,8 +329,9 @@ TEST(BulbWing, RoundBulbIsDetectedAndCostsSpan) {
   // WBULB / DHK0 = 0.28 > 0.15: f2 = -0.06 + 0.19 (0.28 - 0.15) < 0: a
   // loss, held at -0.025 DHK0 at most, the widest point near the tip: full.
   const double x = d.wbulb_m() / d.dhk0_m();
-  const double expect = 1.5 * BulbF1((d.dhk0_m() - d.tmaxw_m()) / (0.5 * d.maxw_m()), Rules().bulb_wing()) *
-                        d.upbulbf() * 0.5 * BulbF2(x, Rules().bulb_wing());
+  const double expect =
+      1.5 * BulbF1((d.dhk0_m() - d.tmaxw_m()) / (0.5 * d.maxw_m()), Rules().bulb_wing()) *
+      d.upbulbf() * 0.5 * BulbF2(x, Rules().bulb_wing());
   EXPECT_NEAR(d.delta_d_raw_m(), expect, 1e-12);
   EXPECT_NEAR(d.delta_d_m(), std::max(expect, -0.025 * d.dhk0_m()), 1e-12);
   EXPECT_LT(d.delta_d_m(), 0);
@@ -358,7 +366,8 @@ TEST(Freeboards, PlaneThroughTheMeasuredFreeboards) {
   EXPECT_NEAR(p.Offset(s.x_aft), -0.1, 1e-12);
   EXPECT_LT(p.slope, 0);
   // The weights of 5.28 do not change the average of a constant freeboard.
-  EXPECT_NEAR(AverageFreeboard(model.geometry(), Waterplane::Level(0.2), Rules().stability()), w.depth - 0.2, 1e-9);
+  EXPECT_NEAR(AverageFreeboard(model.geometry(), Waterplane::Level(0.2), Rules().stability()),
+              w.depth - 0.2, 1e-9);
 }
 
 TEST(Crew, RailArmOfABox) {
@@ -366,7 +375,8 @@ TEST(Crew, RailArmOfABox) {
   const HullModel model = Model(orc::testing::BoxHull(b));
   LppInputs in;
   // LSM0 > 4.9: two crew off the rail at 0.7 Bmax/2, the rest at B/2.
-  const orc::v1::CrewArm c = CrewRighting(model.geometry(), 890, 10.0, 5.0, in, Rules().stability());
+  const orc::v1::CrewArm c =
+      CrewRighting(model.geometry(), 890, 10.0, 5.0, in, Rules().stability());
   EXPECT_NEAR(c.crew_count(), 10, 1e-12);
   EXPECT_NEAR(c.rail_crew_kg(), 8 * 89, 1e-9);
   EXPECT_NEAR(c.rail_length_m(), 8 * 0.53, 1e-12);
@@ -406,7 +416,8 @@ TEST(BoxLiftLine, LateralAreaBmlAndCanoeMhsd) {
   Waterplane p;
   p.heel_rad = units::Radians(10);
   const orc::v1::Hydrostatics h = Describe(c, p);
-  EXPECT_NEAR(h.canoe_lateral_area_m2(), b.length * (b.draft + 0.5 * b.beam * std::tan(p.heel_rad)), 1e-9);
+  EXPECT_NEAR(h.canoe_lateral_area_m2(), b.length * (b.draft + 0.5 * b.beam * std::tan(p.heel_rad)),
+              1e-9);
 }
 
 }  // namespace

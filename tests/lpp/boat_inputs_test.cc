@@ -6,12 +6,12 @@
 #include <cmath>
 
 #include "lib/boat/boat_file.h"
+#include "lib/core/text.h"
 #include "lib/core/units.h"
 #include "lib/lpp/lpp.h"
 #include "lib/offsets/off_parser.h"
 #include "lib/rig/sail_inventory.h"
 #include "lib/rules/rules.h"
-#include "lib/core/text.h"
 #include "tests/support/test_data.h"
 
 namespace orc::lpp {
@@ -42,13 +42,15 @@ TEST(BoatInputs, CruiserRacerMeasurements) {
   EXPECT_NEAR(*in.mast_x_m, 0.10 + 3.90, 1e-12);  // SFJ + J
   EXPECT_NEAR(in.sails.p_m, 12.0, 1e-12);
   EXPECT_NEAR(in.sails.bas_m, 1.45, 1e-12);
-  EXPECT_GT(in.sails.mainsail_area_m2, 0.5 * 12.0 * 4.1);  // P E / 2 and the roach
+  EXPECT_GT(in.sails.mainsail_area_m2, 0.5 * 12.0 * 4.1);      // P E / 2 and the roach
   EXPECT_GT(in.sails.jib_area_m2, in.sails.mainsail_area_m2);  // a genoa
   EXPECT_GT(in.sails.spinnaker_area_m2, 60);
   // Heeling arm of eq 4.33: 0.40 of each hoist above its foot.
   const double sa = in.sails.mainsail_area_m2 + in.sails.jib_area_m2;
-  EXPECT_NEAR(in.sails.ce_height_m,
-              (in.sails.mainsail_area_m2 * (1.45 + 0.4 * 12.0) + in.sails.jib_area_m2 * 0.4 * 13.0) / sa, 1e-9);
+  EXPECT_NEAR(
+      in.sails.ce_height_m,
+      (in.sails.mainsail_area_m2 * (1.45 + 0.4 * 12.0) + in.sails.jib_area_m2 * 0.4 * 13.0) / sa,
+      1e-9);
   EXPECT_TRUE(in.appendages.empty());
   std::string why;
   EXPECT_TRUE(in.IsValid(&why)) << why;
@@ -90,7 +92,8 @@ TEST(BoatInputs, EverySampleBoatRunsThroughTheLpp) {
     std::vector<std::string> warnings;
     const std::string off = Sample(name, "boat.off");
     const orc::v1::Hull hull = orc::offsets::ParseOffsetFile(ReadFileBytes(off), off, &warnings);
-    const LppResult r = RunLpp(hull, off, InputsOf(name), LppOptions{}, orc::rules::DefaultRules().rules.lpp());
+    const LppResult r =
+        RunLpp(hull, off, InputsOf(name), LppOptions{}, orc::rules::DefaultRules().rules.lpp());
     const auto& s = r.lpp.sailing_trim();
     // Every one floats, is stable, and comes through without warnings.
     EXPECT_GT(s.displacement_kg(), r.lpp.measurement_trim().displacement_kg()) << name;

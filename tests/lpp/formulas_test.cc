@@ -69,7 +69,8 @@ TEST(SailingTrim, WeightsAndTheirCentre) {
   EXPECT_NEAR(t.weights(1).x_m(), 6.0, 1e-12);
   EXPECT_NEAR(t.weights(1).z_m(), 0.1 + 0.81, 1e-12);
   // Gear: min(150, 0.096 crew) + min(275, 33 + 0.75 9^2.1).
-  const double gear = std::min(150.0, 0.096 * crew) + std::min(275.0, 33 + 0.75 * std::pow(9.0, 2.1));
+  const double gear =
+      std::min(150.0, 0.096 * crew) + std::min(275.0, 33 + 0.75 * std::pow(9.0, 2.1));
   EXPECT_NEAR(t.gear_kg(), gear, 1e-9);
   EXPECT_NEAR(t.displacement_kg(), 5000 + crew + gear, 1e-9);
   EXPECT_NEAR(t.lcg_m(), (5000 * 5.0 + crew * 6.0 + gear * 5.1) / t.displacement_kg(), 1e-9);
@@ -110,8 +111,8 @@ TEST(BulbWing, FunctionsOfEquation4_27) {
 TEST(InclinedGm, LeastSquaresThroughTheOrigin) {
   // 100 kg moved 2 m on a 5000 kg boat heels it by atan(0.04 / GM): with
   // GM 1 m, 2.2906 deg.
-  std::vector<InclineReading> r{{100, 2.0, std::atan(0.04)}, {100, -2.0, -std::atan(0.04)},
-                                {200, 2.0, std::atan(0.08)}};
+  std::vector<InclineReading> r{
+      {100, 2.0, std::atan(0.04)}, {100, -2.0, -std::atan(0.04)}, {200, 2.0, std::atan(0.08)}};
   EXPECT_NEAR(InclinedGm(r, 5000), 1.0, 1e-12);
 }
 
@@ -128,10 +129,12 @@ TEST(Rmv, Equation4_32AsRead) {
 TEST(DefaultRm, Equation4_33ByHand) {
   // BTR 4, VOL 5 m3, IMSL 9.5 m, SA 60 m2, HA 8 m, IMSB 3.3 m, DSPM 5125 kg.
   const double v3 = std::cbrt(5.0);
-  const double ratio = -0.00410481856369339 - 0.0000399900056441 * 4 - 0.0001700878169134 * v3 / 9.5 +
-                       0.00001918314177143 * 60 * 8 / (3.3 * 3.3 * 3.3) + 0.00360273975568493 * 3.3 / v3;
+  const double ratio =
+      -0.00410481856369339 - 0.0000399900056441 * 4 - 0.0001700878169134 * v3 / 9.5 +
+      0.00001918314177143 * 60 * 8 / (3.3 * 3.3 * 3.3) + 0.00360273975568493 * 3.3 / v3;
   const double rm1 = 1.05575 * ratio * 5125 * 9.5;  // kg m
-  EXPECT_NEAR(DefaultRm1(4, 5, 9.5, 60, 8, 3.3, 5125, Rules().stability()) / units::kGravity, rm1, 1e-9);
+  EXPECT_NEAR(DefaultRm1(4, 5, 9.5, 60, 8, 3.3, 5125, Rules().stability()) / units::kGravity, rm1,
+              1e-9);
   EXPECT_NEAR(rm1, 149.76, 0.01);  // kg m, the size of a 10 m boat's RM at one degree
 }
 

@@ -46,7 +46,8 @@ class LppTool : public ::testing::Test {
 TEST_F(LppTool, BareHullWritesLppWithTheDefaultsWarning) {
   std::string report;
   // Exit 2: computed, with the no-boat-file warning recorded.
-  EXPECT_EQ(Shell(Bin("lpp") + " " + dir_ + "/hull.pb -o " + dir_ + "/lpp.pb --report", &report), 2);
+  EXPECT_EQ(Shell(Bin("lpp") + " " + dir_ + "/hull.pb -o " + dir_ + "/lpp.pb --report", &report),
+            2);
   const orc::v1::Lpp lpp = orc::io::ReadStage<orc::v1::Lpp>(dir_ + "/lpp.pb");
   ASSERT_GE(lpp.provenance().warnings_size(), 1);
   EXPECT_NE(lpp.provenance().warnings(0).find("no boat file"), std::string::npos);

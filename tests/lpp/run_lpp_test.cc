@@ -95,7 +95,8 @@ TEST(RunLpp, MeasuredBoatIsConsistent) {
   EXPECT_NEAR(lcb - t.lcg_m(), -slope * (vcb - t.vcg_m()), 1e-6);
   // RM at one degree from the sailing GM.
   const double weight = t.displacement_kg() * units::kGravity;
-  EXPECT_NEAR(l.stability().rm1_nm(), weight * l.stability().gm_sailing_m() * std::sin(units::Radians(1)),
+  EXPECT_NEAR(l.stability().rm1_nm(),
+              weight * l.stability().gm_sailing_m() * std::sin(units::Radians(1)),
               0.002 * l.stability().rm1_nm());
   EXPECT_GT(l.stability().lps_rad(), units::Radians(90));
   EXPECT_EQ(l.stability().crew().crew_kg(), 600);
@@ -130,7 +131,8 @@ TEST(RunLpp, MeasuredBoatIsConsistent) {
   EXPECT_NEAR(s0.wetted_area_m2(), l.appendages(0).wetted_area_m2(), 1e-12);
   const auto& plane = l.sailing_trim().plane();
   const double x_keel = 0.5 * (l.appendages(0).x_forward_m() + l.appendages(0).x_aft_m());
-  EXPECT_NEAR(l.heel_table(0).keel_root_depth_m(), plane.height_m() + plane.slope() * x_keel + b.draft, 1e-9);
+  EXPECT_NEAR(l.heel_table(0).keel_root_depth_m(),
+              plane.height_m() + plane.slope() * x_keel + b.draft, 1e-9);
   EXPECT_NEAR(l.heel_appendage_wetting(0).board_mhsd_m(0), l.draft().mhsd_centreboard_m(), 1e-6);
   EXPECT_GT(l.heel_appendage_wetting(0).root_depth_m(0), b.draft - 0.1);
   EXPECT_GT(l.heel_table(6).appendage_states(0).strips(4).mean_depth_m(), 0);
@@ -177,8 +179,8 @@ TEST(RunLpp, WritesAFiniteStageFileAndAReport) {
   const orc::v1::Lpp back = orc::io::ReadStage<orc::v1::Lpp>(path);
   EXPECT_EQ(back.heel_table_size(), 13);
   const std::string report = LppReport(back);
-  for (const char* heading : {"HYDROSTATICS", "LENGTHS", "DRAFTS", "SAILING TRIM WEIGHTS", "APPENDAGES",
-                              "STABILITY", "HEEL TABLE", "VOLUME TABLE"}) {
+  for (const char* heading : {"HYDROSTATICS", "LENGTHS", "DRAFTS", "SAILING TRIM WEIGHTS",
+                              "APPENDAGES", "STABILITY", "HEEL TABLE", "VOLUME TABLE"}) {
     EXPECT_NE(report.find(heading), std::string::npos) << heading;
   }
 }
@@ -315,15 +317,17 @@ TEST(RunLpp, AKeelFairedIntoTheHullIsFlagged) {
   const LppResult r = Lpp(hull, Measured());
   EXPECT_EQ(r.lpp.appendages_size(), 1);  // the rudder only
   bool flagged = false;
-  for (const std::string& w : r.warnings) flagged = flagged || w.find("no keel was stripped") != std::string::npos;
+  for (const std::string& w : r.warnings)
+    flagged = flagged || w.find("no keel was stripped") != std::string::npos;
   EXPECT_TRUE(flagged);
 }
 
 TEST(RunLpp, OddHullsGiveFiniteFilesOrInputErrors) {
   // Tiny, flat, deep and narrow boxes, floated and heeled through the whole
   // range: every field finite (WriteStage refuses anything else).
-  for (auto [length, beam, depth, draft] : {std::tuple{2.0, 0.5, 0.4, 0.1}, std::tuple{30.0, 9.0, 1.0, 0.1},
-                                            std::tuple{6.0, 0.6, 4.0, 1.5}}) {
+  for (auto [length, beam, depth, draft] :
+       {std::tuple{2.0, 0.5, 0.4, 0.1}, std::tuple{30.0, 9.0, 1.0, 0.1},
+        std::tuple{6.0, 0.6, 4.0, 1.5}}) {
     BoxSpec b;
     b.length = length;
     b.beam = beam;
@@ -347,7 +351,8 @@ TEST(LppSteps, MeasurementTrimAndLightShipAlone) {
   std::vector<std::string> warnings;
   const HullModel model = StrippedHull(hull, "boat.off", {}, Rules(), &warnings);
   orc::v1::Lpp out;
-  const MeasurementTrim m = FloatMeasurementTrim(model, hull, "boat.off", in, Rules(), &out, &warnings);
+  const MeasurementTrim m =
+      FloatMeasurementTrim(model, hull, "boat.off", in, Rules(), &out, &warnings);
   // RunLpp adds the appendages' states in a later step.
   orc::v1::Hydrostatics expected = whole.lpp.measurement_trim();
   expected.clear_appendage_states();
@@ -373,7 +378,8 @@ TEST(LppSteps, SailingTrimFloatsItsWeights) {
   std::vector<std::string> warnings;
   const HullModel model = StrippedHull(hull, "boat.off", {}, Rules(), &warnings);
   orc::v1::Lpp out;
-  const MeasurementTrim m = FloatMeasurementTrim(model, hull, "boat.off", in, Rules(), &out, &warnings);
+  const MeasurementTrim m =
+      FloatMeasurementTrim(model, hull, "boat.off", in, Rules(), &out, &warnings);
   LightShipCg light = FindLightShipCg(model, m, in, &out);
   const SailingTrim s = FloatSailingTrim(model, hull, m, in, Rules(), &light, &out);
   const double rho = Rules().trim().sea_water_density_kgm3();

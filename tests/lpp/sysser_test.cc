@@ -44,7 +44,8 @@ void ExpectPublished(const orc::v1::Hydrostatics& h) {
 
 TEST(Sysser1, MeasurementTrimAtTheDwlMatchesThePublishedTable) {
   SHARED_OR_SKIP(path, "data/hulls/sysser01/SYSSER01_fullscale.off");
-  const LppResult r = RunLpp(Sysser(path), path, LppInputs{}, LppOptions{}, orc::rules::DefaultRules().rules.lpp());
+  const LppResult r =
+      RunLpp(Sysser(path), path, LppInputs{}, LppOptions{}, orc::rules::DefaultRules().rules.lpp());
   ExpectPublished(r.lpp.measurement_trim());
   EXPECT_EQ(r.lpp.appendages_size(), 0);
 }
@@ -100,7 +101,8 @@ TEST(Sysser1, IntegrationConvergesWithStationSpacingHalved) {
     h.push_back(RunLpp(hull, path, LppInputs{}, LppOptions{}, rules).lpp.measurement_trim());
   }
   auto shrinks = [&](double (orc::v1::Hydrostatics::*f)() const, double factor) {
-    const double d1 = std::fabs((h[1].*f)() - (h[0].*f)()), d2 = std::fabs((h[2].*f)() - (h[1].*f)());
+    const double d1 = std::fabs((h[1].*f)() - (h[0].*f)()),
+                 d2 = std::fabs((h[2].*f)() - (h[1].*f)());
     EXPECT_LT(d2 * factor, d1) << d1 << " then " << d2;
   };
   shrinks(&orc::v1::Hydrostatics::volume_m3, 4);

@@ -36,7 +36,8 @@ double AreaBelowWaterline(const orc::v1::Station& s) {
 double DisplacementFromOffsets(const orc::v1::Hull& hull) {
   double volume = 0;
   for (int i = 1; i < hull.stations_size(); ++i) {
-    volume += 0.5 * (AreaBelowWaterline(hull.stations(i - 1)) + AreaBelowWaterline(hull.stations(i))) *
+    volume += 0.5 *
+              (AreaBelowWaterline(hull.stations(i - 1)) + AreaBelowWaterline(hull.stations(i))) *
               (hull.stations(i).x_m() - hull.stations(i - 1).x_m());
   }
   return volume * units::kSeaWaterDensity;
@@ -73,7 +74,8 @@ TEST(Hullgen, DefaultYachtIsValidAndMatchesItsDimensions) {
   std::vector<std::string> warnings;
   orc::v1::Hull hull = ParseOffsetFile(WriteOffsetFile(result.hull), "gen.off", &warnings);
   EXPECT_TRUE(warnings.empty()) << warnings.front();
-  EXPECT_NEAR(DisplacementFromOffsets(hull), options.displacement_kg, 0.02 * options.displacement_kg);
+  EXPECT_NEAR(DisplacementFromOffsets(hull), options.displacement_kg,
+              0.02 * options.displacement_kg);
   EXPECT_NEAR(MinZ(hull), -options.draft_m, 0.001);
   EXPECT_NEAR(2 * MaxY(hull), options.beam_m, 0.01 * options.beam_m);
   EXPECT_NEAR(hull.header().loa_m(), options.loa_m, 1e-9);
@@ -118,7 +120,8 @@ TEST(Hullgen, IsDeterministic) {
   HullgenOptions options;
   options.keel = KeelType::kBulb;
   options.draft_m = 2.5;
-  EXPECT_EQ(WriteOffsetFile(GenerateHull(options).hull), WriteOffsetFile(GenerateHull(options).hull));
+  EXPECT_EQ(WriteOffsetFile(GenerateHull(options).hull),
+            WriteOffsetFile(GenerateHull(options).hull));
 }
 
 TEST(Hullgen, BulbKeelHasPokeThroughsAroundTheFin) {
@@ -167,7 +170,8 @@ TEST(Hullgen, TwinRuddersGoInTheDoubleRudderLine) {
 TEST(Hullgen, ImperialOutputIsTheSameHull) {
   HullgenOptions options;
   options.imperial = true;
-  orc::v1::Hull hull = ParseOffsetFile(WriteOffsetFile(GenerateHull(options).hull), "gen.off", nullptr);
+  orc::v1::Hull hull =
+      ParseOffsetFile(WriteOffsetFile(GenerateHull(options).hull), "gen.off", nullptr);
   EXPECT_EQ(hull.header().units(), orc::v1::OFFSET_UNITS_FEET_HUNDREDTHS);
   // ft*100 with two decimals resolves 3e-6 m.
   EXPECT_NEAR(hull.header().loa_m(), options.loa_m, 1e-3);
@@ -185,7 +189,8 @@ TEST(Hullgen, RejectsImpossibleYachts) {
   };
   HullgenOptions o;
   o.lwl_m = 11;
-  EXPECT_NE(error(o).find("LWL 11 — expected between LOA/2 and LOA"), std::string::npos) << error(o);
+  EXPECT_NE(error(o).find("LWL 11 — expected between LOA/2 and LOA"), std::string::npos)
+      << error(o);
   o = HullgenOptions();
   o.displacement_kg = 40000;
   EXPECT_NE(error(o).find("cannot be reached"), std::string::npos) << error(o);
@@ -212,7 +217,8 @@ TEST(Hullgen, LengthsThatAreNotRoundNumbersWork) {
     o.keel = KeelType::kBulb;
     o.draft_m = 0.19 * loa;
     const HullgenResult r = GenerateHull(o);
-    EXPECT_EQ(r.hull.stations(r.hull.stations_size() - 1).x_m(), std::round(loa * 1e5) / 1e5) << loa;
+    EXPECT_EQ(r.hull.stations(r.hull.stations_size() - 1).x_m(), std::round(loa * 1e5) / 1e5)
+        << loa;
   }
 }
 

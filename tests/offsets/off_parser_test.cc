@@ -16,7 +16,9 @@ namespace {
 
 using orc::v1::Hull;
 
-std::string Fixture(const std::string& name) { return ReadFileBytes(orc::testing::FixturePath(name)); }
+std::string Fixture(const std::string& name) {
+  return ReadFileBytes(orc::testing::FixturePath(name));
+}
 
 Hull Parse(const std::string& text, std::vector<std::string>* warnings = nullptr) {
   std::vector<std::string> ignored;
@@ -112,8 +114,8 @@ TEST(OffParser, MetricHeaderAndEveryStationField) {
   EXPECT_NEAR(keel.points(0).z_m(), -1.5, kTol);
   EXPECT_NEAR(keel.points(3).y_m(), -0.1, kTol);  // the poke-through, kept as written
   EXPECT_EQ(keel.points(3).code(), 2);
-  EXPECT_EQ(keel.points(6).code(), 12);           // clipping control kept
-  EXPECT_EQ(keel.sheer_index(), 7);  // no point coded 1: the top point is the sheer
+  EXPECT_EQ(keel.points(6).code(), 12);  // clipping control kept
+  EXPECT_EQ(keel.sheer_index(), 7);      // no point coded 1: the top point is the sheer
 
   EXPECT_TRUE(hull.has_double_rudder_line());
   EXPECT_FALSE(hull.has_double_rudder());  // Y offset 0: a single rudder
@@ -195,7 +197,8 @@ TEST(OffParser, CrlfAndBlankTrailingLinesChangeNothing) {
 }
 
 TEST(OffParser, WriterRoundTripsEveryFixture) {
-  for (const char* name : {"small_metric.off", "small_us.off", "fixed_columns.off", "double_rudder.off"}) {
+  for (const char* name :
+       {"small_metric.off", "small_us.off", "fixed_columns.off", "double_rudder.off"}) {
     Hull first = Parse(Fixture(name));
     Hull second = Parse(WriteOffsetFile(first));
     for (auto* h : {&first, &second}) {
@@ -242,63 +245,68 @@ std::vector<BadCase> BadCases() {
   std::vector<BadCase> cases = {
       {"empty file", "", "boat.off:", "file is empty"},
       {"only blank lines", "\n  \n\n", "boat.off:1:", "only blank lines"},
-      {"missing header lines", " 10:20:30, 15/06/19,  123,   1,SMALL01,Test,10619\n", "boat.off:1:",
-       "expected header line 2"},
-      {"header line 4 missing", WithoutLine(good, 4), "boat.off:4:",
-       "header line 4 has 5 fields — expected NST, LOA, SFJ, SFBI"},
+      {"missing header lines", " 10:20:30, 15/06/19,  123,   1,SMALL01,Test,10619\n",
+       "boat.off:1:", "expected header line 2"},
+      {"header line 4 missing", WithoutLine(good, 4),
+       "boat.off:4:", "header line 4 has 5 fields — expected NST, LOA, SFJ, SFBI"},
       {"MACH not a number", WithLine(good, 1, " 10:20:30, 15/06/19,  123,  x1,SMALL01,T,10619"),
        "boat.off:1:", "machine code MACH"},
-      {"line 2 short", WithLine(good, 2, "   0.500,  0.000,  0.500"), "boat.off:2:", "expected 4 numbers"},
-      {"NST zero", WithLine(good, 4, "       0,  6.000,  1.250,  3.750"), "boat.off:4:", "NST is 0"},
-      {"NST 181", WithLine(good, 4, "     181,  6.000,  1.250,  3.750"), "boat.off:4:",
-       "NST is 181 — expected 1 to 180"},
-      {"LOA in mm", WithLine(good, 4, "       4, 6000.0,  1.250,  3.750"), "boat.off:4:",
-       "expected header lengths in metres"},
+      {"line 2 short", WithLine(good, 2, "   0.500,  0.000,  0.500"),
+       "boat.off:2:", "expected 4 numbers"},
+      {"NST zero", WithLine(good, 4, "       0,  6.000,  1.250,  3.750"),
+       "boat.off:4:", "NST is 0"},
+      {"NST 181", WithLine(good, 4, "     181,  6.000,  1.250,  3.750"),
+       "boat.off:4:", "NST is 181 — expected 1 to 180"},
+      {"LOA in mm", WithLine(good, 4, "       4, 6000.0,  1.250,  3.750"),
+       "boat.off:4:", "expected header lengths in metres"},
       {"NST larger than the stations", WithLine(good, 4, "       5,  6.000,  1.250,  3.750"),
-       "boat.off:27:", "expected station 5 of 5 as X,NPT,SID,SCD,sta# (header line 4 declares NST 5)"},
-      {"file ends in the stations", WithLine(WithoutLine(WithoutLine(good, 28), 27), 4,
-                                             "       5,  6.000,  1.250,  3.750"),
+       "boat.off:27:",
+       "expected station 5 of 5 as X,NPT,SID,SCD,sta# (header line 4 declares NST 5)"},
+      {"file ends in the stations",
+       WithLine(WithoutLine(WithoutLine(good, 28), 27), 4, "       5,  6.000,  1.250,  3.750"),
        "boat.off:26:", "file ends after 4 stations — header line 4 declares NST 5"},
-      {"a station beyond NST", WithLine(good, 4, "       3,  6.000,  1.250,  3.750"), "boat.off:18:",
-       "after the last of the NST 3 stations"},
-      {"too few points", WithLine(good, 8, "    500.00,  5,  1,  1,   2"), "boat.off:13:",
-       "declares 5 points but has 4"},
-      {"too many points", WithLine(good, 8, "    500.00,  3,  1,  1,   2"), "boat.off:12:",
-       "declares 3 points but has more"},
+      {"a station beyond NST", WithLine(good, 4, "       3,  6.000,  1.250,  3.750"),
+       "boat.off:18:", "after the last of the NST 3 stations"},
+      {"too few points", WithLine(good, 8, "    500.00,  5,  1,  1,   2"),
+       "boat.off:13:", "declares 5 points but has 4"},
+      {"too many points", WithLine(good, 8, "    500.00,  3,  1,  1,   2"),
+       "boat.off:12:", "declares 3 points but has more"},
       {"too many points in the last station", InsertLine(good, 26, "    760.00,    500.00,  0"),
        "boat.off:27:", "declares 8 points but has more"},
-      {"non-numeric Z", WithLine(good, 10, "      0.0a,    400.00,  0"), "boat.off:10:",
-       "point Z is not a finite number (\"0.0a\")"},
-      {"NaN Y", WithLine(good, 10, "      0.00,       nan,  0"), "boat.off:10:",
-       "point Y is not a finite number"},
-      {"infinite Z", WithLine(good, 10, "       inf,    400.00,  0"), "boat.off:10:",
-       "point Z is not a finite number"},
-      {"negative X", WithLine(good, 5, "     -1.00,  2,  3,  0,   1"), "boat.off:5:",
-       "station X -1 is negative"},
-      {"decreasing X", WithLine(good, 13, "    400.00,  4,  2,  1,   3"), "boat.off:13:",
-       "less than the previous station's (line 8)"},
+      {"non-numeric Z", WithLine(good, 10, "      0.0a,    400.00,  0"),
+       "boat.off:10:", "point Z is not a finite number (\"0.0a\")"},
+      {"NaN Y", WithLine(good, 10, "      0.00,       nan,  0"),
+       "boat.off:10:", "point Y is not a finite number"},
+      {"infinite Z", WithLine(good, 10, "       inf,    400.00,  0"),
+       "boat.off:10:", "point Z is not a finite number"},
+      {"negative X", WithLine(good, 5, "     -1.00,  2,  3,  0,   1"),
+       "boat.off:5:", "station X -1 is negative"},
+      {"decreasing X", WithLine(good, 13, "    400.00,  4,  2,  1,   3"),
+       "boat.off:13:", "less than the previous station's (line 8)"},
       {"NPT zero", WithLine(good, 5, "      0.00,  0,  3,  0,   1"), "boat.off:5:", "NPT is 0"},
-      {"NPT 181", WithLine(good, 5, "      0.00,181,  3,  0,   1"), "boat.off:5:",
-       "NPT is 181 — expected 1 to 180"},
-      {"side code 4", WithLine(good, 5, "      0.00,  2,  4,  0,   1"), "boat.off:5:", "side code SID is 4"},
-      {"station code 5", WithLine(good, 5, "      0.00,  2,  3,  5,   1"), "boat.off:5:",
-       "station code SCD is 5"},
-      {"point code 17", WithLine(good, 10, "      0.00,    400.00, 17"), "boat.off:10:",
-       "point code PTC is 17 — expected 0 to 16"},
-      {"NUL byte", WithLine(good, 9, std::string("   -300.00,\0     0.00,  0", 26)), "boat.off:9:",
-       "byte 0x00"},
-      {"high byte after line 1", WithLine(good, 9, "   -300.00,   \xff  0.00,  0"), "boat.off:9:",
-       "byte 0xff"},
+      {"NPT 181", WithLine(good, 5, "      0.00,181,  3,  0,   1"),
+       "boat.off:5:", "NPT is 181 — expected 1 to 180"},
+      {"side code 4", WithLine(good, 5, "      0.00,  2,  4,  0,   1"),
+       "boat.off:5:", "side code SID is 4"},
+      {"station code 5", WithLine(good, 5, "      0.00,  2,  3,  5,   1"),
+       "boat.off:5:", "station code SCD is 5"},
+      {"point code 17", WithLine(good, 10, "      0.00,    400.00, 17"),
+       "boat.off:10:", "point code PTC is 17 — expected 0 to 16"},
+      {"NUL byte", WithLine(good, 9, std::string("   -300.00,\0     0.00,  0", 26)),
+       "boat.off:9:", "byte 0x00"},
+      {"high byte after line 1", WithLine(good, 9, "   -300.00,   \xff  0.00,  0"),
+       "boat.off:9:", "byte 0xff"},
       {"no sheer", WithLine(good, 26, "    750.00,   -100.00,  2"), "boat.off:26:", "has no sheer"},
-      {"two sheer points", WithLine(good, 10, "      0.00,    400.00,  1"), "boat.off:12:",
-       "second sheer point"},
-      {"negative Y on the sheer", WithLine(good, 12, "    800.00,   -650.00,  1"), "boat.off:12:",
-       "sheer point has negative Y"},
-      {"poke-through at the bottom", WithLine(good, 19, "  -1500.00,   -100.00,  9"), "boat.off:19:",
-       "bottom point of station 4 of 4 is a poke-through"},
-      {"station record garbled", WithLine(good, 8, "    500.00,  4"), "boat.off:8:",
-       "not a station record"},
-      {"double rudder without span", WithLine(good, 27, "  0.600,  5.000,  0.000,  0.400,  0.300,  0.050,  0.030"),
+      {"two sheer points", WithLine(good, 10, "      0.00,    400.00,  1"),
+       "boat.off:12:", "second sheer point"},
+      {"negative Y on the sheer", WithLine(good, 12, "    800.00,   -650.00,  1"),
+       "boat.off:12:", "sheer point has negative Y"},
+      {"poke-through at the bottom", WithLine(good, 19, "  -1500.00,   -100.00,  9"),
+       "boat.off:19:", "bottom point of station 4 of 4 is a poke-through"},
+      {"station record garbled", WithLine(good, 8, "    500.00,  4"),
+       "boat.off:8:", "not a station record"},
+      {"double rudder without span",
+       WithLine(good, 27, "  0.600,  5.000,  0.000,  0.400,  0.300,  0.050,  0.030"),
        "boat.off:27:", "no span or root chord"},
   };
   return cases;
@@ -315,8 +323,9 @@ TEST(OffParser, EveryDefectGetsFileLineAndWhatWasExpected) {
 TEST(OffParser, LimitsOfTheFormat) {
   // 180 stations of 180 points is the largest file the format allows.
   auto file = [](int stations, int points) {
-    std::string text = " 00:00:00, 01/01/26,    0,   1,BIG    ,Big                     ,    0\n"
-                       "   1.000,  0.000,  1.000,  0.000\n   9.000,  0.000,  9.000,  0.000\n";
+    std::string text =
+        " 00:00:00, 01/01/26,    0,   1,BIG    ,Big                     ,    0\n"
+        "   1.000,  0.000,  1.000,  0.000\n   9.000,  0.000,  9.000,  0.000\n";
     char buf[128];
     std::snprintf(buf, sizeof(buf), "%8d, 18.000,  0.000,  0.000\n", stations);
     text += buf;

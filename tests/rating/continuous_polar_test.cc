@@ -16,7 +16,8 @@ using units::Radians;
 // hull is the arc closed by a tacking edge upwind and a gybing edge downwind.
 ContinuousPolar Arc(double speed_ms, double from_deg, double to_deg, double knot_step_deg = 2) {
   std::vector<PolarKnot> knots;
-  for (double a = from_deg; a < to_deg - 1e-9; a += knot_step_deg) knots.push_back({Radians(a), speed_ms});
+  for (double a = from_deg; a < to_deg - 1e-9; a += knot_step_deg)
+    knots.push_back({Radians(a), speed_ms});
   knots.push_back({Radians(to_deg), speed_ms});
   return ContinuousPolar(knots, Radians(0.1));
 }
@@ -40,7 +41,8 @@ TEST(ContinuousPolar, VmcTacksBelowTheBeatAngleAndGybesAboveTheGybeAngle) {
     EXPECT_NEAR(polar.Vmc(Radians(c)), v * std::cos(Radians(beta)) / std::cos(Radians(c)), 1e-12)
         << c;
   }
-  for (double c : {45.0, 90.0, 120.0, 135.0}) EXPECT_NEAR(polar.Vmc(Radians(c)), v, v * kChord) << c;
+  for (double c : {45.0, 90.0, 120.0, 135.0})
+    EXPECT_NEAR(polar.Vmc(Radians(c)), v, v * kChord) << c;
   for (double c : {141.0, 150.0, 165.0, 180.0}) {
     EXPECT_NEAR(polar.Vmc(Radians(c)), v * std::cos(Radians(gamma)) / std::cos(Radians(c)), 1e-12)
         << c;

@@ -48,22 +48,27 @@ TEST(DaFeed, CreditsReproducePublishedDynamicAllowance) {
   long n = 0, within = 0;
   for (const auto& entry : fs::directory_iterator(dir)) {
     if (entry.path().extension() != ".json") continue;
-    for (const auto& fc : feed::RunImport({entry.path().string()}, rules::DefaultRules()).certificates) {
+    for (const auto& fc :
+         feed::RunImport({entry.path().string()}, rules::DefaultRules()).certificates) {
       const auto& c = fc.certificate;
       const auto& d = c.data();
       if (c.identity().division() != "C" || !(d.dynamic_allowance_percent() > 0)) continue;
       if (!(d.wetted_surface_m2() > 0 && d.area_main_m2() > 0 && d.area_jib_m2() > 0)) continue;
       const double spinnaker = std::max(d.area_symmetric_m2(), d.area_asymmetric_m2());
-      const DaMeasures m{d.imsl_m(), d.sailing_displacement_kg() / units::kSeaWaterDensity,
-                         d.wetted_surface_m2(), d.area_main_m2() + d.area_jib_m2(),
-                         d.area_main_m2() + spinnaker, d.area_main_m2() + d.area_jib_m2()};
+      const DaMeasures m{d.imsl_m(),
+                         d.sailing_displacement_kg() / units::kSeaWaterDensity,
+                         d.wetted_surface_m2(),
+                         d.area_main_m2() + d.area_jib_m2(),
+                         d.area_main_m2() + spinnaker,
+                         d.area_main_m2() + d.area_jib_m2()};
       const DaCreditField field(rules.da(), DaCredits(rules.da(), m));
       const auto& t = c.allowances();
       std::vector<WindAllowance> plain, credited;
       for (int i = 0; i < t.wind_speed_kt_size(); ++i) {
         const double tws = t.wind_speed_kt(i);
         const double beat = Radians(t.beat_angle_deg(i)), gybe = Radians(t.gybe_angle_deg(i));
-        const ContinuousPolar polar = PolarFromAllowances(t, i, Radians(rules.continuous_polar_step_deg()));
+        const ContinuousPolar polar =
+            PolarFromAllowances(t, i, Radians(rules.continuous_polar_step_deg()));
         const double u = CreditedCr(polar, beat, gybe, [](double) { return 1.0; });
         const double k = CreditedCr(polar, beat, gybe, [&](double a) {
           return 1 / (1 + field.At(tws, a, beat, gybe) / 100);
@@ -92,8 +97,8 @@ TEST(DaFeed, CreditsReproducePublishedDynamicAllowance) {
   }
   ASSERT_GT(n, 300);
   const double mean = sum / double(n), mae = sum_abs / double(n);
-  std::cout << n << " Cruiser/Racers with DA: mean DA error " << mean << " %, mean |error| "
-            << mae << " %, within 0.05 %: " << 100.0 * double(within) / double(n) << " %\n";
+  std::cout << n << " Cruiser/Racers with DA: mean DA error " << mean << " %, mean |error| " << mae
+            << " %, within 0.05 %: " << 100.0 * double(within) / double(n) << " %\n";
   // The published DA is 0.01-0.72 %. With the rules' readings (vol^(2/3),
   // vol^(1/3), eq 3.22 as a sum, the volume term (TWS - 6)/14, TWS held to
   // 6..20 kt) measured: mean +0.033 %, mean |error| 0.043 %, 63 % within

@@ -22,8 +22,12 @@ using units::Radians;
 DaNmpInput CruiserRacer() { return orc::testing::SyntheticCruiserRacer(); }
 
 DaMeasures Measures(const DaNmpInput& in) {
-  return {in.imsl_m, in.volume_m3, in.wetted_surface_m2, in.beating_sail_area_m2,
-          in.running_sail_area_m2, in.main_foretriangle_area_m2};
+  return {in.imsl_m,
+          in.volume_m3,
+          in.wetted_surface_m2,
+          in.beating_sail_area_m2,
+          in.running_sail_area_m2,
+          in.main_foretriangle_area_m2};
 }
 
 double CreditOf(const std::vector<orc::v1::DaRatioCredit>& credits, const std::string& name) {
@@ -53,11 +57,16 @@ TEST(DynamicAllowance, CreditsOfEquation320ByHand) {
     const double racer = racer_slope * 9 + racer_incpt, cruiser = cruiser_slope * 9 + cruiser_incpt;
     return std::clamp(max * (racer - ratio) / (racer - cruiser), 0.0, max);
   };
-  EXPECT_NEAR(CreditOf(credits, "btgsa/vol"), expected(0.620, 19.0, 0.392, 15.238, 0.75, 62 / vol23), 1e-12);
-  EXPECT_NEAR(CreditOf(credits, "runsa/vol"), expected(1.000, 32.0, 0.727, 25.093, 0.30, 125 / vol23), 1e-12);
-  EXPECT_NEAR(CreditOf(credits, "btgsa/ws"), expected(0.058, 2.39, 0.0294, 2.38, 0.75, 70 / 26.0), 1e-12);
-  EXPECT_NEAR(CreditOf(credits, "runsa/ws"), expected(0.089, 4.10, 0.059, 3.924, 0.30, 125 / 26.0), 1e-12);
-  EXPECT_NEAR(CreditOf(credits, "L/vol"), expected(0.062, 4.45, 0.055, 3.985, 0.30, 9 / vol13), 1e-12);
+  EXPECT_NEAR(CreditOf(credits, "btgsa/vol"),
+              expected(0.620, 19.0, 0.392, 15.238, 0.75, 62 / vol23), 1e-12);
+  EXPECT_NEAR(CreditOf(credits, "runsa/vol"),
+              expected(1.000, 32.0, 0.727, 25.093, 0.30, 125 / vol23), 1e-12);
+  EXPECT_NEAR(CreditOf(credits, "btgsa/ws"), expected(0.058, 2.39, 0.0294, 2.38, 0.75, 70 / 26.0),
+              1e-12);
+  EXPECT_NEAR(CreditOf(credits, "runsa/ws"), expected(0.089, 4.10, 0.059, 3.924, 0.30, 125 / 26.0),
+              1e-12);
+  EXPECT_NEAR(CreditOf(credits, "L/vol"), expected(0.062, 4.45, 0.055, 3.985, 0.30, 9 / vol13),
+              1e-12);
   // This boat sits between the lines on sail area over volume: a partial credit.
   EXPECT_GT(CreditOf(credits, "btgsa/vol"), 0);
   EXPECT_LT(CreditOf(credits, "btgsa/vol"), 0.75);
@@ -121,8 +130,9 @@ TEST(DaNmp, RatedSpeedsAreTheCorrectedPolar) {
       EXPECT_NEAR(rw.speed_ms(i), solved * 1.005 * (1 + nmp / 100) / (1 + credit / 100), 1e-12);
       EXPECT_NEAR(rw.da_credit_percent(i), credit, 1e-12);
     }
-    EXPECT_NEAR(rw.beat_speed_ms(), pw.beat().speed_ms() * 1.005 * (1 + nmp / 100) /
-                                        (1 + (field.Beating(kt) + CreditOf(credits, "L/vol")) / 100),
+    EXPECT_NEAR(rw.beat_speed_ms(),
+                pw.beat().speed_ms() * 1.005 * (1 + nmp / 100) /
+                    (1 + (field.Beating(kt) + CreditOf(credits, "L/vol")) / 100),
                 1e-12);
   }
   // 3.6.2: the displayed DA is the GPH ratio, within the range of the credits.
@@ -132,7 +142,8 @@ TEST(DaNmp, RatedSpeedsAreTheCorrectedPolar) {
   EXPECT_NEAR(da.displayed_percent(),
               100 * (da.gph_credited_s_per_nm() / da.gph_uncredited_s_per_nm() - 1), 1e-12);
   EXPECT_GT(da.displayed_percent(), CreditOf(credits, "L/vol"));
-  EXPECT_LT(da.displayed_percent(), field.Beating(6) + field.Running(6) + CreditOf(credits, "L/vol"));
+  EXPECT_LT(da.displayed_percent(),
+            field.Beating(6) + field.Running(6) + CreditOf(credits, "L/vol"));
 }
 
 // The certificate says on its face which tool predicted the speeds and
@@ -177,7 +188,8 @@ TEST(DaNmp, NotAppliedLeavesOnlyRsAndNmp) {
   std::vector<std::string> w2;
   const orc::v1::Rated fast =
       RunDaNmp({}, in, orc::testing::SyntheticPolar(1.01), Rules(), "polar.pb", &w2);
-  EXPECT_NEAR(fast.da().gph_uncredited_s_per_nm() * 1.01, rated.da().gph_uncredited_s_per_nm(), 1e-6);
+  EXPECT_NEAR(fast.da().gph_uncredited_s_per_nm() * 1.01, rated.da().gph_uncredited_s_per_nm(),
+              1e-6);
 }
 
 TEST(DaNmp, BadPolarsAreNamed) {

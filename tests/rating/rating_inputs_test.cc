@@ -67,7 +67,10 @@ TEST(RatingHull, OtherSchemaOrBadQuantityIsNamed) {
     ReadRatingHull(dir + "/polar.pb");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("expected lpp.pb (orc.v1.Lpp) or a file of hull inputs for the rating (orc.v1.RatingHullInputs), got a polar file (orc.v1.Polar)"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find(
+                  "expected lpp.pb (orc.v1.Lpp) or a file of hull inputs for the rating "
+                  "(orc.v1.RatingHullInputs), got a polar file (orc.v1.Polar)"),
+              std::string::npos)
         << e.what();
   }
   orc::v1::RatingHullInputs in = Inputs();

@@ -52,7 +52,8 @@ TEST(RatingRules, UnknownColumnIsNamedWithItsField) {
     CheckRatingRules(rules);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("rating.coastal_single.terms[1].column"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("rating.coastal_single.terms[1].column"),
+              std::string::npos)
         << e.what();
   }
 }
@@ -66,21 +67,22 @@ TEST(Courses, WindwardLeewardIsTheMeanOfBeatAndRun) {
 TEST(Courses, CoastalWeightsOfTheFeed) {
   const auto t = PublishedTable();
   // 12 kt: .30 Beat + .15 R60 + .10 R90 + .15 R120 + .15 R150 + .15 Run; published 585.3.
-  EXPECT_NEAR(t.oc_s_per_nm(4), .30 * 743.4 + .15 * 505.5 + .10 * 490.6 + .15 * 478.6 +
-                                    .15 * 519.3 + .15 * 584.9, 1e-9);
+  EXPECT_NEAR(t.oc_s_per_nm(4),
+              .30 * 743.4 + .15 * 505.5 + .10 * 490.6 + .15 * 478.6 + .15 * 519.3 + .15 * 584.9,
+              1e-9);
   EXPECT_NEAR(t.oc_s_per_nm(4), 585.3, 0.1);
 }
 
 TEST(SingleNumbers, HandWorkedValuesOfAPublishedCertificate) {
   const auto s = ScoringFromAllowances(Rules(), PublishedTable(), 9.373);
   // APHD = .05 CR6 + .10 CR8 + .20 CR10 + .30 CR12 + .20 CR14 + .10 CR16 + .05 CR20.
-  const double aphd = .05 * 783.3 + .10 * 649.4 + .20 * 583.7 + .30 * 549.4 + .20 * 529.4 +
-                      .10 * 516 + .05 * 497.5;
+  const double aphd =
+      .05 * 783.3 + .10 * 649.4 + .20 * 583.7 + .30 * 549.4 + .20 * 529.4 + .10 * 516 + .05 * 497.5;
   EXPECT_NEAR(s.all_purpose().tod_s_per_nm(), aphd, 1e-9);
   EXPECT_NEAR(s.all_purpose().tod_s_per_nm(), 568.0, 0.05);  // published APHD
   EXPECT_NEAR(s.all_purpose().tot(), 600 / aphd, 1e-12);
-  EXPECT_NEAR(s.all_purpose().tot(), 1.0563, 0.00005);        // published APHT
-  EXPECT_NEAR(s.coastal().tod_s_per_nm(), 616.6, 0.1);        // published OSN
+  EXPECT_NEAR(s.all_purpose().tot(), 1.0563, 0.00005);           // published APHT
+  EXPECT_NEAR(s.coastal().tod_s_per_nm(), 616.6, 0.1);           // published OSN
   EXPECT_NEAR(s.windward_leeward().tod_s_per_nm(), 693.5, 0.1);  // published ILCWA
   EXPECT_NEAR(s.predominantly_upwind().tod_s_per_nm(), 614.7, 0.1);
   EXPECT_NEAR(s.predominantly_downwind().tod_s_per_nm(), 572.2, 0.1);

@@ -10,7 +10,8 @@
 #include "tests/rating/synthetic_polar.h"
 
 int main(int argc, char** argv) {
-  const std::string usage = "usage: write_synthetic_polar polar.pb (a test polar, not a velocity prediction)\n";
+  const std::string usage =
+      "usage: write_synthetic_polar polar.pb (a test polar, not a velocity prediction)\n";
   if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
     std::cout << usage;
     return 0;

@@ -19,7 +19,8 @@ orc::v1::Lpp SmallLpp() {
   hull->set_loa_m(10);
   hull->set_bmax_m(3.3);
   hull->set_hbi_m(0.85);
-  for (auto [x, z] : {std::pair{0.0, 1.1}, std::pair{8.0, 0.9}, std::pair{8.0, 0.9}, std::pair{10.0, 0.8}}) {
+  for (auto [x, z] :
+       {std::pair{0.0, 1.1}, std::pair{8.0, 0.9}, std::pair{8.0, 0.9}, std::pair{10.0, 0.8}}) {
     auto* p = hull->add_sheer();
     p->set_x_m(x);
     p->set_height_sailing_m(z);

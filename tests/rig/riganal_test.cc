@@ -387,7 +387,11 @@ TEST(Riganal, HullInputsFromAFile) {
     ReadHullInputs(std::string(ORC_SOURCE_DIR) + "/pipelines/example-boat.txtpb");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("expected lpp.pb (orc.v1.Lpp) or a file of hull inputs for riganal (orc.v1.RigHullInputs), got a boat file (orc.v1.Boat)"), std::string::npos) << e.what();
+    EXPECT_NE(
+        std::string(e.what()).find("expected lpp.pb (orc.v1.Lpp) or a file of hull inputs for "
+                                   "riganal (orc.v1.RigHullInputs), got a boat file (orc.v1.Boat)"),
+        std::string::npos)
+        << e.what();
   }
 }
 

@@ -42,7 +42,8 @@ TEST(Spinnaker, DefaultSymmetric) {
   EXPECT_NEAR(SpinnakerArea(d.sl, d.sfl, d.shw), sl * (7.02 + 4 * 5.265) / 6, 1e-10);
   // A pole longer than J sets the foot.
   EXPECT_NEAR(
-      DefaultSpinnaker(orc::v1::SPINNAKER_KIND_SYMMETRIC, RigOf(13.4, 3.9, 4.5, 0), KiteRules()).sfl,
+      DefaultSpinnaker(orc::v1::SPINNAKER_KIND_SYMMETRIC, RigOf(13.4, 3.9, 4.5, 0), KiteRules())
+          .sfl,
       8.1, 1e-12);
 }
 
@@ -65,8 +66,8 @@ TEST(Spinnaker, FunctionInputsOnPoleAndSprit) {
   EXPECT_DOUBLE_EQ(pole.splc_m(), 3.9);
   EXPECT_DOUBLE_EQ(pole.shape_tack_m(), 3.9);
   EXPECT_NEAR(SpinnakerCeHeight(pole, lsm1, KiteRules()), 0.517 * (13.4 - 1.424) + 1.424, 1e-12);
-  const auto sprit =
-      SpinnakerFunctionsFor(false, 140, 97, RigOf(17.2, 4.45, 0, 5.4, 16.6, 0.8), lsm1, KiteRules());
+  const auto sprit = SpinnakerFunctionsFor(false, 140, 97, RigOf(17.2, 4.45, 0, 5.4, 16.6, 0.8),
+                                           lsm1, KiteRules());
   EXPECT_DOUBLE_EQ(sprit.ispc_m(), 17.2);
   EXPECT_NEAR(sprit.splc_m(), 0.9 * 5.4, 1e-12);  // eq 5.22: bowsprits count 0.9 TPS
   EXPECT_DOUBLE_EQ(sprit.shape_tack_m(), 5.4);
@@ -103,7 +104,8 @@ TEST(Spinnaker, ShapeFunction) {
   EXPECT_DOUBLE_EQ(ShapeFactor(sprit, shape, units::Radians(120), units::KnotsToMs(4)), 1.0);
   // A pole boat at 85 degrees uses ISP half way to ISPC; 120 m^2 is far
   // above its reference area, and the factor is held at 0.8.
-  const auto pole = SpinnakerFunctionsFor(true, 120, 62, RigOf(13.4, 3.9, 3.9, 0), 8.9, KiteRules());
+  const auto pole =
+      SpinnakerFunctionsFor(true, 120, 62, RigOf(13.4, 3.9, 3.9, 0), 8.9, KiteRules());
   EXPECT_DOUBLE_EQ(ShapeFactor(pole, shape, units::Radians(85), units::KnotsToMs(4)), 0.8);
 }
 

@@ -111,10 +111,9 @@ TEST(StandIns, EveryEntryIsReadByTheCode) {
 
 // Every stand-in lies in a part of the rules some stage declares it reads.
 TEST(StandIns, EveryEntryIsInAPartAStageReads) {
-  const std::vector<std::string> read =
-      StandInsIn(Data(), {lpp::kRulesRead, boat::kRulesRead, rig::kRulesRead,
-                          rig::kInventoryAreasRulesRead, rating::kRulesRead, hydro::kRulesRead,
-                          aero::kRulesRead, vpp::kRulesRead});
+  const std::vector<std::string> read = StandInsIn(
+      Data(), {lpp::kRulesRead, boat::kRulesRead, rig::kRulesRead, rig::kInventoryAreasRulesRead,
+               rating::kRulesRead, hydro::kRulesRead, aero::kRulesRead, vpp::kRulesRead});
   for (const orc::v1::StandIn& s : Data().stand_ins()) {
     EXPECT_NE(std::find(read.begin(), read.end(), s.field()), read.end()) << s.field();
   }
@@ -138,7 +137,8 @@ TEST(StandIns, SelectedByPartInFileOrder) {
   // The network's stand-ins, the indexed weights among them.
   const std::string_view network[] = {"hydro.rr_network"};
   const std::vector<std::string> n = StandInsIn(Data(), {network});
-  EXPECT_NE(std::find(n.begin(), n.end(), "hydro.rr_network.networks[0].layers[0].weights"), n.end());
+  EXPECT_NE(std::find(n.begin(), n.end(), "hydro.rr_network.networks[0].layers[0].weights"),
+            n.end());
   EXPECT_EQ(StandInsIn(Data(), {network, network}).size(), n.size());
 }
 
@@ -150,7 +150,8 @@ TEST(StandIns, PathsThatNameNoFieldAreExplained) {
             nullptr);
   EXPECT_NE(why.find("networks[9]"), std::string::npos) << why;
   EXPECT_EQ(FindRulesField(Data(), "hydro.rr_network.networks.layers", &why).message, nullptr);
-  const RulesField w = FindRulesField(Data(), "hydro.rr_network.networks[0].layers[0].weights", &why);
+  const RulesField w =
+      FindRulesField(Data(), "hydro.rr_network.networks[0].layers[0].weights", &why);
   ASSERT_NE(w.message, nullptr) << why;
   EXPECT_EQ(w.field->name(), "weights");
   EXPECT_EQ(w.index, -1);

@@ -62,9 +62,12 @@ std::vector<RaceCertificate> Fleet() {
     const std::string path = c.identity().ref_no() + ".pb";
     fleet.push_back({std::move(c), path});
   };
-  add(Arc("A", [](double w) { return 2 + 0.2 * w; }, [](double w) { return 1200 - 30 * w; }, 700));
-  add(Arc("B", [](double w) { return 2.5 + 0.2 * w; }, [](double w) { return 1000 - 25 * w; }, 600));
-  add(Arc("C", [](double w) { return 1.5 + 0.2 * w; }, [](double w) { return 1400 - 30 * w; }, 800));
+  add(Arc(
+      "A", [](double w) { return 2 + 0.2 * w; }, [](double w) { return 1200 - 30 * w; }, 700));
+  add(Arc(
+      "B", [](double w) { return 2.5 + 0.2 * w; }, [](double w) { return 1000 - 25 * w; }, 600));
+  add(Arc(
+      "C", [](double w) { return 1.5 + 0.2 * w; }, [](double w) { return 1400 - 30 * w; }, 800));
   SetSingle(&fleet[0].certificate, 700);
   SetSingle(&fleet[1].certificate, 600);
   SetSingle(&fleet[2].certificate, 750);
@@ -260,8 +263,9 @@ class BadRace : public ::testing::Test {
 };
 
 TEST_F(BadRace, UnknownCertificate) {
-  const std::string e = Error(head_ + "entries { certificate: \"A\" elapsed_s: 10 }\n"
-                                      "entries { certificate: \"ZZ\" elapsed_s: 10 }\n");
+  const std::string e = Error(head_ +
+                              "entries { certificate: \"A\" elapsed_s: 10 }\n"
+                              "entries { certificate: \"ZZ\" elapsed_s: 10 }\n");
   EXPECT_NE(e.find("race.txtpb:5: entries[1].certificate: \"ZZ\" is not among the 3 certificates"),
             std::string::npos)
       << e;
@@ -269,7 +273,9 @@ TEST_F(BadRace, UnknownCertificate) {
 
 TEST_F(BadRace, NegativeTime) {
   const std::string e = Error(head_ + "entries { certificate: \"A\" elapsed_s: -10 }\n");
-  EXPECT_NE(e.find("race.txtpb:4: entries[0].elapsed_s: -10 — expected a positive"), std::string::npos) << e;
+  EXPECT_NE(e.find("race.txtpb:4: entries[0].elapsed_s: -10 — expected a positive"),
+            std::string::npos)
+      << e;
 }
 
 TEST_F(BadRace, LegWithNoAngle) {
@@ -289,18 +295,20 @@ TEST_F(BadRace, FinisherWithoutTimeAndUnreadableTime) {
 }
 
 TEST_F(BadRace, WhatTheMethodNeeds) {
-  EXPECT_NE(Error("course { kind: COURSE_KIND_CONSTRUCTED legs { twa_deg: 0 distance_nm: 1 } }\n"
-                  "method: SCORING_METHOD_TIME_ON_TIME\nentries { certificate: \"A\" elapsed_s: 9 }\n")
-                .find("wind_speed_kt: missing"),
-            std::string::npos);
+  EXPECT_NE(
+      Error("course { kind: COURSE_KIND_CONSTRUCTED legs { twa_deg: 0 distance_nm: 1 } }\n"
+            "method: SCORING_METHOD_TIME_ON_TIME\nentries { certificate: \"A\" elapsed_s: 9 }\n")
+          .find("wind_speed_kt: missing"),
+      std::string::npos);
   EXPECT_NE(Error("course { kind: COURSE_KIND_WINDWARD_LEEWARD }\n"
                   "entries { certificate: \"A\" elapsed_s: 9 }\n")
                 .find("method: missing"),
             std::string::npos);
-  EXPECT_NE(Error("course { kind: COURSE_KIND_SINGLE_NUMBER single_number: \"XYZ\" }\n"
-                  "method: SCORING_METHOD_TIME_ON_TIME\nentries { certificate: \"A\" elapsed_s: 9 }\n")
-                .find("\"XYZ\" is not a number of the certificate of A"),
-            std::string::npos);
+  EXPECT_NE(
+      Error("course { kind: COURSE_KIND_SINGLE_NUMBER single_number: \"XYZ\" }\n"
+            "method: SCORING_METHOD_TIME_ON_TIME\nentries { certificate: \"A\" elapsed_s: 9 }\n")
+          .find("\"XYZ\" is not a number of the certificate of A"),
+      std::string::npos);
 }
 
 }  // namespace

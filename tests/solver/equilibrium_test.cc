@@ -18,8 +18,8 @@ constexpr double kTol = 1e-6;
 
 // Both residuals, re-evaluated at the reported state, within the tolerance
 // of EquilibriumOptions.
-void ExpectBalancedAtReportedState(const ToyBoat& boat, const Wind& wind, const std::vector<double>& u,
-                                   const Equilibrium& e) {
+void ExpectBalancedAtReportedState(const ToyBoat& boat, const Wind& wind,
+                                   const std::vector<double>& u, const Equilibrium& e) {
   const Residuals r = boat.Evaluate(wind, e.motion, u);
   EXPECT_LE(std::fabs(r.drive_n), 1e-7 * boat.ForceScale(wind));
   if (e.status == EquilibriumStatus::kBalanced) {
@@ -70,14 +70,17 @@ TEST(Equilibrium, TheFalseLowSpeedRootIsNeverTaken) {
   // a T = b v^2 + i s^2 / v^2 at that heel, by bisection on each branch.
   const double q = 36, cos2 = std::pow(std::cos(heel), 2);
   const double thrust = boat.a * q * cos2 * boat.Drive(0.8), side = boat.c * q * cos2 / 10;
-  auto drive = [&](double v) { return thrust - boat.b * v * v - boat.induced * side * side / (v * v); };
+  auto drive = [&](double v) {
+    return thrust - boat.b * v * v - boat.induced * side * side / (v * v);
+  };
   const double vmax = std::sqrt(std::sqrt(boat.induced * side * side / boat.b));  // drive's maximum
   ASSERT_GT(drive(vmax), 0);
   double lo = vmax, hi = 30, flo = 0.01, fhi = vmax;
   for (int i = 0; i < 200; ++i) (drive(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
   for (int i = 0; i < 200; ++i) (drive(0.5 * (flo + fhi)) > 0 ? fhi : flo) = 0.5 * (flo + fhi);
   ASSERT_LT(flo, 0.5 * lo);  // two distinct roots
-  for (Motion guess : {Motion{flo, heel}, Motion{0.5 * flo, 0.0}, Motion{1, 0.1}, Motion{lo, heel}}) {
+  for (Motion guess :
+       {Motion{flo, heel}, Motion{0.5 * flo, 0.0}, Motion{1, 0.1}, Motion{lo, heel}}) {
     Equilibrium e = SolveEquilibrium(boat, wind, u, guess);
     ASSERT_TRUE(e.ok()) << StatusName(e.status);
     EXPECT_NEAR(e.motion.speed_ms, lo, kTol) << "from " << guess.speed_ms;
@@ -116,12 +119,14 @@ TEST(Equilibrium, ADragDipGivesTheLargestStableRoot) {
   for (double v = 0.5 * v0; v < 1.5 * v0; v += 1e-4 * v0) {
     if ((drive(v) > 0) != (drive(v + 1e-4 * v0) > 0)) {
       double lo = v, hi = v + 1e-4 * v0;
-      for (int i = 0; i < 100; ++i) ((drive(0.5 * (lo + hi)) > 0) == (drive(lo) > 0) ? lo : hi) = 0.5 * (lo + hi);
+      for (int i = 0; i < 100; ++i)
+        ((drive(0.5 * (lo + hi)) > 0) == (drive(lo) > 0) ? lo : hi) = 0.5 * (lo + hi);
       roots.push_back(0.5 * (lo + hi));
     }
   }
   ASSERT_EQ(roots.size(), 3u) << "the dip must make three roots";
-  for (Motion guess : {Motion{1, 0.1}, Motion{roots[0], heel}, Motion{roots[1], heel}, Motion{20, 0.5}}) {
+  for (Motion guess :
+       {Motion{1, 0.1}, Motion{roots[0], heel}, Motion{roots[1], heel}, Motion{20, 0.5}}) {
     const Equilibrium e = SolveEquilibrium(boat, {tws, twa}, u, guess);
     ASSERT_TRUE(e.ok()) << StatusName(e.status) << " from " << guess.speed_ms;
     EXPECT_NEAR(e.motion.speed_ms, roots[2], kTol) << "from " << guess.speed_ms;
@@ -146,8 +151,7 @@ TEST(Equilibrium, OverpoweredAndNoDriveAreReported) {
   ToyBoat boat;
   boat.k = 2000;  // a dinghy without crew: capsizes in a breeze
   std::vector<double> u{1.0, 0.0};
-  EXPECT_EQ(SolveEquilibrium(boat, {15, 0.8}, u, {3, 0.3}).status,
-            EquilibriumStatus::kOverpowered);
+  EXPECT_EQ(SolveEquilibrium(boat, {15, 0.8}, u, {3, 0.3}).status, EquilibriumStatus::kOverpowered);
   ToyBoat stopped;
   stopped.a = 0;  // no thrust at all
   const EquilibriumOptions options;

@@ -56,7 +56,8 @@ TEST(Optimizer, DepowersAnOverpoweredBoatUntilItBalances) {
   ToyBoat boat;
   boat.k = 6000;  // at full power it heels past MaxHeel in 6 m/s of wind
   std::vector<double> full{1.0, 1.0};
-  ASSERT_EQ(SolveEquilibrium(boat, {6, 0.8}, full, {2, 0.5}).status, EquilibriumStatus::kOverpowered);
+  ASSERT_EQ(SolveEquilibrium(boat, {6, 0.8}, full, {2, 0.5}).status,
+            EquilibriumStatus::kOverpowered);
   Optimum o = MaximizeSpeed(boat, {6, 0.8});
   ASSERT_TRUE(o.ok()) << StatusName(o.equilibrium.status);
   EXPECT_LT(o.controls[0], 1.0);
@@ -93,7 +94,8 @@ class HeelingBoat : public ToyBoat {
  public:
   double best_heel = 0.15, penalty = 3;
   HeelingBoat() {
-    controls_ = {ControlSpec{"flat", 0.3, 1.0, 1.0, 1e-5, 0.3, {}}, ControlSpec{"crew", -1.0, 1.0, 1.0, 1e-5, 1.0, {}}};
+    controls_ = {ControlSpec{"flat", 0.3, 1.0, 1.0, 1e-5, 0.3, {}},
+                 ControlSpec{"crew", -1.0, 1.0, 1.0, 1e-5, 1.0, {}}};
   }
   const std::vector<ControlSpec>& Controls() const override { return controls_; }
   Residuals Evaluate(const Wind& wind, const Motion& m, std::span<const double> u) const override {
@@ -118,8 +120,9 @@ TEST(Optimizer, TheCrewSitsToLeewardForTheBestHeelInLightAir) {
   double best_v = 0, best_h = 0;
   for (double h = 0; h <= 0.3; h += 1e-5) {
     const double q = wind.tws_ms * wind.tws_ms, cos2 = std::pow(std::cos(h), 2);
-    const double v = std::sqrt(boat.a * q * cos2 * boat.Drive(wind.twa_rad) /
-                               (boat.b * (1 + boat.penalty * (h - boat.best_heel) * (h - boat.best_heel))));
+    const double v =
+        std::sqrt(boat.a * q * cos2 * boat.Drive(wind.twa_rad) /
+                  (boat.b * (1 + boat.penalty * (h - boat.best_heel) * (h - boat.best_heel))));
     const double crew = (boat.c * q * cos2 - boat.k * std::sin(h)) / (boat.r * std::cos(h));
     if (crew >= -1 && crew <= 1 && v > best_v) {
       best_v = v;
@@ -140,10 +143,11 @@ TEST(Optimizer, BeatAndRunVmgWithTheAngleFree) {
     // Nested golden sections (both unimodal) to 1e-10.
     auto best_speed = [&](double twa) {
       return MaximizeGolden([&](double flat) { return boat.ExactSpeed(tws, twa, flat, 1.0); }, 0.3,
-                            1.0, 1e-10).f;
+                            1.0, 1e-10)
+          .f;
     };
-    const Max1D exact =
-        MaximizeGolden([&](double twa) { return best_speed(twa) * std::cos(twa); }, 0.4, 1.2, 1e-10);
+    const Max1D exact = MaximizeGolden([&](double twa) { return best_speed(twa) * std::cos(twa); },
+                                       0.4, 1.2, 1e-10);
     const double beat = exact.f, beat_twa = exact.x;
     const Optimum o = Optimize(boat, {{tws, 0.8}, Objective::kBeatVmg, 0.4, 1.2}, boat.Controls());
     ASSERT_TRUE(o.optimal);

@@ -28,13 +28,21 @@ struct TwoConfigurations {
   ToyBoat upwind, downwind;
   std::vector<Configuration> configurations;
   TwoConfigurations() {
-    downwind.a = 70;       // more sail area...
-    downwind.twa0 = 1.2;   // ...that only draws off the wind
+    downwind.a = 70;      // more sail area...
+    downwind.twa0 = 1.2;  // ...that only draws off the wind
     downwind.lift = 0.05;
-    configurations = {{"main + jib", orc::v1::SAIL_SET_KIND_UPWIND, Radians(30), Radians(120), true,
+    configurations = {{"main + jib",
+                       orc::v1::SAIL_SET_KIND_UPWIND,
+                       Radians(30),
+                       Radians(120),
+                       true,
                        {{"", &upwind, {}}}},
-                      {"main + spinnaker", orc::v1::SAIL_SET_KIND_SYMMETRIC_SPINNAKER, Radians(80),
-                       Radians(180), false, {{"", &downwind, {}}}}};
+                      {"main + spinnaker",
+                       orc::v1::SAIL_SET_KIND_SYMMETRIC_SPINNAKER,
+                       Radians(80),
+                       Radians(180),
+                       false,
+                       {{"", &downwind, {}}}}};
   }
 };
 
@@ -126,8 +134,12 @@ TEST(PolarSolver, VmgOptimaAndTheBestPolar) {
 TEST(PolarSolver, AConfigurationIsSailedOnlyWhereItDrives) {
   ToyBoat boat;
   boat.twa0 = Radians(40);  // no drive closer than 40 degrees
-  std::vector<Configuration> configurations{
-      {"main + jib", orc::v1::SAIL_SET_KIND_UPWIND, Radians(30), Radians(90), true, {{"", &boat, {}}}}};
+  std::vector<Configuration> configurations{{"main + jib",
+                                             orc::v1::SAIL_SET_KIND_UPWIND,
+                                             Radians(30),
+                                             Radians(90),
+                                             true,
+                                             {{"", &boat, {}}}}};
   PolarSummary summary;
   PolarOptions options = FewWinds();
   options.tws_ms = {units::KnotsToMs(10)};
@@ -145,15 +157,20 @@ TEST(PolarSolver, AConfigurationIsSailedOnlyWhereItDrives) {
 class FaultyBoat : public ToyBoat {
  public:
   Residuals Evaluate(const Wind& wind, const Motion& m, std::span<const double> u) const override {
-    if (wind.twa_rad > Radians(69) && wind.twa_rad < Radians(71)) throw InternalError("table lookup out of range");
+    if (wind.twa_rad > Radians(69) && wind.twa_rad < Radians(71))
+      throw InternalError("table lookup out of range");
     return ToyBoat::Evaluate(wind, m, u);
   }
 };
 
 TEST(PolarSolver, OneBadPointNeverAbortsThePolar) {
   FaultyBoat boat;
-  std::vector<Configuration> configurations{
-      {"main + jib", orc::v1::SAIL_SET_KIND_UPWIND, Radians(30), Radians(150), true, {{"", &boat, {}}}}};
+  std::vector<Configuration> configurations{{"main + jib",
+                                             orc::v1::SAIL_SET_KIND_UPWIND,
+                                             Radians(30),
+                                             Radians(150),
+                                             true,
+                                             {{"", &boat, {}}}}};
   PolarSummary summary;
   PolarOptions options = FewWinds();
   options.tws_ms = {units::KnotsToMs(10)};
@@ -169,7 +186,8 @@ TEST(PolarSolver, OneBadPointNeverAbortsThePolar) {
   EXPECT_GT(good, 40);
   ASSERT_EQ(summary.warnings.size(), 1u) << summary.warnings[1];
   EXPECT_NE(summary.warnings[0].find("TWA 70.0 deg: "), std::string::npos) << summary.warnings[0];
-  EXPECT_NE(summary.warnings[0].find("table lookup out of range"), std::string::npos) << summary.warnings[0];
+  EXPECT_NE(summary.warnings[0].find("table lookup out of range"), std::string::npos)
+      << summary.warnings[0];
 }
 
 TEST(PolarOptions, DefaultsCoverTheCertificateWinds) {

@@ -50,7 +50,8 @@ double BruteForce(const QpProblem& qp, Eigen::VectorXd* best_d) {
     const Eigen::VectorXd sol = lu.solve(rhs);
     const Eigen::VectorXd d = sol.head(n);
     bool feasible = (qp.A * d - qp.b).lpNorm<Eigen::Infinity>() < 1e-9;
-    for (int i = 0; i < n; ++i) feasible = feasible && d(i) >= qp.lower(i) - 1e-9 && d(i) <= qp.upper(i) + 1e-9;
+    for (int i = 0; i < n; ++i)
+      feasible = feasible && d(i) >= qp.lower(i) - 1e-9 && d(i) <= qp.upper(i) + 1e-9;
     if (!feasible) continue;
     const double f = 0.5 * d.dot(qp.G * d) + qp.g.dot(d);
     if (f < best) {
@@ -124,7 +125,8 @@ TEST(Sqp, ConvergesOnACurvedConstraint) {
   p.upper = Eigen::Vector2d(2, 0.8);
   p.constraints = 1;
   p.objective = [](const Eigen::VectorXd& x, Eigen::VectorXd* g) {
-    *g = Eigen::Vector2d(-2 * (1 - x(0)) - 400 * x(0) * (x(1) - x(0) * x(0)), 200 * (x(1) - x(0) * x(0)));
+    *g = Eigen::Vector2d(-2 * (1 - x(0)) - 400 * x(0) * (x(1) - x(0) * x(0)),
+                         200 * (x(1) - x(0) * x(0)));
     return std::pow(1 - x(0), 2) + 100 * std::pow(x(1) - x(0) * x(0), 2);
   };
   p.evaluate = [](const Eigen::VectorXd& x, Eigen::VectorXd* c) {

@@ -30,7 +30,8 @@ class ToyBoat : public BoatModel {
   double Drive(double twa) const { return std::max(0.0, std::sin(twa - twa0)) + lift; }
 
   ToyBoat() {
-    controls_ = {ControlSpec{"flat", 0.3, 1.0, 1.0, 1e-5, 0.3, {}}, ControlSpec{"crew", 0.0, 1.0, 1.0, 1e-5, 1.0, {}}};
+    controls_ = {ControlSpec{"flat", 0.3, 1.0, 1.0, 1e-5, 0.3, {}},
+                 ControlSpec{"crew", 0.0, 1.0, 1.0, 1e-5, 1.0, {}}};
   }
 
   const std::vector<ControlSpec>& Controls() const override { return controls_; }

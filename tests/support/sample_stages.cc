@@ -26,7 +26,8 @@ const SampleStages& SampleBoatStages(const std::string& name) {
   SampleStages s;
   s.boat = boat::ReadBoat(dir + "boat.txtpb", rules).boat;
   std::vector<std::string> warnings;
-  const orc::v1::Hull hull = offsets::ParseOffsetFile(ReadFileBytes(dir + "boat.off"), dir + "boat.off", &warnings);
+  const orc::v1::Hull hull =
+      offsets::ParseOffsetFile(ReadFileBytes(dir + "boat.off"), dir + "boat.off", &warnings);
   const lpp::LppInputs in =
       lpp::InputsFromBoat(s.boat, rig::InventoryAreasOf(s.boat, rules.rig()), name, rules.lpp());
   s.lpp = lpp::RunLpp(hull, dir + "boat.off", in, lpp::LppOptions{}, rules.lpp()).lpp;

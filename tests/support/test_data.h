@@ -18,11 +18,11 @@ std::string TempDir(const std::string& name);
 
 }  // namespace orc::testing
 
-#define SHARED_OR_SKIP(var, relative)                                                    \
-  const auto var##_opt = ::orc::testing::SharedPath(relative);                          \
-  if (!var##_opt) {                                                                      \
-    GTEST_SKIP() << "../shared/" << (relative)                                           \
+#define SHARED_OR_SKIP(var, relative)                                                     \
+  const auto var##_opt = ::orc::testing::SharedPath(relative);                            \
+  if (!var##_opt) {                                                                       \
+    GTEST_SKIP() << "../shared/" << (relative)                                            \
                  << " is not present (a fresh clone has no ../shared; set ORC_SHARED_DIR" \
-                    " to run this test)";                                                \
-  }                                                                                      \
+                    " to run this test)";                                                 \
+  }                                                                                       \
   const std::string var = *var##_opt

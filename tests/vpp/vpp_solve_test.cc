@@ -28,7 +28,9 @@ using units::Radians;
 
 const orc::v1::Rules& VppRules() { return rules::DefaultRules().rules; }
 
-VppSolveInputs InputsOf(const orc::testing::SampleStages& s) { return {&s.lpp, &s.rig, &s.boat, "lpp.pb", "rig.pb"}; }
+VppSolveInputs InputsOf(const orc::testing::SampleStages& s) {
+  return {&s.lpp, &s.rig, &s.boat, "lpp.pb", "rig.pb"};
+}
 
 // The full polar of a sample boat, solved once per process.
 const VppSolveResult& SolvedPolar(const std::string& name) {
@@ -36,7 +38,8 @@ const VppSolveResult& SolvedPolar(const std::string& name) {
   static std::map<std::string, VppSolveResult> cache;
   const std::lock_guard<std::mutex> lock(mutex);
   if (auto it = cache.find(name); it != cache.end()) return it->second;
-  return cache.emplace(name, RunVppSolve({}, InputsOf(SampleBoatStages(name)), VppRules())).first->second;
+  return cache.emplace(name, RunVppSolve({}, InputsOf(SampleBoatStages(name)), VppRules()))
+      .first->second;
 }
 
 // The best polar's speed at an angle (linear between its points).
@@ -63,7 +66,8 @@ TEST_P(SamplePolar, EveryConvergedPointBalancesWhenEvaluatedAgain) {
         if (!p.converged()) continue;
         const YachtModel& model = models.model(c, size_t(p.run()));
         const solver::Wind w{wind.tws_ms(), p.twa_rad()};
-        const solver::Residuals r = model.Evaluate(w, {p.speed_ms(), p.heel_rad()}, models.ControlsOf(c, p));
+        const solver::Residuals r =
+            model.Evaluate(w, {p.speed_ms(), p.heel_rad()}, models.ControlsOf(c, p));
         SCOPED_TRACE(cp.configuration());
         EXPECT_LE(std::fabs(r.drive_n), 1e-7 * model.ForceScale(w))
             << MsToKnots(wind.tws_ms()) << " kt, " << Degrees(p.twa_rad()) << " deg";
@@ -92,7 +96,8 @@ TEST_P(SamplePolar, SpeedsRiseWithTheWindInLightAndMediumAir) {
       EXPECT_GT(BestSpeedAt(winds[i], Radians(deg)), BestSpeedAt(winds[i - 1], Radians(deg)))
           << MsToKnots(winds[i].tws_ms()) << " kt, " << deg << " deg";
     }
-    EXPECT_GT(winds[i].beat().vmg_ms(), winds[i - 1].beat().vmg_ms()) << MsToKnots(winds[i].tws_ms());
+    EXPECT_GT(winds[i].beat().vmg_ms(), winds[i - 1].beat().vmg_ms())
+        << MsToKnots(winds[i].tws_ms());
     EXPECT_GT(winds[i].run().vmg_ms(), winds[i - 1].run().vmg_ms()) << MsToKnots(winds[i].tws_ms());
   }
 }
@@ -120,11 +125,13 @@ TEST_P(SamplePolar, AnglesHeelAndTrimAreASailingYachts) {
                              kind == orc::v1::SAIL_SET_KIND_ASYMMETRIC_ON_CENTERLINE;
       for (const auto& p : wind.configurations(c).points()) {
         if (std::fabs(p.twa_rad() - wind.twa_rad(i)) > 1e-9) continue;
-        EXPECT_LT(Degrees(p.heel_rad()), spinnaker ? 23.5 : 36.0) << tws_kt << " kt, " << Degrees(p.twa_rad());
+        EXPECT_LT(Degrees(p.heel_rad()), spinnaker ? 23.5 : 36.0)
+            << tws_kt << " kt, " << Degrees(p.twa_rad());
       }
     }
     for (const auto& cp : wind.configurations()) {
-      if (polar.configurations(cp.configuration()).kind() != orc::v1::SAIL_SET_KIND_UPWIND) continue;
+      if (polar.configurations(cp.configuration()).kind() != orc::v1::SAIL_SET_KIND_UPWIND)
+        continue;
       for (const auto& p : cp.points()) {
         if (tws_kt >= 19.9 && p.converged() && p.twa_rad() < Radians(60)) {
           depowered |= p.flat() < 0.999 || p.reef() < 0.999;
@@ -181,8 +188,10 @@ TEST(SamplePolarDeterminism, SameInputsSameBytes) {
   const auto& stages = SampleBoatStages("cr10");
   VppSolveOptions options;
   options.polar.tws_ms = {KnotsToMs(6), KnotsToMs(16)};
-  const std::string a = RunVppSolve(options, InputsOf(stages), VppRules()).polar.SerializeAsString();
-  const std::string b = RunVppSolve(options, InputsOf(stages), VppRules()).polar.SerializeAsString();
+  const std::string a =
+      RunVppSolve(options, InputsOf(stages), VppRules()).polar.SerializeAsString();
+  const std::string b =
+      RunVppSolve(options, InputsOf(stages), VppRules()).polar.SerializeAsString();
   EXPECT_EQ(a, b);
 }
 

@@ -27,14 +27,18 @@ TEST(RightingMoment, CurveRmvAndCrewByHand) {
   const auto& lpp = SampleBoatStages("cr10").lpp;
   const RightingMoment rm(lpp, RightingMoment::Curve::kSailing, "lpp.pb");
   for (const auto& point : lpp.stability().curve()) {
-    EXPECT_NEAR(rm.Hull(point.heel_rad()), point.righting_moment_nm(), 1e-6 * (1 + std::fabs(point.righting_moment_nm())));
+    EXPECT_NEAR(rm.Hull(point.heel_rad()), point.righting_moment_nm(),
+                1e-6 * (1 + std::fabs(point.righting_moment_nm())));
   }
   // Eq 4.32: coefficient x SLR x heel [deg], SLR = V [kn] / sqrt(LSM1 [ft]).
   const double lsm1_ft = units::MetresToFeet(lpp.sailing_trim().lengths().lsm1_m());
   const double v = 3.2, heel = Radians(17);
-  EXPECT_NEAR(rm.Rmv(v, heel), lpp.stability().rmv().coefficient_nm() * units::MsToKnots(v) / std::sqrt(lsm1_ft) * 17, 1e-9);
+  EXPECT_NEAR(
+      rm.Rmv(v, heel),
+      lpp.stability().rmv().coefficient_nm() * units::MsToKnots(v) / std::sqrt(lsm1_ft) * 17, 1e-9);
   // Eq 4.30 x position: half to windward at 20 degrees.
-  EXPECT_NEAR(rm.Crew(Radians(20), 0.5), 0.5 * lpp.stability().crew().crew_rm_upright_nm() * std::cos(Radians(20)), 1e-9);
+  EXPECT_NEAR(rm.Crew(Radians(20), 0.5),
+              0.5 * lpp.stability().crew().crew_rm_upright_nm() * std::cos(Radians(20)), 1e-9);
   EXPECT_NEAR(rm.Total(heel, v, -1), rm.Hull(heel) - rm.Rmv(v, heel) + rm.Crew(heel, -1), 1e-9);
 }
 
@@ -43,7 +47,8 @@ TEST(RightingMoment, ABadCurveIsAnInputError) {
   lpp.mutable_stability()->mutable_curve()->DeleteSubrange(3, lpp.stability().curve_size() - 3);
   EXPECT_THROW(RightingMoment(lpp, RightingMoment::Curve::kSailing, "lpp.pb").Hull(0), InputError);
   lpp = SampleBoatStages("cr10").lpp;
-  EXPECT_THROW(RightingMoment(lpp, RightingMoment::Curve::kBallastToWindward, "lpp.pb").Hull(0), InputError);
+  EXPECT_THROW(RightingMoment(lpp, RightingMoment::Curve::kBallastToWindward, "lpp.pb").Hull(0),
+               InputError);
 }
 
 // The residuals are thrust less drag, and the heeling moment about the
@@ -58,10 +63,13 @@ TEST(YachtModel, ResidualsComposeTheAeroHydroAndRightingMoment) {
   const std::vector<double> u = {0.9, 1.8, 0.7};
   const YachtModel::State st = m.Compute(wind, motion, u);
   const solver::Residuals r = m.Evaluate(wind, motion, u);
-  EXPECT_DOUBLE_EQ(r.drive_n, st.aero.thrust_n - st.hydro.total_n);  // eq 3.1 (no spinnaker heel limit)
+  EXPECT_DOUBLE_EQ(r.drive_n,
+                   st.aero.thrust_n - st.hydro.total_n);  // eq 3.1 (no spinnaker heel limit)
   const RightingMoment rm(s.lpp, RightingMoment::Curve::kSailing, "lpp.pb");
-  const double hm = st.aero.heeling_moment_nm + s.lpp.draft().rm4_m() * st.aero.heeling_force_n;  // eq 3.5
-  EXPECT_NEAR(r.moment_nm, hm - rm.Total(motion.heel_rad, motion.speed_ms, 0.7), 1e-6);           // eq 3.4, 3.8
+  const double hm =
+      st.aero.heeling_moment_nm + s.lpp.draft().rm4_m() * st.aero.heeling_force_n;  // eq 3.5
+  EXPECT_NEAR(r.moment_nm, hm - rm.Total(motion.heel_rad, motion.speed_ms, 0.7),
+              1e-6);  // eq 3.4, 3.8
   EXPECT_GT(st.aero.thrust_n, 0);
   EXPECT_GT(st.hydro.total_n, 0);
   EXPECT_DOUBLE_EQ(st.hydro.total_n, st.drag_n);
@@ -77,7 +85,8 @@ TEST(YachtModel, SpinnakerHeelLimitIsSoftAndQuadratic) {
   const VppModels models({&s.lpp, &s.rig, &s.boat}, rules, {});
   size_t spinnaker = 0;
   for (int c = 0; c < s.rig.configurations_size(); ++c) {
-    if (s.rig.configurations(c).kind() == orc::v1::CONFIGURATION_KIND_ASYMMETRIC_CENTRELINE) spinnaker = size_t(c);
+    if (s.rig.configurations(c).kind() == orc::v1::CONFIGURATION_KIND_ASYMMETRIC_CENTRELINE)
+      spinnaker = size_t(c);
   }
   ASSERT_GT(spinnaker, 0u);
   const YachtModel& m = models.model(spinnaker, 0);
@@ -88,7 +97,8 @@ TEST(YachtModel, SpinnakerHeelLimitIsSoftAndQuadratic) {
   const double weight = s.lpp.sailing_trim().displacement_kg() * units::kGravity;
   EXPECT_NEAR(m.Compute(wind, {5, Radians(onset + 2)}, u).heel_limit_n,
               rules.vpp().spinnaker_heel_drag_per_deg2() * weight * 4, 1e-6);
-  EXPECT_EQ(models.model(0, 0).Compute(wind, {5, Radians(onset + 2)}, u).heel_limit_n, 0);  // upwind sails
+  EXPECT_EQ(models.model(0, 0).Compute(wind, {5, Radians(onset + 2)}, u).heel_limit_n,
+            0);  // upwind sails
 }
 
 // 3.4: one run for a conventional boat; the canting keel with daggerboards
@@ -114,14 +124,16 @@ TEST(YachtModel, CrewDerivativeIsTheResidualsDifference) {
     const solver::Residuals lo = m.Evaluate(wind, motion, u);
     EXPECT_EQ(hi.drive_n, lo.drive_n);
     EXPECT_EQ(d.drive_n, 0.0);
-    EXPECT_NEAR(d.moment_nm, (hi.moment_nm - lo.moment_nm) / 2e-3, 1e-6 * std::fabs(d.moment_nm)) << heel;
+    EXPECT_NEAR(d.moment_nm, (hi.moment_nm - lo.moment_nm) / 2e-3, 1e-6 * std::fabs(d.moment_nm))
+        << heel;
     EXPECT_LT(d.moment_nm, 0);  // to windward rights the boat
   }
 }
 
 // canted (boards down, windward tank full, on the ballasted curve).
 TEST(Runs, OfTheSampleBoats) {
-  EXPECT_EQ(RunsOf(SampleBoatStages("rc12").boat, SampleBoatStages("rc12").lpp, "lpp.pb").size(), 1u);
+  EXPECT_EQ(RunsOf(SampleBoatStages("rc12").boat, SampleBoatStages("rc12").lpp, "lpp.pb").size(),
+            1u);
   const auto& ck = SampleBoatStages("ck15");
   const std::vector<VppRun> runs = RunsOf(ck.boat, ck.lpp, "lpp.pb");
   ASSERT_EQ(runs.size(), 2u);

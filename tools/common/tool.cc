@@ -60,8 +60,7 @@ int Tool::Run(int argc, char** argv, const std::function<int()>& body) {
 
 void Tool::Summary(const std::string& line) const {
   if (quiet_) return;
-  double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   char time[32];
   std::snprintf(time, sizeof(time), " (%.3f s)", seconds);
   std::cerr << info_.name << ": " << line << time << "\n";
