@@ -30,7 +30,7 @@ expect_rc 0 fleet "$work/out"
 expect_in "$work/out/summary.txt" "2 boats, 0 failed stages"
 
 # Certificates for the boats.
-expect_rc 0 "$bin/write_synthetic_polar" "$work/polar.pb"
+expect_rc 0 "$build/test-bin/write_synthetic_polar" "$work/polar.pb"
 certify_all() {  # certify_all OUT FLEET
   for ref in 04140004VE8 04140004WH2; do
     local o=$1/$ref f=$2/$ref/boat.txtpb
