@@ -36,3 +36,6 @@ add_test(NAME e2e.fixtures
 add_test(NAME e2e.print
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/print_test.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(e2e.print PROPERTIES SKIP_RETURN_CODE 77)
+# The tree is formatted with .clang-format (skipped without clang-format).
+add_test(NAME e2e.format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+set_tests_properties(e2e.format PROPERTIES SKIP_RETURN_CODE 2)
