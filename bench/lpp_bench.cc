@@ -1,6 +1,15 @@
 // lpp on a 40-station hullgen yacht with a bulb keel and a rudder, with a
 // boat's inputs (freeboards, inclining test, sails, a daggerboard): the time
 // of one whole RunLpp, and of its parts.
+//
+// Measured 2026-12-17 on the shared 2-core machine (load about 8), before
+// and after the flotation work (continued and extrapolated starts, Broyden
+// updates of the free-trim Newton, the immersed polygon summed as it is
+// clipped, wetted areas by groups of triangles): BM_RunLpp 140 -> 79 ms
+// CPU; the lpp tool over the six sample boats and seven boats from the
+// feed 0.176 -> 0.133 s CPU per run (instructions, callgrind: 1.39e9 ->
+// 0.81e9 on 04140004O3F; what remains is half ImmersedMoments, then the
+// heel and volume tables' Describe, rules loading and digests).
 #include <benchmark/benchmark.h>
 
 #include "lib/core/units.h"

@@ -55,21 +55,20 @@ SectionMoments& SectionMoments::operator+=(const SectionMoments& o) {
 SectionMoments ImmersedMoments(std::span<const Point2> contour, const SectionFrame& frame,
                                bool attenuated, double k) {
   SectionMoments m;
-  thread_local std::vector<Uv> local, clipped;
-  local.resize(contour.size());
-  for (size_t i = 0; i < contour.size(); ++i) {
-    local[i] = {frame.Eta(contour[i]), frame.Zeta(contour[i])};
-    m.max_depth = std::max(m.max_depth, local[i].v);
+  const size_t n = contour.size();
+  if (n < 3) {
+    for (const Point2& p : contour) m.max_depth = std::max(m.max_depth, frame.Zeta(p));
+    return m;
   }
-  if (contour.size() < 3 || m.max_depth <= 0) return m;
-  ClipPositive(
-      local, &clipped, [](const Uv& p) { return p.v; }, true);
-  const size_t n = clipped.size();
-  if (n < 3) return m;
+  // The immersed polygon (the contour clipped to zeta >= 0, as ClipPositive
+  // would with crossings snapped to zeta = 0) is walked as it is made, each
+  // of its edges added to Green's sums when its end is known: no copy of
+  // the contour, and the sums the same, term by term, as over the clipped
+  // polygon.
   double a2 = 0, su = 0, sv = 0, chord = 0, chord_u = 0, aw = 0, uw = 0, u2w = 0;
-  for (size_t i = 0; i < n; ++i) {
-    const Uv& p = clipped[i];
-    const Uv& q = clipped[(i + 1) % n];
+  size_t emitted = 0;
+  Uv first{0, 0}, last{0, 0};
+  auto edge = [&](const Uv& p, const Uv& q) {
     const double cross = p.u * q.v - q.u * p.v;
     a2 += cross;
     su += (p.u + q.u) * cross;
@@ -88,7 +87,33 @@ SectionMoments ImmersedMoments(std::span<const Point2> contour, const SectionFra
         u2w += u * u * u * w / 3.0;
       }
     }
+  };
+  auto emit = [&](const Uv& q) {
+    if (emitted == 0) {
+      first = q;
+    } else {
+      edge(last, q);
+    }
+    last = q;
+    ++emitted;
+  };
+  Uv prev{frame.Eta(contour[n - 1]), frame.Zeta(contour[n - 1])};
+  for (size_t i = 0; i < n; ++i) {
+    const Uv cur{frame.Eta(contour[i]), frame.Zeta(contour[i])};
+    m.max_depth = std::max(m.max_depth, cur.v);
+    if ((cur.v >= 0) != (prev.v >= 0)) {
+      const double t = prev.v / (prev.v - cur.v);
+      emit({prev.u + t * (cur.u - prev.u), 0.0});
+    }
+    if (cur.v >= 0) emit(cur);
+    prev = cur;
   }
+  if (m.max_depth <= 0 || emitted < 3) {
+    SectionMoments dry;  // or touching: no area
+    dry.max_depth = m.max_depth;
+    return dry;
+  }
+  edge(last, first);
   // Green's theorem gives positive values for the counter-clockwise
   // orientation in (eta, zeta); along the cut zeta = 0 that orientation runs
   // towards +eta, and bridges of a non-convex cut cancel.

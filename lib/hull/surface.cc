@@ -6,6 +6,9 @@
 namespace orc::hull {
 namespace {
 
+// Triangles under one bounding box (see SurfaceMesh::Group).
+constexpr size_t kGroupSize = 16;
+
 double Distance(const Point2& a, const Point2& b) { return std::hypot(a.y - b.y, a.z - b.z); }
 
 // Cumulative length fractions of a polyline's vertices, 0 to 1.
@@ -111,6 +114,19 @@ SurfaceMesh::SurfaceMesh(const HullGeometry& geometry, int body, int samples) {
   }
   areas_.reserve(triangles_.size());
   for (const auto& t : triangles_) areas_.push_back(TriangleArea(t[0], t[1], t[2]));
+  for (size_t begin = 0; begin < triangles_.size(); begin += kGroupSize) {
+    Group g;
+    g.begin = begin;
+    g.end = std::min(begin + kGroupSize, triangles_.size());
+    g.low = g.high = triangles_[begin][0];
+    for (size_t i = g.begin; i < g.end; ++i) {
+      for (const Point3& p : triangles_[i]) {
+        g.low = {std::min(g.low.x, p.x), std::min(g.low.y, p.y), std::min(g.low.z, p.z)};
+        g.high = {std::max(g.high.x, p.x), std::max(g.high.y, p.y), std::max(g.high.z, p.z)};
+      }
+    }
+    groups_.push_back(g);
+  }
 }
 
 double SurfaceMesh::WettedArea(const Waterplane& plane) const {
@@ -122,26 +138,45 @@ double SurfaceMesh::WettedAreaBetween(const Waterplane& plane, double z_low, dou
   auto depth = [&](const Point3& p) {
     return plane.height_m + plane.slope * p.x + s * p.y - c * p.z;
   };
+  // The greatest (sign 1) or least (sign -1) depth over a group's box, at
+  // one of its corners; summed in the order of depth(), so that no vertex's
+  // rounded depth lies outside.
+  auto extreme = [&](const Group& g, double sign) {
+    auto pick = [sign](double k, double lo, double hi) {
+      return sign > 0 ? std::max(k * lo, k * hi) : std::min(k * lo, k * hi);
+    };
+    return plane.height_m + pick(plane.slope, g.low.x, g.high.x) + pick(s, g.low.y, g.high.y) +
+           pick(-c, g.low.z, g.high.z);
+  };
   double total = 0;
   Point3 poly[8], scratch[8];
-  for (size_t i = 0; i < triangles_.size(); ++i) {
-    const auto& t = triangles_[i];
-    const double d0 = depth(t[0]), d1 = depth(t[1]), d2 = depth(t[2]);
-    if (d0 <= 0 && d1 <= 0 && d2 <= 0) continue;
-    const double lo = std::min({t[0].z, t[1].z, t[2].z}), hi = std::max({t[0].z, t[1].z, t[2].z});
-    if (hi < z_low || lo > z_high) continue;
-    if (d0 >= 0 && d1 >= 0 && d2 >= 0 && lo >= z_low && hi <= z_high) {
-      total += areas_[i];
-      continue;
+  for (const Group& g : groups_) {
+    if (extreme(g, 1) <= 0 || g.high.z < z_low || g.low.z > z_high) continue;  // dry, or out
+    const bool wet = extreme(g, -1) >= 0 && g.low.z >= z_low && g.high.z <= z_high;
+    for (size_t i = g.begin; i < g.end; ++i) {
+      if (wet) {
+        total += areas_[i];
+        continue;
+      }
+      const auto& t = triangles_[i];
+      const double d0 = depth(t[0]), d1 = depth(t[1]), d2 = depth(t[2]);
+      if (d0 <= 0 && d1 <= 0 && d2 <= 0) continue;
+      const double lo = std::min({t[0].z, t[1].z, t[2].z}), hi = std::max({t[0].z, t[1].z, t[2].z});
+      if (hi < z_low || lo > z_high) continue;
+      if (d0 >= 0 && d1 >= 0 && d2 >= 0 && lo >= z_low && hi <= z_high) {
+        total += areas_[i];
+        continue;
+      }
+      poly[0] = t[0];
+      poly[1] = t[1];
+      poly[2] = t[2];
+      int n = ClipConvex(poly, 3, scratch, depth);
+      if (lo < z_low)
+        n = ClipConvex(poly, n, scratch, [&](const Point3& p) { return p.z - z_low; });
+      if (hi > z_high)
+        n = ClipConvex(poly, n, scratch, [&](const Point3& p) { return z_high - p.z; });
+      if (n >= 3) total += PolygonArea(poly, n);
     }
-    poly[0] = t[0];
-    poly[1] = t[1];
-    poly[2] = t[2];
-    int n = ClipConvex(poly, 3, scratch, depth);
-    if (lo < z_low) n = ClipConvex(poly, n, scratch, [&](const Point3& p) { return p.z - z_low; });
-    if (hi > z_high)
-      n = ClipConvex(poly, n, scratch, [&](const Point3& p) { return z_high - p.z; });
-    if (n >= 3) total += PolygonArea(poly, n);
   }
   return total;
 }

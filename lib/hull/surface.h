@@ -25,8 +25,15 @@ class SurfaceMesh {
   double WettedAreaBetween(const Waterplane& plane, double z_low, double z_high) const;
 
  private:
+  // Consecutive triangles (neighbours on the hull) under one bounding box,
+  // so that a run wholly dry or wholly wet is known from the box's corners.
+  struct Group {
+    size_t begin = 0, end = 0;  // triangles [begin, end)
+    Point3 low, high;           // the box
+  };
   std::vector<std::array<Point3, 3>> triangles_;
   std::vector<double> areas_;
+  std::vector<Group> groups_;
 };
 
 }  // namespace orc::hull

@@ -17,14 +17,18 @@ class HullModel {
   const hull::HullGeometry& geometry() const { return geometry_; }
   int bodies() const { return int(geometry_.bodies.size()); }
   const hull::SurfaceMesh& mesh(int body) const { return meshes_[size_t(body)]; }
-  // The lowest and highest value of the plane function
-  // cos(heel) z - sin(heel) y - slope x over the hull: below the first the
-  // hull is dry, above the second it is under water.
+  // Bounds of the plane function cos(heel) z - sin(heel) y - slope x over
+  // the hull (its extremes over each station's bounding rectangle): below
+  // the first the hull is dry, above the second it is under water.
   void HeightRange(double heel, double slope, double* low, double* high) const;
 
  private:
+  struct StationBox {
+    double x, y_low, y_high, z_low, z_high;
+  };
   hull::HullGeometry geometry_;
   std::vector<hull::SurfaceMesh> meshes_;
+  std::vector<StationBox> boxes_;
 };
 
 // Every body below one waterplane.
@@ -53,6 +57,11 @@ double RightingArm(const Flotation& f, const hull::Point3& g);
 // through g along the boat, (B - G) parallel to the plane's normal
 // (-slope, -sin heel, cos heel). Its residual in m.
 double TrimResidual(const Flotation& f, const hull::Point3& g);
+
+// A start for a solve at another heel: the plane of f turned to heel about
+// the centre of the canoe body's waterplane (at the LCF, on the waterline),
+// which keeps the immersed volume to first order in the change of heel.
+hull::Waterplane TurnedTo(const Flotation& f, double heel);
 
 struct Equilibrium {
   Flotation flotation;

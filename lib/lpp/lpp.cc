@@ -218,6 +218,7 @@ SailingTrim FloatSailingTrim(const HullModel& model, const orc::v1::Hull& hull,
     model.HeightRange(0, 0, &low, &high);
     top_volume = Float(model, Waterplane::Level(high)).volume;
   }
+  Waterplane heeled;
   for (int it = 0; it < kTrimIterations; ++it) {
     const LightShip light_ship{mass_m, light->g, lsm0, mt.lcb_m(), plane_m};
     s.weights = SailingTrimWeights(light_ship, inputs.sails, rm25, hbi_measurement, dhk, tr);
@@ -248,8 +249,10 @@ SailingTrim FloatSailingTrim(const HullModel& model, const orc::v1::Hull& hull,
       light->g.z = (s.weights.displacement_kg() * s.default_rm.vcg_m() - others) / mass_m;
       light->g.x = LightShipLcg(mt, plane_m, light->g.z);
     }
-    const double next = RightingArmAt(model, s.plane, s.loading, units::Radians(25)) *
-                        s.loading.volume_m3 * rho_s * units::kGravity;
+    // From the last iteration's plane at 25 deg, once there is one.
+    const double next =
+        RightingArmAt(model, it > 0 ? heeled : s.plane, s.loading, units::Radians(25), &heeled) *
+        s.loading.volume_m3 * rho_s * units::kGravity;
     const bool settled = std::fabs(next - rm25) <= kRm25Tolerance * std::fabs(next);
     rm25 = next;
     if (settled && it > 0) break;
@@ -335,12 +338,17 @@ void DescribeStability(const HullModel& model, const MeasurementTrim& measuremen
                         "unstable upright");
   }
   const std::vector<double> heels = Heels(0, units::kPi, options.rm_curve_step_rad);
+  std::vector<Waterplane> planes;
   const std::vector<orc::v1::RightingArm> curve =
-      RightingArmCurve(model, plane_s, loading, heels, warnings);
+      RightingArmCurve(model, plane_s, loading, heels, warnings, &planes);
   for (const auto& r : curve) *stab->add_curve() = r;
-  stab->set_lps_rad(LimitOfPositiveStability(model, plane_s, loading, curve));
-  stab->set_rm1_nm(RightingArmAt(model, plane_s, loading, units::Radians(1)) * weight_s);
-  stab->set_rm25_nm(RightingArmAt(model, plane_s, loading, units::Radians(25)) * weight_s);
+  stab->set_lps_rad(LimitOfPositiveStability(model, plane_s, loading, curve, &planes));
+  auto rm_at = [&](double deg) {  // from the curve's planes around deg
+    const double heel = units::Radians(deg);
+    return RightingArmAt(model, CurveStart(curve, planes, plane_s, heel), loading, heel) * weight_s;
+  };
+  stab->set_rm1_nm(rm_at(1));
+  stab->set_rm25_nm(rm_at(25));
   for (const auto& r : curve) {
     if (r.gz_m() > stab->gz_max_m()) {
       stab->set_gz_max_m(r.gz_m());
@@ -406,9 +414,10 @@ void BuildVppTables(const HullModel& model, const SailingTrim& sailing,
   cs.appendages = &appendages;
   const Loading& sailing_loading = sailing.loading;
   const double mhsd_factor = rules.beam_depth().mhsd_factor();
+  Waterplane heeled = sailing.plane;  // each heel's solve starts from the last's plane
   for (double heel : options.heel_table_rad) {
-    Waterplane p;
-    RightingArmAt(model, sailing.plane, sailing_loading, heel, &p);
+    RightingArmAt(model, heeled, sailing_loading, heel, &heeled);
+    const Waterplane& p = heeled;
     *out->add_heel_table() = Describe(cs, p, &sailing_loading.g);
     const double btr = out->heel_table(out->heel_table_size() - 1).btr();
     const Flotation fh = Float(model, p);

@@ -13,6 +13,8 @@ namespace {
 
 constexpr int kLpsBisections = 12;
 constexpr int kRailSamples = 21;
+// A change of heel beyond which a solve's start is turned (TurnedTo).
+constexpr double kTurnHeel = 0.01;
 
 }  // namespace
 
@@ -41,10 +43,13 @@ double MetacentreZ(const HullModel& model, const hull::Waterplane& upright, doub
   return (k1 * t2 * t2 - k2 * t1 * t1) / (t2 * t2 - t1 * t1);
 }
 
-double RightingArmAt(const HullModel& model, const hull::Waterplane& upright,
-                     const Loading& loading, double heel, hull::Waterplane* plane) {
-  hull::Waterplane start = upright;
-  start.heel_rad = heel;
+double RightingArmAt(const HullModel& model, const hull::Waterplane& from, const Loading& loading,
+                     double heel, hull::Waterplane* plane) {
+  // Turned about its waterplane's centre, from keeps its volume: one
+  // flotation more, and the solve starts near its end.
+  const hull::Waterplane start = std::fabs(heel - from.heel_rad) > kTurnHeel
+                                     ? TurnedTo(Float(model, from), heel)
+                                     : hull::Waterplane{heel, from.slope, from.height_m};
   const Equilibrium eq = SolveFreeTrim(model, start, loading.volume_m3, loading.g);
   if (plane) *plane = eq.flotation.plane;
   return RightingArm(eq.flotation, loading.g);
@@ -54,11 +59,27 @@ std::vector<orc::v1::RightingArm> RightingArmCurve(const HullModel& model,
                                                    const hull::Waterplane& upright,
                                                    const Loading& loading,
                                                    const std::vector<double>& heels,
-                                                   std::vector<std::string>* warnings) {
+                                                   std::vector<std::string>* warnings,
+                                                   std::vector<hull::Waterplane>* planes) {
   std::vector<orc::v1::RightingArm> curve;
-  hull::Waterplane start = upright;
+  if (planes) planes->clear();
   const double weight = loading.volume_m3 * loading.density_kgm3 * units::kGravity;
+  // Each heel starts from the last three solved, extrapolated in heel by
+  // the parabola through them (height and slope hold cos(heel) factors, so
+  // a straight line would leave their curvature).
+  hull::Waterplane solved[3] = {upright, upright, upright};  // the last first
+  int converged_run = 0;  // of the last solves, how many in a row converged
   for (double heel : heels) {
+    hull::Waterplane start = solved[0];
+    const double x0 = solved[0].heel_rad, x1 = solved[1].heel_rad, x2 = solved[2].heel_rad;
+    if (converged_run >= 3 && x0 != x1 && x1 != x2 && x0 != x2) {
+      // Lagrange weights of the three at heel.
+      const double w0 = (heel - x1) * (heel - x2) / ((x0 - x1) * (x0 - x2));
+      const double w1 = (heel - x0) * (heel - x2) / ((x1 - x0) * (x1 - x2));
+      const double w2 = (heel - x0) * (heel - x1) / ((x2 - x0) * (x2 - x1));
+      start.height_m = w0 * solved[0].height_m + w1 * solved[1].height_m + w2 * solved[2].height_m;
+      start.slope = w0 * solved[0].slope + w1 * solved[1].slope + w2 * solved[2].slope;
+    }
     start.heel_rad = heel;
     const Equilibrium eq = SolveFreeTrim(model, start, loading.volume_m3, loading.g);
     if (!eq.converged && warnings) {
@@ -66,20 +87,43 @@ std::vector<orc::v1::RightingArm> RightingArmCurve(const HullModel& model,
           "righting arm at " + FormatNumber(std::round(units::Degrees(heel) * 100) / 100) +
           " deg: the free-trim flotation did not converge; its value is approximate");
     }
-    start = eq.flotation.plane;
+    converged_run = eq.converged ? converged_run + 1 : 0;
+    solved[2] = solved[1];
+    solved[1] = solved[0];
+    solved[0] = eq.flotation.plane;
+    if (planes) planes->push_back(eq.flotation.plane);
     orc::v1::RightingArm r;
     r.set_heel_rad(heel);
     r.set_gz_m(RightingArm(eq.flotation, loading.g));
     r.set_righting_moment_nm(r.gz_m() * weight);
-    r.set_trim_rad(std::atan(start.slope));
+    r.set_trim_rad(std::atan(eq.flotation.plane.slope));
     curve.push_back(r);
   }
   return curve;
 }
 
+hull::Waterplane CurveStart(const std::vector<orc::v1::RightingArm>& curve,
+                            const std::vector<hull::Waterplane>& planes,
+                            const hull::Waterplane& upright, double heel) {
+  hull::Waterplane start = upright;
+  if (planes.size() == curve.size()) {
+    for (size_t i = 1; i < curve.size(); ++i) {
+      const double a = curve[i - 1].heel_rad(), b = curve[i].heel_rad();
+      if (!(heel >= a && heel <= b && b > a)) continue;
+      const double t = (heel - a) / (b - a);
+      start.height_m = planes[i - 1].height_m + t * (planes[i].height_m - planes[i - 1].height_m);
+      start.slope = planes[i - 1].slope + t * (planes[i].slope - planes[i - 1].slope);
+      break;
+    }
+  }
+  start.heel_rad = heel;
+  return start;
+}
+
 double LimitOfPositiveStability(const HullModel& model, const hull::Waterplane& upright,
                                 const Loading& loading,
-                                const std::vector<orc::v1::RightingArm>& curve) {
+                                const std::vector<orc::v1::RightingArm>& curve,
+                                const std::vector<hull::Waterplane>* planes) {
   if (curve.empty()) return 0;
   size_t top = 0;
   for (size_t i = 0; i < curve.size(); ++i) {
@@ -88,9 +132,11 @@ double LimitOfPositiveStability(const HullModel& model, const hull::Waterplane& 
   for (size_t i = top + 1; i < curve.size(); ++i) {
     if (curve[i].gz_m() > 0) continue;
     double lo = curve[i - 1].heel_rad(), hi = curve[i].heel_rad();
+    // Each solve starts from the last: the bisection's heels close in.
+    hull::Waterplane from = planes ? CurveStart(curve, *planes, upright, lo) : upright;
     for (int k = 0; k < kLpsBisections; ++k) {
       const double mid = 0.5 * (lo + hi);
-      (RightingArmAt(model, upright, loading, mid) > 0 ? lo : hi) = mid;
+      (RightingArmAt(model, from, loading, mid, &from) > 0 ? lo : hi) = mid;
     }
     return 0.5 * (lo + hi);
   }

@@ -27,25 +27,36 @@ struct Loading {
   double density_kgm3 = 1025;
 };
 
-// Solves the free-trim flotation at every heel, continuing from the last;
-// unconverged points are named in warnings.
+// Solves the free-trim flotation at every heel, continuing from the last
+// ones; unconverged points are named in warnings. With planes, also the
+// solved waterplane of every heel (starts for solves near the curve's heels).
 std::vector<orc::v1::RightingArm> RightingArmCurve(const HullModel& model,
                                                    const hull::Waterplane& upright,
                                                    const Loading& loading,
                                                    const std::vector<double>& heels,
-                                                   std::vector<std::string>* warnings);
+                                                   std::vector<std::string>* warnings,
+                                                   std::vector<hull::Waterplane>* planes = nullptr);
 
 // The limit of positive stability: the first heel after the greatest
 // righting arm at which it vanishes (found by bisection between the curve's
-// points); the last heel of the curve when it never does.
+// points); the last heel of the curve when it never does. planes, the
+// curve's (RightingArmCurve), start the bisection near its root.
 double LimitOfPositiveStability(const HullModel& model, const hull::Waterplane& upright,
                                 const Loading& loading,
-                                const std::vector<orc::v1::RightingArm>& curve);
+                                const std::vector<orc::v1::RightingArm>& curve,
+                                const std::vector<hull::Waterplane>* planes = nullptr);
 
-// The righting arm of the loading at one heel, free trim, starting from
-// the upright plane.
-double RightingArmAt(const HullModel& model, const hull::Waterplane& upright,
-                     const Loading& loading, double heel, hull::Waterplane* plane = nullptr);
+// A start for a free-trim solve at heel: the planes of the two curve heels
+// around it, interpolated (upright without planes, or outside the curve).
+hull::Waterplane CurveStart(const std::vector<orc::v1::RightingArm>& curve,
+                            const std::vector<hull::Waterplane>& planes,
+                            const hull::Waterplane& upright, double heel);
+
+// The righting arm of the loading at one heel, free trim, the solve
+// starting from the plane from (its heel replaced): the upright plane, or
+// a solved plane near heel.
+double RightingArmAt(const HullModel& model, const hull::Waterplane& from, const Loading& loading,
+                     double heel, hull::Waterplane* plane = nullptr);
 
 // The crew on the rail (4.4.3, eq 4.30, 4.31). lsm0_m decides the rail
 // rule; crewl_m is the crew's centre (eq 4.2); the lever arm is the mean

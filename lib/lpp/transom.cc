@@ -42,7 +42,12 @@ orc::v1::Transom DescribeTransom(const HullModel& model, const hull::Waterplane&
   t.set_z_lowest_m(lowest);
   t.set_z_tran_m(lowest - water);
   t.set_width_m(ymax - ymin);
-  // LSM1's length of the hull sunk parallel by dh.
+  // LSM1's length of the hull sunk parallel by dh. Sunk to the lowest
+  // point of the transom it is taken with the transom just dry (kTouch
+  // short of it): the quadrature of a section that wets changes by some
+  // tenths of a per cent, so that a waterplane a rounding error higher or
+  // lower would otherwise pick one or the other.
+  constexpr double kTouch = 1e-9;  // m
   auto sunk = [&](double dh) {
     const auto& p1 = rules.lengths().lsm1();
     const hull::Immersion im = hull::ImmerseBody(
@@ -51,7 +56,7 @@ orc::v1::Transom DescribeTransom(const HullModel& model, const hull::Waterplane&
                rules.lengths().length_exponent());
   };
   const double rise = std::max(0.0, t.z_tran_m());
-  t.set_lsm5_m(rise > 0 ? sunk(rise) : lsm1_m);
+  t.set_lsm5_m(rise > 0 ? sunk(rise - kTouch) : lsm1_m);
   t.set_overhang_m(t.lsm5_m() - lsm1_m);
   constexpr double kRise = 0.01;  // m, for the derivative
   t.set_overhang_per_rise((sunk(rise + kRise) - t.lsm5_m()) / kRise);

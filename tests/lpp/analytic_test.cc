@@ -105,6 +105,73 @@ TEST(BoxTrim, FreeTrimPutsBuoyancyUnderGravity) {
   EXPECT_NEAR(eq.flotation.volume, volume, 1e-8);
 }
 
+TEST(BoxTrim, SolveFindsOneEquilibriumFromNearAndFarStarts) {
+  // The Wigley hull heeled 30 deg: started upright, from the plane turned
+  // about its waterplane's centre, or from a plane 5 cm high and trimmed,
+  // the free-trim solve ends at one equilibrium, within the solve's
+  // tolerances: volume 1e-10 relative, the trim residual 1e-7 m, which over
+  // its derivative in slope (some 0.3 m here) leaves the slope free by
+  // about 3e-7 and the height by that over half the length.
+  WigleySpec w;
+  const HullModel model = Model(orc::testing::WigleyHull(w));
+  const Flotation upright = Float(model, Waterplane::Level(0));
+  const hull::Point3 g{upright.centre.x + 0.2, 0, 0.1};
+  const double phi = units::Radians(30);
+  Waterplane far{phi, 0.02, 0.05};
+  std::vector<Equilibrium> solved;
+  for (const Waterplane& start : {Waterplane{phi, 0, 0}, TurnedTo(upright, phi), far}) {
+    solved.push_back(SolveFreeTrim(model, start, upright.volume, g));
+    ASSERT_TRUE(solved.back().converged);
+  }
+  for (const Equilibrium& eq : solved) {
+    EXPECT_NEAR(eq.flotation.volume, upright.volume, 1e-9 * upright.volume);
+    EXPECT_NEAR(eq.flotation.plane.height_m, solved[0].flotation.plane.height_m, 1e-5);
+    EXPECT_NEAR(eq.flotation.plane.slope, solved[0].flotation.plane.slope, 1e-6);
+  }
+}
+
+TEST(BoxTrim, TurningAboutTheWaterplaneCentreKeepsAWallSidedVolume) {
+  // A box is wall-sided until its bilge or deck edge meets the water: a
+  // plane turned about the centre of its waterplane keeps the volume
+  // exactly there (rounding only).
+  const BoxSpec b = DeepBox();
+  const HullModel model = Model(orc::testing::BoxHull(b));
+  Flotation f = Float(model, Waterplane{0, 0.01, 0});
+  const double volume = f.volume;
+  for (double deg : {5.0, 10.0, 20.0}) {
+    f = Float(model, TurnedTo(f, units::Radians(deg)));
+    EXPECT_NEAR(f.volume, volume, 1e-9 * volume) << deg << " deg";
+  }
+}
+
+TEST(BoxStability, StartsFromTheCurveGiveTheSameArms) {
+  // The curve's own planes as starts (rm1, rm25 and the LPS bisection in
+  // RunLpp) change nothing but the work: the same righting arms and limit
+  // as solves from upright, to the solve's tolerance.
+  BoxSpec b = DeepBox();
+  b.depth = 2 * b.draft;
+  const HullModel model = Model(orc::testing::BoxHull(b));
+  const Loading load{b.length * b.beam * b.draft, {0.5 * b.length + 0.1, 0, 0.05}, 1025};
+  std::vector<double> heels;
+  for (int d = 0; d <= 180; d += 4) heels.push_back(units::Radians(d));
+  std::vector<Waterplane> planes;
+  std::vector<std::string> warnings;
+  const auto curve = RightingArmCurve(model, Waterplane::Level(0), load, heels, &warnings, &planes);
+  EXPECT_TRUE(warnings.empty());
+  ASSERT_EQ(planes.size(), curve.size());
+  for (double deg : {1.0, 25.0, 61.0}) {
+    const double heel = units::Radians(deg);
+    const Waterplane start = CurveStart(curve, planes, Waterplane::Level(0), heel);
+    EXPECT_EQ(start.heel_rad, heel);
+    EXPECT_NEAR(RightingArmAt(model, start, load, heel),
+                RightingArmAt(model, Waterplane::Level(0), load, heel), 1e-7)
+        << deg << " deg";
+  }
+  // Bisected to 4 deg / 2^13: the two limits agree far closer than that.
+  EXPECT_NEAR(LimitOfPositiveStability(model, Waterplane::Level(0), load, curve, &planes),
+              LimitOfPositiveStability(model, Waterplane::Level(0), load, curve), 1e-9);
+}
+
 TEST(BoxLengths, SecondMomentOfAUniformBody) {
   const BoxSpec b = DeepBox();
   const HullModel model = Model(orc::testing::BoxHull(b));
