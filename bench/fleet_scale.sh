@@ -16,7 +16,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/bin" "$work/fleet"
 for s in $(sed -n 's/^[A-Z0-9_]* ?= \$(BIN)\/\([a-z0-9-]*\)$/\1/p' "$src"/pipelines/*.mk) orcdump; do
-  printf '#!/bin/sh\nprev=\nfor a; do [ "$prev" = -o ] && out=$a; prev=$a; done\necho x > "$out"\necho "%s: wrote $out" >&2\n' "$s" > "$work/bin/$s"
+  printf '#!/bin/sh\nfor a; do [ "$a" != --rules-digest ] || { echo 0123; exit 0; }; done\nprev=\nfor a; do [ "$prev" = -o ] && out=$a; prev=$a; done\necho x > "$out"\necho "%s: wrote $out" >&2\n' "$s" > "$work/bin/$s"
   chmod +x "$work/bin/$s"
 done
 (cd "$work/fleet" && seq -f 'boat%05g' 1 "$n" | xargs mkdir)

@@ -9,10 +9,12 @@ ISSUE_DATE ?=
 STAGE_FILES += cert.pb
 
 $(call outputs,cert.pb): $(OUT)/%/cert.pb: $(OUT)/%/rated.pb $(OUT)/%/lpp.pb $(OUT)/%/rig.pb \
-                                           $(FLEET)/%/boat.txtpb $(CERTIFY) $(RULES_PB) \
+                                           $(FLEET)/%/boat.txtpb $(CERTIFY) $(call rules_read,certify) \
                                            $(call stamp,certify,$(CERTIFY) --rules $(RULES))
 	@mkdir -p $(@D)
 	@rm -f $(OUT)/$*/cert.html $(OUT)/$*/cert.txt
 	@$(STAGE) $(OUT)/$*/cert.pb $(RUN) $(CERTIFY) $(OUT)/$*/rated.pb $(OUT)/$*/lpp.pb $(OUT)/$*/rig.pb \
 	  $(FLEET)/$*/boat.txtpb --rules $(RULES_PB) -o $(OUT)/$*/cert.pb --html $(OUT)/$*/cert.html \
 	  --text $(OUT)/$*/cert.txt $(if $(ISSUE_DATE),--issue-date $(ISSUE_DATE)) || { rm -f $(OUT)/$*/cert.html $(OUT)/$*/cert.txt; exit 1; }
+$(call rules_read,certify): $(RULES_PB) $(CERTIFY)
+	@$(call write_rules_read,$(CERTIFY))

@@ -37,7 +37,7 @@ orc_test(io_test
   SOURCES io/stage_file_test.cc io/text_input_test.cc io/atomic_file_test.cc io/output_paths_test.cc io/partners_test.cc
   DEPS orc_io orc_rules)
 orc_test(rules_test
-  SOURCES rules/stand_ins_test.cc
+  SOURCES rules/stand_ins_test.cc rules/rules_read_test.cc
   DEPS orc_rules orc_io orc_proto)
 target_compile_definitions(rules_test PRIVATE ORC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 orc_test(offsets_test

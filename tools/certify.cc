@@ -1,8 +1,11 @@
 // certify: the rating certificate of a rated polar (chapter 8), as a
 // certificate file and for people as HTML and plain text.
-#include "lib/certificate/certify.h"
+#include <iostream>
+
+#include "lib/boat/boat_file.h"
 #include "lib/certificate/certificate_html.h"
 #include "lib/certificate/certificate_text.h"
+#include "lib/certificate/certify.h"
 #include "lib/certificate/certify_input.h"
 #include "lib/core/text.h"
 #include "lib/io/atomic_file.h"
@@ -13,6 +16,7 @@
 #include "lib/rating/da_nmp.h"
 #include "lib/rating/rating_inputs.h"
 #include "lib/rules/rules.h"
+#include "lib/rules/rules_read.h"
 #include "lib/rules/stand_ins.h"
 #include "tools/common/tool.h"
 
@@ -42,14 +46,18 @@ int main(int argc, char** argv) {
                  "Last day of validity, YYYY-MM-DD (default: 31 December of the rating year)");
   app.add_option("--rules", rules_path, "Rules data file (default: the compiled-in ORC VPP 2026)");
   app.add_flag("--allow-mixed", allow_mixed, orc::io::kAllowMixedHelp);
+  tool.AddRulesDigest();
 
   return tool.Run(argc, argv, [&]() {
+    const orc::rules::LoadedRules rules = orc::rules::RulesFromOption(rules_path);
+    const orc::rules::RulesRead read =
+        orc::rules::RulesReadOf(rules.rules, {orc::rating::kRulesRead, orc::boat::kRulesRead});
+    if (tool.PrintRulesDigest(read)) return 0;
     using orc::io::OutputKind;
     orc::io::CheckOutputs({{"-o", output, OutputKind::kStage},
                            {"--html", html, OutputKind::kHtml},
                            {"--text", text, OutputKind::kText}},
                           {rated_path, hull_path, rig_path, boat_path, rules_path});
-    const orc::rules::LoadedRules rules = orc::rules::RulesFromOption(rules_path);
     orc::v1::Rated rated;
     const std::string rated_sha = orc::io::ReadStageFile(rated_path, &rated);
     const orc::rating::RatingInputs in =
@@ -58,7 +66,7 @@ int main(int argc, char** argv) {
     partners.insert(partners.begin(),
                     orc::io::StagePartner("rated", rated_path, rated_sha, rated.provenance()));
     const std::vector<std::string> mixed =
-        orc::io::CheckPartners(partners, {allow_mixed, rules.id});
+        orc::io::CheckPartners(partners, orc::rules::PartnersWith(rules, allow_mixed));
 
     orc::v1::Certificate certificate = orc::certificate::RunCertify(
         options, orc::certificate::CertifyInputOf(in.boat, in.rig, in.hull, in.lpp.get()), rated,
@@ -66,9 +74,10 @@ int main(int argc, char** argv) {
     orc::io::ProvenanceBuilder provenance(*orc::v1::Certificate::descriptor(), "certify");
     provenance.Input("rated", rated_sha);
     in.RecordIn(&provenance);
-    provenance.Rules(rules.id).Options(
-        "ref_no=" + options.ref_no + "\nissue_date=" + options.issue_date +
-        (options.valid_until.empty() ? "" : "\nvalid_until=" + options.valid_until));
+    provenance.Rules(rules.id)
+        .RulesRead(read.parts, read.sha256)
+        .Options("ref_no=" + options.ref_no + "\nissue_date=" + options.issue_date +
+                 (options.valid_until.empty() ? "" : "\nvalid_until=" + options.valid_until));
     provenance.StandInsOf(rated).StandIns(
         orc::rules::StandInsIn(rules.rules, {orc::rating::kRulesRead}));
     for (const std::string& w : mixed) {

@@ -1,7 +1,9 @@
 // da-nmp: Dynamic Allowance (3.6), non-manual power (3.7) and the RS
 // assessment (5.1.2) applied to a velocity prediction.
 #include <cstdio>
+#include <iostream>
 
+#include "lib/boat/boat_file.h"
 #include "lib/core/text.h"
 #include "lib/io/output_paths.h"
 #include "lib/io/partners.h"
@@ -11,6 +13,7 @@
 #include "lib/rating/da_nmp_input.h"
 #include "lib/rating/rating_inputs.h"
 #include "lib/rules/rules.h"
+#include "lib/rules/rules_read.h"
 #include "lib/rules/stand_ins.h"
 #include "tools/common/tool.h"
 
@@ -52,15 +55,19 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", output, "Rated polar to write (.pb, .txtpb or .json)")->required();
   app.add_option("--rules", rules_path, "Rules data file (default: the compiled-in ORC VPP 2026)");
   app.add_flag("--allow-mixed", allow_mixed, orc::io::kAllowMixedHelp);
+  tool.AddRulesDigest();
   app.add_option("--da", da,
                  "Dynamic Allowance: rule (3.6, the default), always or never (studies)")
       ->check(CLI::IsMember({"rule", "always", "never"}))
       ->option_text("rule|always|never");
 
   return tool.Run(argc, argv, [&]() {
+    const orc::rules::LoadedRules rules = orc::rules::RulesFromOption(rules_path);
+    const orc::rules::RulesRead read =
+        orc::rules::RulesReadOf(rules.rules, {orc::rating::kRulesRead, orc::boat::kRulesRead});
+    if (tool.PrintRulesDigest(read)) return 0;
     orc::io::CheckOutputs({{"-o", output, orc::io::OutputKind::kStage}},
                           {polar_path, hull_path, rig_path, boat_path, rules_path});
-    const orc::rules::LoadedRules rules = orc::rules::RulesFromOption(rules_path);
     orc::v1::Polar polar;
     const std::string polar_sha = orc::io::ReadStageFile(polar_path, &polar);
     const orc::rating::RatingInputs in =
@@ -74,7 +81,7 @@ int main(int argc, char** argv) {
     partners.insert(partners.begin(),
                     orc::io::StagePartner("polar", polar_path, polar_sha, polar.provenance()));
     const std::vector<std::string> mixed =
-        orc::io::CheckPartners(partners, {allow_mixed, rules.id});
+        orc::io::CheckPartners(partners, orc::rules::PartnersWith(rules, allow_mixed));
     std::vector<std::string> warnings;
     orc::v1::Rated rated =
         orc::rating::RunDaNmp(options, orc::rating::DaNmpInputOf(in.boat, in.rig, in.hull), polar,
@@ -84,7 +91,10 @@ int main(int argc, char** argv) {
     orc::io::ProvenanceBuilder provenance(*orc::v1::Rated::descriptor(), "da-nmp");
     provenance.Input("polar", polar_sha);
     in.RecordIn(&provenance);
-    provenance.Rules(rules.id).Options("da=" + da).StandInsOf(polar);
+    provenance.Rules(rules.id)
+        .RulesRead(read.parts, read.sha256)
+        .Options("da=" + da)
+        .StandInsOf(polar);
     provenance.StandIns(orc::rules::StandInsIn(rules.rules, {orc::rating::kRulesRead}));
     for (const std::string& w : warnings) {
       provenance.Warning(w);

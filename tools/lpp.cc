@@ -17,6 +17,7 @@
 #include "lib/lpp/report.h"
 #include "lib/rig/sail_inventory.h"
 #include "lib/rules/rules.h"
+#include "lib/rules/rules_read.h"
 #include "lib/rules/stand_ins.h"
 #include "proto/hull.pb.h"
 #include "tools/common/tool.h"
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", output, "Lpp file to write (.pb, .txtpb or .json)");
   app.add_option("--rules", rules_path, "Rules data file replacing the compiled-in ORC 2026 data");
   app.add_flag("--allow-mixed", allow_mixed, orc::io::kAllowMixedHelp);
+  tool.AddRulesDigest();
   app.add_flag("--report", report, "Print the LPP printout to stdout");
   app.add_option("--show", show_path, "Print the LPP printout of an existing lpp.pb and exit");
   app.add_option("--heel-table-deg", heel_deg,
@@ -57,6 +59,11 @@ int main(int argc, char** argv) {
       std::cout << orc::lpp::LppReport(orc::io::ReadStage<orc::v1::Lpp>(show_path));
       return 0;
     }
+    const orc::rules::LoadedRules rules = orc::rules::RulesFromOption(rules_path);
+    const orc::rules::RulesRead read = orc::rules::RulesReadOf(
+        rules.rules,
+        {orc::lpp::kRulesRead, orc::boat::kRulesRead, orc::rig::kInventoryAreasRulesRead});
+    if (tool.PrintRulesDigest(read)) return 0;
     if (hull_path.empty() || output.empty()) {
       throw orc::InputError("lpp: a hull file and -o OUTPUT are required (or --show lpp.pb)");
     }
@@ -69,7 +76,6 @@ int main(int argc, char** argv) {
     options.rm_curve_step_rad = orc::units::Radians(rm_step_deg);
     orc::v1::Hull hull;
     const std::string hull_sha = orc::io::ReadStageFile(hull_path, &hull);
-    const orc::rules::LoadedRules rules = orc::rules::RulesFromOption(rules_path);
     orc::lpp::LppInputs inputs;
     std::optional<orc::boat::LoadedBoat> boat;
     std::vector<orc::io::Partner> partners{
@@ -83,7 +89,7 @@ int main(int argc, char** argv) {
                                         boat_path, rules.rules.lpp());
     }
     const std::vector<std::string> mixed =
-        orc::io::CheckPartners(partners, {allow_mixed, rules.id});
+        orc::io::CheckPartners(partners, orc::rules::PartnersWith(rules, allow_mixed));
     orc::lpp::LppResult result =
         orc::lpp::RunLpp(hull, hull_path, inputs, options, rules.rules.lpp());
     result.warnings.insert(result.warnings.begin(), mixed.begin(), mixed.end());
@@ -98,7 +104,8 @@ int main(int argc, char** argv) {
     provenance.Input("hull", hull_sha);
     if (boat) provenance.Input("boat", boat->sha256);
     if (!rules.file_sha256.empty()) provenance.Input("rules", rules.file_sha256);
-    provenance.Rules(rules.id).Options(options.Canonical()).StandInsOf(hull);
+    provenance.Rules(rules.id).RulesRead(read.parts, read.sha256);
+    provenance.Options(options.Canonical()).StandInsOf(hull);
     provenance.StandIns(orc::rules::StandInsIn(rules.rules, {orc::lpp::kRulesRead}));
     if (boat) {
       provenance.StandIns(orc::rules::StandInsIn(

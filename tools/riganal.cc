@@ -3,6 +3,7 @@
 #include "lib/rig/riganal.h"
 
 #include <cmath>
+#include <iostream>
 #include <map>
 
 #include "lib/boat/boat_file.h"
@@ -15,6 +16,7 @@
 #include "lib/io/stage_file.h"
 #include "lib/rig/lpp_adapter.h"
 #include "lib/rules/rules.h"
+#include "lib/rules/rules_read.h"
 #include "lib/rules/stand_ins.h"
 #include "tools/common/tool.h"
 
@@ -41,6 +43,7 @@ int main(int argc, char** argv) {
       ->required();
   tool.app().add_option("--rules", rules_path, "Rules data (default: the compiled-in ORC 2026)");
   tool.app().add_flag("--allow-mixed", allow_mixed, orc::io::kAllowMixedHelp);
+  tool.AddRulesDigest();
   const std::map<std::string, orc::v1::CoefficientScheme> schemes{
       {"rs2026", orc::v1::COEFFICIENT_SCHEME_RS_2026},
       {"matrix", orc::v1::COEFFICIENT_SCHEME_RIG_MATRIX}};
@@ -52,18 +55,21 @@ int main(int argc, char** argv) {
       ->option_text("rs2026|matrix");
 
   return tool.Run(argc, argv, [&]() {
+    const orc::rules::LoadedRules rules = orc::rules::RulesFromOption(rules_path);
+    const orc::rules::RulesRead read =
+        orc::rules::RulesReadOf(rules.rules, {orc::rig::kRulesRead, orc::boat::kRulesRead});
+    if (tool.PrintRulesDigest(read)) return 0;
     orc::io::CheckOutputs({{"-o", output, orc::io::OutputKind::kStage}},
                           {boat_path, hull_path, rules_path});
     std::string why;
     if (!options.IsValid(&why)) throw orc::InputError("riganal: " + why);
-    const orc::rules::LoadedRules rules = orc::rules::RulesFromOption(rules_path);
     const orc::boat::LoadedBoat boat = orc::boat::ReadBoat(boat_path, rules.rules);
     const orc::rig::LoadedHullInputs hull =
         orc::rig::ReadHullInputs(hull_path, orc::rig::MizzenMastX(boat.boat));
     const std::vector<std::string> mixed = orc::io::CheckPartners(
         {orc::boat::BoatPartner(boat, boat_path),
          orc::io::StagePartner("lpp", hull_path, hull.sha256, hull.provenance)},
-        {allow_mixed, rules.id});
+        orc::rules::PartnersWith(rules, allow_mixed));
     orc::rig::RiganalResult result =
         orc::rig::RunRiganal(options, boat.boat, hull.hull, rules.rules.rig());
     result.warnings.insert(result.warnings.begin(), mixed.begin(), mixed.end());
@@ -74,6 +80,7 @@ int main(int argc, char** argv) {
 
     orc::io::ProvenanceBuilder provenance(*orc::v1::RigAnalysis::descriptor(), "riganal");
     provenance.Input("boat", boat.sha256).Input("lpp", hull.sha256).Rules(rules.id);
+    provenance.RulesRead(read.parts, read.sha256);
     if (!rules.file_sha256.empty()) provenance.Input("rules", rules.file_sha256);
     provenance.Options(options.Canonical()).StandInsListedIn(hull.provenance);
     provenance.StandIns(

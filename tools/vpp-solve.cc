@@ -4,6 +4,7 @@
 #include "lib/vpp/vpp_solve.h"
 
 #include <cmath>
+#include <iostream>
 #include <sstream>
 
 #include "lib/aero/aero_model.h"
@@ -19,6 +20,7 @@
 #include "lib/io/provenance.h"
 #include "lib/io/stage_file.h"
 #include "lib/rules/rules.h"
+#include "lib/rules/rules_read.h"
 #include "lib/rules/stand_ins.h"
 #include "lib/vpp/report.h"
 #include "tools/common/tool.h"
@@ -48,8 +50,14 @@ int main(int argc, char** argv) {
                  "True wind speeds in knots, comma-separated, increasing (default: 2,4,...,24; "
                  "da-nmp and certify need all of them)");
   app.add_flag("--allow-mixed", allow_mixed, orc::io::kAllowMixedHelp);
+  tool.AddRulesDigest();
 
   return tool.Run(argc, argv, [&]() {
+    const orc::rules::LoadedRules rules = orc::rules::RulesFromOption(rules_path);
+    const orc::rules::RulesRead read =
+        orc::rules::RulesReadOf(rules.rules, {orc::vpp::kRulesRead, orc::hydro::kRulesRead,
+                                              orc::aero::kRulesRead, orc::boat::kRulesRead});
+    if (tool.PrintRulesDigest(read)) return 0;
     using orc::io::OutputKind;
     orc::io::CheckOutputs({{"-o", output, OutputKind::kStage},
                            {"--report", report, OutputKind::kText},
@@ -69,7 +77,6 @@ int main(int argc, char** argv) {
     }
     std::string why;
     if (!options.IsValid(&why)) throw orc::InputError("vpp-solve: " + why);
-    const orc::rules::LoadedRules rules = orc::rules::RulesFromOption(rules_path);
     orc::v1::Lpp lpp;
     orc::v1::RigAnalysis rig;
     const std::string lpp_sha = orc::io::ReadStageFile(lpp_path, &lpp);
@@ -80,7 +87,7 @@ int main(int argc, char** argv) {
         orc::io::CheckPartners({orc::io::StagePartner("lpp", lpp_path, lpp_sha, lpp.provenance()),
                                 orc::io::StagePartner("rig", rig_path, rig_sha, rig.provenance()),
                                 orc::boat::BoatPartner(boat, boat_path)},
-                               {allow_mixed, rules.id});
+                               orc::rules::PartnersWith(rules, allow_mixed));
 
     orc::vpp::VppSolveResult result =
         orc::vpp::RunVppSolve(options, {&lpp, &rig, &boat.boat, lpp_path, rig_path}, rules.rules);
@@ -89,7 +96,8 @@ int main(int argc, char** argv) {
     provenance.Input("lpp", lpp_sha)
         .Input("rig", rig_sha)
         .Input("boat", boat.sha256)
-        .Rules(rules.id);
+        .Rules(rules.id)
+        .RulesRead(read.parts, read.sha256);
     if (!rules.file_sha256.empty()) provenance.Input("rules", rules.file_sha256);
     provenance.Options(options.Canonical()).StandInsOf(lpp).StandInsOf(rig);
     provenance.StandIns(

@@ -42,6 +42,8 @@ Partner StagePartner(const std::string& role, const std::string& path, const std
                      const orc::v1::Provenance& provenance) {
   Partner p{role, path, sha256, {}, provenance.rules_id()};
   p.made_from.assign(provenance.inputs().begin(), provenance.inputs().end());
+  p.rules_read.assign(provenance.rules_read().begin(), provenance.rules_read().end());
+  p.rules_read_sha256 = provenance.rules_read_sha256();
   return p;
 }
 
@@ -72,13 +74,28 @@ std::vector<std::string> CheckPartners(const std::vector<Partner>& partners,
         mixtures.push_back(Apart(a, b) + "they come from different " + RoleName(source.role()) +
                            "s (" + Short(source.sha256()) + " and " + Short(other->sha256()) + ")");
       }
-      if (options.rules_id.empty() && !a.rules_id.empty() && !b.rules_id.empty() &&
-          a.rules_id != b.rules_id) {
+      // Without this run's rules, the files can only be compared with each
+      // other: on the parts both read, or else by the whole rules.
+      const bool same_parts = !a.rules_read_sha256.empty() && a.rules_read == b.rules_read;
+      const bool differ = same_parts ? a.rules_read_sha256 != b.rules_read_sha256
+                                     : a.rules_read_sha256.empty() && b.rules_read_sha256.empty() &&
+                                           a.rules_id != b.rules_id;
+      if (options.rules_id.empty() && !options.rules_digest && !a.rules_id.empty() &&
+          !b.rules_id.empty() && differ) {
         mixtures.push_back(Apart(a, b) + "they were made with different rules (" + a.rules_id +
                            " and " + b.rules_id + ")");
       }
     }
-    if (!options.rules_id.empty() && !a.rules_id.empty() && a.rules_id != options.rules_id) {
+    if (options.rules_digest && !a.rules_read_sha256.empty()) {
+      if (options.rules_digest(a.rules_read) != a.rules_read_sha256) {
+        std::string parts;
+        for (const std::string& p : a.rules_read) parts += (parts.empty() ? "" : ", ") + p;
+        mixtures.push_back(a.path + " was made with rules (" + a.rules_id +
+                           ") that differ from this run's (" + options.rules_id +
+                           ") in the parts it read (" + parts +
+                           ") — give the same --rules to every stage, or remake it");
+      }
+    } else if (!options.rules_id.empty() && !a.rules_id.empty() && a.rules_id != options.rules_id) {
       mixtures.push_back(a.path + " was made with other rules (" + a.rules_id +
                          ") than this run uses (" + options.rules_id +
                          ") — give the same --rules to every stage");

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,10 @@ struct Partner {
   // sources (the offset file a boat file names: lib/boat BoatPartner).
   std::vector<orc::v1::InputDigest> made_from;
   std::string rules_id;  // the rules it was made with; empty for none
+  // The parts of the rules it read and their digest (Provenance
+  // rules_read); empty for a file that does not say.
+  std::vector<std::string> rules_read;
+  std::string rules_read_sha256;
 };
 
 // The partner of a stage file, from its Provenance.
@@ -35,6 +40,10 @@ struct PartnersOptions {
   // The rules identity of this run: inputs made with other rules are a
   // mixture too. Empty: not checked against the run.
   std::string rules_id;
+  // The digest of parts of this run's rules (lib/rules PartsSha256): an
+  // input that records the parts it read is checked on those alone, so
+  // that rules edited elsewhere still make partners. Unset: by rules_id.
+  std::function<std::string(const std::vector<std::string>& parts)> rules_digest;
 };
 
 // The help line of the --allow-mixed flag of every stage that checks.
@@ -48,8 +57,9 @@ inline constexpr const char* kAllowMixedHelp =
 // - two files both made from a file of role R were made from the same one
 //   (the hull.pb and the boat file from the same offset file, the rig.pb
 //   and the rated.pb from the same boat file, ...);
-// - files made with rules were all made with this run's rules (rules_id),
-//   and with the same rules as each other.
+// - files made with rules were all made with this run's rules (in the parts
+//   they read, with rules_digest; else by rules_id), and with the same rules
+//   as each other.
 // A mixture throws InputError (exit 1) naming both files and what differs,
 // unless allow_mixed, when each mixture comes back as a warning for the
 // stage to record in its output and print. Returns no warnings when the

@@ -33,6 +33,14 @@ ProvenanceBuilder& ProvenanceBuilder::Rules(std::string_view rules_id) {
   return *this;
 }
 
+ProvenanceBuilder& ProvenanceBuilder::RulesRead(const std::vector<std::string>& parts,
+                                                std::string_view sha256) {
+  provenance_.clear_rules_read();
+  for (const std::string& p : parts) provenance_.add_rules_read(p);
+  provenance_.set_rules_read_sha256(std::string(sha256));
+  return *this;
+}
+
 ProvenanceBuilder& ProvenanceBuilder::Options(std::string_view canonical_options) {
   provenance_.set_options_sha256(Sha256Hex(canonical_options));
   return *this;

@@ -19,6 +19,9 @@ class ProvenanceBuilder {
   // Records an input by the role it plays and the SHA-256 of its bytes.
   ProvenanceBuilder& Input(std::string_view role, std::string_view sha256);
   ProvenanceBuilder& Rules(std::string_view rules_id);
+  // The parts of the rules the stage read and their digest (lib/rules
+  // RulesReadOf).
+  ProvenanceBuilder& RulesRead(const std::vector<std::string>& parts, std::string_view sha256);
   // The digest of a canonical rendering of the result-changing options.
   ProvenanceBuilder& Options(std::string_view canonical_options);
   ProvenanceBuilder& Warning(std::string_view warning);

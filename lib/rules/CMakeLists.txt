@@ -10,5 +10,5 @@ add_custom_command(
   DEPENDS ${ORC_RULES_FILE} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake ${ORC_DESCRIPTOR_SET}
   COMMENT "Embedding the default rules data")
 orc_library(orc_rules
-  SOURCES rules.cc stand_ins.cc ${ORC_RULES_CC}
+  SOURCES rules.cc rules_read.cc stand_ins.cc ${ORC_RULES_CC}
   DEPS orc_io)

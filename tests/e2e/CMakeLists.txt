@@ -19,6 +19,9 @@ set_tests_properties(e2e.example_race PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME e2e.fleet
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fleet_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(e2e.fleet PROPERTIES RUN_SERIAL ON)
+add_test(NAME e2e.rules_edit
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rules_edit_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(e2e.rules_edit PROPERTIES RUN_SERIAL ON TIMEOUT 300)
 add_test(NAME e2e.fleet_robustness
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fleet_robustness_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(e2e.fleet_robustness PROPERTIES RUN_SERIAL ON TIMEOUT 300)

@@ -14,7 +14,9 @@ trap 'rm -rf "$work"' EXIT
 . "$src/tests/e2e/lib.sh"
 
 # Stand-in stages: every stage of pipelines/*.mk, as a script that records
-# its call, waits $FAKE_DELAY seconds, writes its -o file and reports.
+# its call, waits $FAKE_DELAY seconds, writes its -o file and reports (and,
+# asked for the digest of the rules it reads, prints one, as the real ones
+# do for Makefile.fleet).
 mkdir -p "$work/bin"
 stages=$(sed -n 's/^[A-Z0-9_]* ?= \$(BIN)\/\([a-z0-9-]*\)$/\1/p' "$src"/pipelines/*.mk)
 [ -n "$stages" ] || fail "no stage executables found in pipelines/*.mk"
@@ -23,6 +25,7 @@ for s in $stages; do
 #!/bin/bash
 out=; prev=
 for a; do [ "\$prev" = -o ] && out=\$a; prev=\$a; done
+for a; do [ "\$a" != --rules-digest ] || { echo "0123 $s"; exit 0; }; done
 echo "$s \$out" >> "$work/calls.log"
 sleep \${FAKE_DELAY:-0}
 [ -z "\${FAKE_HOOK:-}" ] || . "\$FAKE_HOOK"

@@ -115,5 +115,32 @@ TEST(CheckPartners, StagePartnerTakesTheProvenance) {
   EXPECT_EQ(partner.made_from[0].sha256(), kBoat);
 }
 
+TEST(Partners, RulesPartsReadDecideOverTheWholeRules) {
+  // lpp.pb read parts "lpp" (digest L1), made with rules R1; this run has
+  // rules R2 that agree in "lpp" (a hydro edit): a partner, though R1 and
+  // R2 differ. With "lpp" changed too (L2), refused, the parts named.
+  Partner lpp = Lpp();
+  lpp.rules_read = {"lpp"};
+  lpp.rules_read_sha256 = "L1";
+  PartnersOptions options{false, "R2", {}};
+  std::string digest = "L1";
+  options.rules_digest = [&](const std::vector<std::string>& parts) {
+    EXPECT_EQ(parts, std::vector<std::string>{"lpp"});
+    return digest;
+  };
+  EXPECT_TRUE(CheckPartners({Boat(), lpp}, options).empty());
+  digest = "L2";
+  try {
+    CheckPartners({Boat(), lpp}, options);
+    ADD_FAILURE() << "lpp.pb made with other lpp rules was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("in the parts it read (lpp)"), std::string::npos)
+        << e.what();
+  }
+  // A file that records no parts (a replacement stage's) is checked by the
+  // whole rules, as before.
+  EXPECT_NE(Refusal({Boat(), Lpp()}, "R2").find("made with other rules"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace orc::io

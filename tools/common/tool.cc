@@ -7,6 +7,7 @@
 #include "lib/core/error.h"
 #include "lib/core/version.h"
 #include "lib/rules/rules.h"
+#include "lib/rules/rules_read.h"
 
 namespace orc::tools {
 
@@ -25,6 +26,10 @@ int Tool::Run(int argc, char** argv, const std::function<int()>& body) {
   start_ = std::chrono::steady_clock::now();
   try {
     try {
+      for (int i = 1; i < argc && app_.get_option_no_throw("--rules-digest"); ++i) {
+        if (std::string(argv[i]) != "--rules-digest") continue;
+        for (CLI::Option* option : app_.get_options()) option->required(false);
+      }
       app_.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {
       std::cout << app_.help();
@@ -56,6 +61,15 @@ int Tool::Run(int argc, char** argv, const std::function<int()>& body) {
     std::cerr << info_.name << ": unknown internal failure\n";
     return 3;
   }
+}
+
+void Tool::AddRulesDigest() {
+  app_.add_flag("--rules-digest", rules_digest_, rules::kRulesDigestHelp);
+}
+
+bool Tool::PrintRulesDigest(const rules::RulesRead& read) const {
+  if (rules_digest_) std::cout << rules::RulesReadLine(read) << "\n";
+  return rules_digest_;
 }
 
 void Tool::Summary(const std::string& line) const {

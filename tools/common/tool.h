@@ -6,6 +6,8 @@
 #include <functional>
 #include <string>
 
+#include "lib/rules/rules_read.h"
+
 namespace orc::tools {
 
 // What the usage text of a tool says: a one-line purpose, an example command
@@ -41,11 +43,21 @@ class Tool {
   // A warning, printed unless --quiet (to stderr).
   void Warn(const std::string& line) const;
 
+  // Adds --rules-digest (lib/rules kRulesDigestHelp) to a stage that reads
+  // rules: given it, the stage's inputs are not required, and the body
+  // prints the digest of the parts it reads (rules_digest() true) instead.
+  void AddRulesDigest();
+  bool rules_digest() const { return rules_digest_; }
+  // With --rules-digest, prints the line of read (rules::RulesReadLine) to
+  // stdout and returns true: the body then returns 0.
+  bool PrintRulesDigest(const rules::RulesRead& read) const;
+
  private:
   ToolInfo info_;
   CLI::App app_;
   bool quiet_ = false;
   bool verbose_ = false;
+  bool rules_digest_ = false;
   std::chrono::steady_clock::time_point start_;
 };
 
