@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "lib/core/units.h"
 #include "lib/rules/rules.h"
 #include "tests/rig/test_rules.h"
@@ -28,7 +31,8 @@ TEST(Coefficients, FractionalityCoefficient) {
   EXPECT_DOUBLE_EQ(Fcoef(1.05, m), 0);       // jib head above the mainsail: max(0, ...)
   EXPECT_NEAR(Fcoef(1 / 1.3, m), 1, 1e-12);  // sin(pi/0.6 x 0.3) = 1
   EXPECT_NEAR(Fcoef(0.6, m), 1, 1e-12);      // capped at 0.3
-  EXPECT_NEAR(Fcoef(0.9, m), 0.7412887278724845, 1e-12);
+  // eq 5.5 at fractionality 0.9: sqrt(sin(pi / 0.6 x (1/0.9 - 1))) = 0.741289.
+  EXPECT_NEAR(Fcoef(0.9, m), std::sqrt(std::sin(std::numbers::pi / 0.6 * (1 / 0.9 - 1))), 1e-12);
 }
 
 TEST(Coefficients, MatricesOfTables53And56) {

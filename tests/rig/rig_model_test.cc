@@ -102,13 +102,16 @@ TEST(Windage, ElementsOfTable512) {
 
 // 6.8.2 as the text prints it, in feet and pounds with its own constants
 // (not the rules file's): the default mast and rigging of a rig.
+// source: the international pound, exactly 0.45359237 kg (1959 agreement).
+constexpr double kPound = 0.45359237;
+
 struct Rig682 {
   bool masthead = false;
   double yp = 0, dmw_lb = 0, dmvcg_ft = 0, lrw_lb = 0, jrw_lb = 0, drvcg_ft = 0;
 };
 Rig682 ByHand682(double ig_m, double p_m, double bas_m, double j_m, double hbi_m,
                  double rm_at_25_nm, double carm_m, double cw_kg) {
-  const double ft = 1 / 0.3048, lb = 0.45359237;  // per metre, kg per pound
+  const double ft = 1 / 0.3048, lb = kPound;  // per metre, kg per pound
   const double ig = ig_m * ft, p = p_m * ft, bas = bas_m * ft, j = j_m * ft, hbi = hbi_m * ft;
   Rig682 r;
   r.masthead = ig >= 0.95 * (p + bas);
@@ -132,7 +135,7 @@ TEST(RigWeights, MastheadRigHandWorked) {
   // 3.9, HBI 1.2, RM@25 27000 N m, CARM 1.5 m, CW 600 kg.
   const orc::v1::RigWeights w = RigWeightsOf(MastheadBoat(), Hull(), Rules().weights());
   const Rig682 r = ByHand682(13, 12, 1.45, 3.9, 1.2, 27000, 1.5, 600);
-  const double lb = 0.45359237, ft = 0.3048;
+  const double lb = kPound, ft = 0.3048;
   EXPECT_TRUE(w.masthead());
   EXPECT_TRUE(r.masthead);
   // 1e-9 relative: the same formulas, evaluated in another order.
@@ -162,7 +165,7 @@ TEST(RigWeights, FractionalCarbonRigWithFibreRigging) {
   const orc::v1::RigWeights w = RigWeightsOf(boat, hull, Rules().weights());
   EXPECT_FALSE(w.masthead());  // 15.8 < 0.95 x 17.4
   const Rig682 hand = ByHand682(15.8, 16.6, 0.8, 4.45, 1.1, 45000, 1.7, 750);
-  const double lb = 0.45359237, ft = 0.3048;
+  const double lb = kPound, ft = 0.3048;
   EXPECT_FALSE(hand.masthead);
   // 1e-9 relative: the same formulas, evaluated in another order.
   EXPECT_NEAR(w.yp_lb(), hand.yp, 1e-9 * hand.yp);

@@ -18,10 +18,12 @@
 #include "lib/boat/boat_file.h"
 #include "lib/core/error.h"
 #include "lib/core/text.h"
+#include "lib/core/units.h"
 #include "lib/io/stage_file.h"
 #include "lib/rig/lpp_adapter.h"
 #include "lib/rig/sail_inventory.h"
 #include "lib/rules/rules.h"
+#include "tests/rig/hand_sails.h"
 #include "tests/support/test_data.h"
 
 namespace orc::rig {
@@ -119,7 +121,7 @@ TEST(Riganal, LargestSailOfEachKindIsRun) {
   // the rc12, so the asymmetric-on-centreline coefficients.
   const auto& jd = rig.configurations(1);
   EXPECT_NEAR(jd.sails(1).area_m2(), 1.064 * rig.jib().area_m2(), 1e-12);
-  EXPECT_NEAR(jd.limits().min_twa_rad(), 60 * 3.141592653589793 / 180, 1e-12);
+  EXPECT_NEAR(jd.limits().min_twa_rad(), units::Radians(60), 1e-12);
   EXPECT_NE(jd.sails(1).coefficients().source().find("Table 5.9"), std::string::npos);
   // The cr10 has a pole: asymmetric-on-pole coefficients (Table 5.10).
   EXPECT_NE(Analyse("cr10").configurations(1).sails(1).coefficients().source().find("Table 5.10"),
@@ -133,13 +135,25 @@ TEST(Riganal, RatedAreasAddUp) {
   EXPECT_NEAR(a.main_foretriangle_m2(), a.main_m2() + 0.5 * 13.0 * 3.9, 1e-12);
   EXPECT_NEAR(a.running_m2(), a.main_m2() + a.symmetric_m2(), 1e-12);
   EXPECT_NEAR(a.symmetric_m2(), 75.465, 1e-9);  // measured, larger than its default
-  EXPECT_NEAR(a.jib_m2(), 36.17497125, 1e-9);
-  // The cr10 mainsail: girth area by eq 5.2 (29.607; MDL1 0.215 m is within
-  // the limit of eq 5.31), no boom-depth excess (BD 0.20 < 0.06 E).
+  // The cr10's largest headsail, G1, by eq 5.8 (36.175 m^2), and its
+  // mainsail by eq 5.2 (29.607 m^2; MDL1 0.215 m is within the limit of eq
+  // 5.31), no boom-depth excess (BD 0.20 < 0.06 E); worked from the boat
+  // file's girths by tests/rig/hand_sails.h. 1e-12: the same arithmetic.
+  const orc::v1::Boat boat = SampleBoat("cr10");
+  const auto& g1 = boat.sails().headsails(0);
+  ASSERT_EQ(g1.name(), "G1");
+  EXPECT_NEAR(a.jib_m2(),
+              hand::HeadsailArea(g1.hlu_m(), g1.hlp_m(), g1.hqw_m(), g1.hhw_m(), g1.htw_m(),
+                                 g1.huw_m(), g1.hhb_m(), 1.445),
+              1e-12);
+  const auto& m1 = boat.sails().mainsails(0);
+  const double main = hand::Mainsail(boat.rig().p_m(), boat.rig().e_m(), m1.mhb_m(), m1.muw_m(),
+                                     m1.mtw_m(), m1.mhw_m(), m1.mqw_m())
+                          .area_m2;
   EXPECT_DOUBLE_EQ(rig.mainsail().mdl_excess_m(), 0);
-  EXPECT_NEAR(rig.mainsail().girth_area_m2(), 29.607368051630367, 1e-9);
+  EXPECT_NEAR(rig.mainsail().girth_area_m2(), main, 1e-12);
   EXPECT_DOUBLE_EQ(rig.mainsail().boom_depth_excess_m2(), 0);
-  EXPECT_NEAR(a.main_m2(), 29.607368051630367 - rig.mainsail().mast_shadow_area_m2(), 1e-9);
+  EXPECT_NEAR(a.main_m2(), main - rig.mainsail().mast_shadow_area_m2(), 1e-12);
 }
 
 TEST(Riganal, MdlExcessIsAddedToEveryGirth) {
@@ -152,7 +166,11 @@ TEST(Riganal, MdlExcessIsAddedToEveryGirth) {
   EXPECT_NEAR(rig.mainsail().mdl_excess_m(), 0.30 - limit, 1e-12);
   EXPECT_NEAR(rig.mainsail().mqw_m(), 3.45 + 0.30 - limit, 1e-12);
   EXPECT_NEAR(rig.mainsail().mhb_m(), 0.15 + 0.30 - limit, 1e-12);
-  EXPECT_GT(rig.mainsail().girth_area_m2(), 29.607368051630367);
+  const auto& m1 = boat.sails().mainsails(0);
+  EXPECT_GT(rig.mainsail().girth_area_m2(),
+            hand::Mainsail(boat.rig().p_m(), boat.rig().e_m(), m1.mhb_m(), m1.muw_m(), m1.mtw_m(),
+                           m1.mhw_m(), m1.mqw_m())
+                .area_m2);
 }
 
 TEST(Riganal, SampleSailAreasAreThoseOfRealBoatsOfTheSameLength) {
@@ -269,7 +287,7 @@ TEST(Riganal, WhiskerPoleConfiguration) {
   EXPECT_NE(w.sails(1).coefficients().source().find("Table 5.11 at HHW/HLP 0.503"),
             std::string::npos)
       << w.sails(1).coefficients().source();
-  EXPECT_NEAR(w.limits().min_twa_rad(), 60 * 3.141592653589793 / 180, 1e-12);
+  EXPECT_NEAR(w.limits().min_twa_rad(), units::Radians(60), 1e-12);
   boat.mutable_rig()->set_wpl_m(3.6);  // to windward: no whisker configuration
   rig = RunRiganal({}, boat, SampleHull("cr10"), AllRules().rig()).rig;
   EXPECT_EQ(rig.configurations_size(), 3);

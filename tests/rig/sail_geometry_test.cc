@@ -9,6 +9,7 @@
 #include "lib/rig/mainsail.h"
 #include "lib/rig/planform.h"
 #include "lib/rules/rules.h"
+#include "tests/rig/hand_sails.h"
 #include "tests/rig/test_rules.h"
 
 namespace orc::rig {
@@ -54,19 +55,24 @@ TEST(Mainsail, TriangularSailHasItsGirthsAtTheErsHeights) {
 }
 
 TEST(Mainsail, HandWorkedRoachedSail) {
-  // The sample cr10 mainsail, P 12, E 4.1, worked by hand from eqs 5.1-5.4
-  // and 5.7 (exact arithmetic; tolerance is rounding).
+  // The sample cr10 mainsail, P 12, E 4.1, against eqs 5.1-5.4 and 5.7
+  // worked as printed (tests/rig/hand_sails.h): MWH 6.17083, MQWH 3.11681,
+  // MTWH 9.20572, MUWH 10.66110 m, area 29.6074 m^2, upper area 17.745 m^2,
+  // roach 0.169426, CEH 4.74207 m. 1e-12: the same arithmetic, the area and
+  // centroid summed in another order.
   const double p = 12, e = 4.1;
   const MainsailGirths g{0.15, 0.88, 1.55, 2.55, 3.45};
+  const hand::MainsailByHand m = hand::Mainsail(p, e, 0.15, 0.88, 1.55, 2.55, 3.45);
   const GirthHeights h = MainsailGirthHeights(p, e, g);
-  EXPECT_NEAR(h.mwh, 6.170833333333333, 1e-12);
-  EXPECT_NEAR(h.mqwh, 3.116814370920549, 1e-12);
-  EXPECT_NEAR(h.mtwh, 9.205716881105552, 1e-12);
-  EXPECT_NEAR(h.muwh, 10.661102359681626, 1e-12);
-  EXPECT_NEAR(MainsailGirthArea(p, e, g), 29.607368051630367, 1e-11);
-  EXPECT_NEAR(MainsailUpperArea(p, g), 17.745, 1e-12);
-  EXPECT_NEAR(MainsailRoach(p, g, Rules().mainsail()), 0.16942555578450902, 1e-12);
-  EXPECT_NEAR(MainsailCeh(p, e, g, Rules().mainsail()), 4.742067648410297, 1e-11);
+  EXPECT_NEAR(h.mwh, m.mwh, 1e-12);
+  EXPECT_NEAR(h.mqwh, m.mqwh, 1e-12);
+  EXPECT_NEAR(h.mtwh, m.mtwh, 1e-12);
+  EXPECT_NEAR(h.muwh, m.muwh, 1e-12);
+  EXPECT_NEAR(MainsailGirthArea(p, e, g), m.area_m2, 1e-12);
+  EXPECT_NEAR(m.upper_area_m2, 17.745, 1e-12);
+  EXPECT_NEAR(MainsailUpperArea(p, g), m.upper_area_m2, 1e-12);
+  EXPECT_NEAR(MainsailRoach(p, g, Rules().mainsail()), m.roach, 1e-12);
+  EXPECT_NEAR(MainsailCeh(p, e, g, Rules().mainsail()), m.ceh_m, 1e-12);
   EXPECT_NEAR(MainsailMeasuredArea(p, e, g), 29.07, 1e-12);
 }
 
@@ -95,8 +101,13 @@ TEST(Headsail, JibAreaAndItsPlanform) {
   // The sample cr10 genoa by eq 5.8, and the planform's trapezoids, which
   // are eq 5.23's sum (HLP coefficient 1 + 0.1 / 0.225 = 1.4444...).
   const HeadsailGirths g{13.2, 5.45, 4.08, 2.74, 1.40, 0.72, 0.05};
-  EXPECT_NEAR(JibArea(g), 36.17497125, 1e-10);
-  EXPECT_NEAR(FlyingHeadsailArea(g), 36.170471403, 1e-9);
+  // Eq 5.8 gives 36.1750 m^2, eq 5.23 36.1705 m^2 (tests/rig/hand_sails.h);
+  // 1e-12: the same arithmetic.
+  EXPECT_NEAR(JibArea(g), hand::HeadsailArea(13.2, 5.45, 4.08, 2.74, 1.40, 0.72, 0.05, 1.445),
+              1e-12);
+  // source: eq 5.23 prints the HLP coefficient as 1.444444.
+  EXPECT_NEAR(FlyingHeadsailArea(g),
+              hand::HeadsailArea(13.2, 5.45, 4.08, 2.74, 1.40, 0.72, 0.05, 1.444444), 1e-12);
   EXPECT_NEAR(PlanformArea(HeadsailPlanform(g)), FlyingHeadsailArea(g), 1e-5);
 }
 
@@ -122,7 +133,12 @@ TEST(Headsail, LegacyCodeZeroKeepsItsRatioAndTheTransitionArea) {
   const HeadsailGirths g = LegacyCodeZeroGirths(18, 17, 9, 5, fr);
   // eq 5.24: 0.5 (18 + 17)(9 + 20)/6 = 84.5833; 0.94 of it.
   EXPECT_NEAR(FlyingHeadsailArea(g), 0.94 * 0.5 * (18 + 17) * (9 + 20) / 6, 1e-4);
-  EXPECT_NEAR(g.hlp, 8.237072338430297, 1e-5);  // HLP = Area / [0.1125 HLU (2.544444 + 4 MFR)]
+  // The text's simplification: HLP = Area / [0.1125 HLU (2.544444 + 4 MFR)],
+  // MFR = SHW / SFL (8.23707 m); 1e-12 m: the same sum, regrouped.
+  // source: 5.2.5, "TRANSITION 2013-2014 formulas", prints 2.544444.
+  EXPECT_NEAR(g.hlp,
+              0.94 * 0.5 * (18 + 17) * (9 + 20) / 6 / (0.1125 * 18 * (2.544444 + 4 * 5.0 / 9)),
+              1e-12);
   EXPECT_NEAR(g.hhw / g.hlp, 5.0 / 9, 1e-12);
   EXPECT_NEAR(g.hhb, 0.05 * g.hlp, 1e-12);
   EXPECT_DOUBLE_EQ(g.hlu, 18);

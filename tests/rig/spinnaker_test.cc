@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "lib/core/units.h"
@@ -79,12 +80,21 @@ TEST(Spinnaker, FunctionInputsOnPoleAndSprit) {
 TEST(Spinnaker, PowerFunction) {
   const auto& power = KiteRules().power();
   auto f = SpinnakerFunctionsFor(true, 75.465, 62.0, RigOf(13.4, 3.9, 3.9, 0), 8.9, KiteRules());
-  // Hand-worked: AWAct = 0.5196 150^0.1274; f_sp = 1 - 1.488 SPLc ISPc AWAct / A - 0.17.
-  EXPECT_NEAR(PowerFactor(f, power, units::Radians(150)), 1.0209592773377172, 1e-12);
-  EXPECT_NEAR(PowerFactor(f, power, units::Radians(100)), 1.0053017112666123, 1e-12);
+  // eq 5.22 on the pole boat: ISPc = ISP - 0.16 LSM1 (below 0.95 (P + BAS)),
+  // SPLc = SPL, AWAct = 0.5196 AWA^0.1274 above 28 degrees; power 1.02096 at
+  // 150 degrees, 1.00530 at 100, 1.17222 with 60 m^2. 1e-12: the same
+  // arithmetic.
+  const double ispc = 13.4 - 0.16 * 8.9, splc = 3.9;
+  const auto by_hand = [&](double awa_deg, double area) {
+    const double awact = 0.5196 * std::pow(awa_deg, 0.1274);
+    const double fsp = std::min(1 - 1.488 * splc / (area / (ispc * awact)) - 0.17, 0.0);
+    return std::min(1 + std::pow(std::abs(fsp), 1.5), 1.28);
+  };
+  EXPECT_NEAR(PowerFactor(f, power, units::Radians(150)), by_hand(150, 75.465), 1e-12);
+  EXPECT_NEAR(PowerFactor(f, power, units::Radians(100)), by_hand(100, 75.465), 1e-12);
   EXPECT_DOUBLE_EQ(PowerFactor(f, power, units::Radians(20)), 1.0);  // AWAct 0.794: f_sp > 0
   f.set_area_m2(60);
-  EXPECT_NEAR(PowerFactor(f, power, units::Radians(150)), 1.1722203182073012, 1e-12);
+  EXPECT_NEAR(PowerFactor(f, power, units::Radians(150)), by_hand(150, 60), 1e-12);
   f.set_area_m2(20);  // a very long pole for the sail: the cap
   EXPECT_DOUBLE_EQ(PowerFactor(f, power, units::Radians(150)), 1.28);
 }
@@ -93,12 +103,17 @@ TEST(Spinnaker, ShapeFunction) {
   const auto& shape = KiteRules().shape();
   auto sprit =
       SpinnakerFunctionsFor(false, 160, 97, RigOf(17.2, 4.45, 0, 5.4, 16.6, 0.8), 8.9, KiteRules());
-  // Ref area 1.04625 ISP SPLc / atan(2.5 TPS / ISP) = 131.43 m^2 below the
-  // sail's 160 m^2: 1 - 3 (131.43/160 - 1)^2.
-  EXPECT_NEAR(ShapeFactor(sprit, shape, units::Radians(120), units::KnotsToMs(4)),
-              0.9043192743999071, 1e-12);
+  // eqs 5.19-5.21 on the sprit boat: ISPC = ISP, SPLc = 0.9 TPS, head angle
+  // atan(2.5 TPS / ISPC); Ref_Area = 1.04625 ISPC SPLc / head angle = 131.43
+  // m^2 below the sail's 160 m^2, Shape_factor = 1 - 3 (131.43/160 - 1)^2 =
+  // 0.90432 at AWS 4 kt; at 5.5 kt the multiplier is half way from 5 to 6 kt.
+  // 1e-12: the same arithmetic.
+  const double ref_area = 1.04625 * 17.2 * (0.9 * 5.4) / std::atan(2.5 * 5.4 / 17.2);
+  const double shape_factor = 1 - 3 * std::pow(ref_area / 160 - 1, 2);
+  EXPECT_NEAR(ShapeFactor(sprit, shape, units::Radians(120), units::KnotsToMs(4)), shape_factor,
+              1e-12);
   EXPECT_NEAR(ShapeFactor(sprit, shape, units::Radians(120), units::KnotsToMs(5.5)),
-              0.9521596371999536, 1e-12);  // half way from 5 to 6 kt
+              1 + 0.5 * (shape_factor - 1), 1e-12);
   EXPECT_DOUBLE_EQ(ShapeFactor(sprit, shape, units::Radians(120), units::KnotsToMs(7)), 1.0);
   sprit.set_area_m2(100);  // smaller than the reference area: no reduction
   EXPECT_DOUBLE_EQ(ShapeFactor(sprit, shape, units::Radians(120), units::KnotsToMs(4)), 1.0);
