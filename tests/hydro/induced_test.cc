@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "lib/core/units.h"
 #include "lib/rules/rules.h"
@@ -19,8 +21,9 @@ InducedModel Model(InducedConfiguration c = InducedConfiguration::kConventional,
   return InducedModel(InducedRules(), 1025, c, hull_lift, canard);
 }
 
-// Hand-worked values below come from the same formulas evaluated
-// separately (Python); they agree to rounding, 1e-9 relative.
+// The hand computations below use 2 pi where the rules file has the 2-D
+// slope 6.283185307 (1e-10 relative less) and otherwise the same
+// arithmetic: 1e-9 relative.
 constexpr double kInducedRel = 1e-9;
 
 TEST(Induced, RudderAreaRisesSinusoidallyToTwiceAt30Degrees) {
@@ -46,7 +49,10 @@ TEST(Induced, WaveEnergyOfEq647) {
   // 8 kt: 8 (1 - 0.8375 x 1.174^(-0.00248 x 8^3.5)) = 8 (1 - 0.8375 x 0.56208).
   EXPECT_NEAR(m.WaveEnergy(8), 8 * (1 - 0.8375 * std::pow(1.174, -0.00248 * std::pow(8, 3.5))),
               4.23 * kInducedRel);
-  EXPECT_NEAR(m.WaveEnergy(20), 19.999988970362953, 20 * kInducedRel);  // the linear law
+  // 20 kt: the exponential has died out, the linear law E_w = TWS remains.
+  EXPECT_NEAR(m.WaveEnergy(20), 20 * (1 - 0.8375 * std::pow(1.174, -0.00248 * std::pow(20, 3.5))),
+              20 * kInducedRel);
+  EXPECT_NEAR(m.WaveEnergy(20), 20, 2e-5);
   EXPECT_EQ(m.WaveEnergy(0), 0);
 }
 
@@ -118,31 +124,80 @@ TEST(Induced, MultiplierOfFigure610) {
   EXPECT_DOUBLE_EQ(m.Multiplier(units::Radians(25), 0.1), 1.0);
 }
 
-// 20 deg, 3000 N at q 1e4 Pa: hull line slope(2 x 0.8^2 / 5) x 5 = 2.00245
-// m^2/rad; appendages 1.7 + 0.7 x 2 sin 60 = 2.91244 m^2 at MHSD 1.9,
-// slope(2.47902) x 2.91244 = 8.74894; leeway 0.3 / 10.7514 = 0.0279036 rad;
-// hull 558.756 N, appendages 2441.244 N; root factor 0.998605 (12 kt, root
-// 0.5 m); DI = 558.756^2 / (pi q 0.8^2) + 2441.24^2 / (pi q (1.9 x
-// 0.998605)^2) = 15.528 + 52.696 N; multiplier 1 at 20 deg.
+// 6.5 and 6.5.1 worked as printed for Case() (a conventional yacht): the
+// Cl_a lines of the hull and the appendages with Helmbold's slope (2 pi AR
+// / (2 + sqrt(AR^2 + 4)), AR = 2 T^2 / A), the rudder's area 2 sin(90 deg
+// heel / 30 deg) times its own, the neutral BTR-LVR efficiency (1, a
+// stand-in), the leeway where their sum carries the side force, each
+// share's DI by eq 6.37, the appendages' on MHSD times the keel root factor
+// (eqs 6.39-6.47; fact_Fn the rules' stand-in, linear between 0.5625 at Fn
+// 0.3 and 1 at 0.4), funsteady 1 (conventional), and the multiplier of
+// Figure 6.10 (the rules' stand-in: 1.15 at 5 deg, 1 from 20 deg) fully
+// active below a drive to side force ratio of 0.3.
+struct InducedByHand {
+  double leeway_rad, hull_force_n, appendage_force_n, root_factor, hull_drag_n, appendage_drag_n,
+      drag_n;
+};
+
+double Helmbold(double ar) { return 2 * std::numbers::pi * ar / (2 + std::sqrt(ar * ar + 4)); }
+
+InducedByHand WorkInduced(double heel_deg, double yaw_rad, double multiplier) {
+  const double q = 1e4, side = 3000, lsm1 = 9.45, t_canoe = 0.8, canoe_area = 5, mhsd = 1.9;
+  const double hull_cla = Helmbold(2 * t_canoe * t_canoe / canoe_area) * canoe_area;
+  const double area = 1.7 + 0.7 * 2 * std::sin(std::numbers::pi / 2 * std::min(heel_deg / 30, 1.0));
+  const double appendage_cla = Helmbold(2 * mhsd * mhsd / area) * area;
+  InducedByHand r;
+  r.leeway_rad = (side / q - hull_cla * yaw_rad) / (hull_cla + appendage_cla);
+  r.hull_force_n = q * hull_cla * (r.leeway_rad + yaw_rad);
+  r.appendage_force_n = side - r.hull_force_n;
+  // Keel root 0.5 m deep at Fn 0.35, LVR 4.5, TWS 12 kt.
+  const double fact_fn = 0.5625 + (1 - 0.5625) * (0.35 - 0.3) / 0.1;
+  const double h_dyn = -0.087641 * lsm1 * fact_fn * std::exp(-0.417 * 4.5);              // eq 6.45
+  const double e_w = 12 * (1 - 0.8375 * std::pow(1.174, -0.00248 * std::pow(12, 3.5)));  // 6.47
+  const double h_w = 0.25 * 12 * std::sqrt(2 * e_w / (1025 * 9.81));                     // eq 6.46
+  const auto beff = [&](double dist) {  // eqs 6.40-6.42
+    const double tratio = std::clamp(2 * dist / (0.15 * lsm1), 0.0, 0.5);
+    return 0.5 + 0.5 * std::sin(std::numbers::pi * tratio);
+  };
+  r.root_factor = 0.5 * (beff(0.5 + h_dyn + 0.5 * h_w) + beff(0.5 + h_dyn - 0.5 * h_w));
+  r.hull_drag_n = r.hull_force_n * r.hull_force_n / (std::numbers::pi * q * t_canoe * t_canoe);
+  const double span = mhsd * r.root_factor;
+  r.appendage_drag_n =
+      r.appendage_force_n * r.appendage_force_n / (std::numbers::pi * q * span * span);
+  r.drag_n = multiplier * (r.hull_drag_n + r.appendage_drag_n);
+  return r;
+}
+
+// At 20 deg: hull slope(2 x 0.8^2 / 5) x 5 = 2.00245 m^2/rad; appendages
+// 1.7 + 0.7 x 2 sin 60 = 2.91244 m^2 at MHSD 1.9, slope(2.47902) x 2.91244 =
+// 8.74894; leeway 0.3 / 10.7514 = 0.0279036 rad; hull 558.756 N, appendages
+// 2441.244 N; root factor 0.998605; DI = 15.528 + 52.696 N; multiplier 1.
 TEST(Induced, LiftLinesAndDragByHand) {
   const InducedResult r = Model().Compute(Case());
-  EXPECT_NEAR(r.leeway_rad, 0.027903614990599953, 0.0279 * kInducedRel);
-  EXPECT_NEAR(r.hull_force_n, 558.7561012871744, 558 * kInducedRel);
-  EXPECT_NEAR(r.appendage_force_n, 2441.2438987128257, 2441 * kInducedRel);
-  EXPECT_NEAR(r.root_factor, 0.9986052281193264, kInducedRel);
-  EXPECT_NEAR(r.hull_drag_n, 15.527970958500783, 15.5 * kInducedRel);
-  EXPECT_NEAR(r.appendage_drag_n, 52.69599343055695, 52.7 * kInducedRel);
-  EXPECT_NEAR(r.drag_n, 68.22396438905774, 68.2 * kInducedRel);
+  const InducedByHand h = WorkInduced(20, 0, 1.0);
+  EXPECT_NEAR(r.leeway_rad, h.leeway_rad, 0.0279 * kInducedRel);
+  EXPECT_NEAR(r.hull_force_n, h.hull_force_n, 558 * kInducedRel);
+  EXPECT_NEAR(r.appendage_force_n, h.appendage_force_n, 2441 * kInducedRel);
+  EXPECT_NEAR(r.root_factor, h.root_factor, kInducedRel);
+  EXPECT_NEAR(r.hull_drag_n, h.hull_drag_n, 15.5 * kInducedRel);
+  EXPECT_NEAR(r.appendage_drag_n, h.appendage_drag_n, 52.7 * kInducedRel);
+  EXPECT_NEAR(r.drag_n, h.drag_n, 68.2 * kInducedRel);
   EXPECT_EQ(r.multiplier, 1.0);
+  // The comment's rounded figures, to catch a hand computation gone wrong.
+  EXPECT_NEAR(h.leeway_rad, 0.0279036, 1e-7);
+  EXPECT_NEAR(h.drag_n, 68.224, 1e-3);
 }
 
 TEST(Induced, HullAsymmetryLoadsTheHull) {
   InducedInputs in = Case();
   in.hull_yaw_asymmetry_rad = 0.01;
   const InducedResult r = Model().Compute(in);
-  EXPECT_NEAR(r.leeway_rad, 0.02604109465297604, 0.026 * kInducedRel);
-  EXPECT_NEAR(r.hull_force_n, 721.7051102949557, 721 * kInducedRel);
-  EXPECT_NEAR(r.drag_n, 71.80139552683393, 71.8 * kInducedRel);
+  // The hull's line starts at 0.01 rad: leeway (0.3 - 2.00245 x 0.01) /
+  // 10.7514 = 0.0260411 rad, hull 721.705 N, DI 71.8014 N.
+  const InducedByHand h = WorkInduced(20, 0.01, 1.0);
+  EXPECT_NEAR(r.leeway_rad, h.leeway_rad, 0.026 * kInducedRel);
+  EXPECT_NEAR(r.hull_force_n, h.hull_force_n, 721 * kInducedRel);
+  EXPECT_NEAR(r.drag_n, h.drag_n, 71.8 * kInducedRel);
   EXPECT_GT(r.drag_n, Model().Compute(Case()).drag_n);  // asymmetry costs drag
   // Twin daggerboards: the asymmetry is not used (table of 6.5).
   const InducedModel twin = Model(InducedConfiguration::kCantingKeelTwinDaggerboards);
@@ -152,7 +207,7 @@ TEST(Induced, HullAsymmetryLoadsTheHull) {
 TEST(Induced, SmallHeelMultiplied) {
   InducedInputs in = Case();
   in.heel_rad = units::Radians(5);  // rudder 2 sin 15 deg of its area, multiplier 1.15
-  EXPECT_NEAR(Model().Compute(in).drag_n, 79.83550875131836, 79.8 * kInducedRel);
+  EXPECT_NEAR(Model().Compute(in).drag_n, WorkInduced(5, 0, 1.15).drag_n, 79.8 * kInducedRel);
 }
 
 TEST(Induced, CanardDraftAndNoHullLift) {
@@ -171,8 +226,10 @@ TEST(Induced, CanardDraftAndNoHullLift) {
 TEST(Induced, FoilYachtsUseEq314) {
   InducedInputs in = Case();
   in.foils = true;
-  // 3000^2 / (q pi (1.31 x 2.1)^2).
-  EXPECT_NEAR(Model().Compute(in).drag_n, 37.853971949186, 37.85 * kInducedRel);
+  // Eq 3.14 with T_eff = 1.31 Tmax (3.5): 3000^2 / (q pi (1.31 x 2.1)^2).
+  EXPECT_NEAR(Model().Compute(in).drag_n,
+              3000.0 * 3000 / (1e4 * std::numbers::pi * std::pow(1.31 * 2.1, 2)),
+              37.85 * kInducedRel);
 }
 
 }  // namespace
