@@ -19,15 +19,17 @@ NetworkInputs Typical(double fn) {
   return {fn, 5.5, 5.72, 5.61, 4.5, 0.0075, 0.011, 0.0063, 0.009, 0.55, 0.535, 0.56, 0.69, 0.70};
 }
 
-// Expected values are a separate forward pass (Python, plain loops) over the
-// weights as printed in Appendix B, with the lost weight 0 at position 2 of
-// row 4: they agree to rounding, 1e-12 relative.
+// Expected values are the worksheet scripts/worksheets/rr_network.py's forward
+// pass (plain loops over the rules file's weights, which are Appendix B's
+// with the lost weight 0 at position 2 of row 4; Table 6.2's ranges as
+// printed): they agree to rounding, 1e-12 relative.
 constexpr double kRel = 1e-12;
 
 TEST(RrNetwork, ForwardPassByHand) {
   const RrNetwork net(NetworkRules());
   // Output 0.1133766 = Rr / (W Fn^2), times 0.4^2.
-  EXPECT_NEAR(net.RrPerWeight(Typical(0.40)), 0.018140263678534357, 0.0181 * kRel);
+  // source: scripts/worksheets/rr_network.py:92 typical_fn040
+  EXPECT_NEAR(net.RrPerWeight(Typical(0.40)), 0.0181402636785343, 0.0181 * kRel);
 }
 
 TEST(RrNetwork, InputsHeldInTable62Ranges) {
@@ -43,7 +45,8 @@ TEST(RrNetwork, InputsHeldInTable62Ranges) {
   held[kInLcb] = 0.49;
   held[kInCm] = 0.82;
   EXPECT_EQ(net.RrPerWeight(outside), net.RrPerWeight(held));
-  EXPECT_NEAR(net.RrPerWeight(held), 0.18395091221050547 * 0.16, 0.0294 * kRel);
+  // source: scripts/worksheets/rr_network.py:94 held_fn040
+  EXPECT_NEAR(net.RrPerWeight(held), 0.0294321459536809, 0.0294 * kRel);
 }
 
 TEST(RrNetwork, CwpaUpperEndRisesWithFn) {
@@ -51,7 +54,10 @@ TEST(RrNetwork, CwpaUpperEndRisesWithFn) {
   // CWPA 0.76: held at 0.725 below Fn 0.34, at 0.7475 at Fn 0.35 (halfway
   // to 0.77 at 0.36), free at Fn 0.40 (upper end 0.77).
   const double expected[][2] = {
-      {0.30, 0.003433080990768366}, {0.35, 0.008830877522562428}, {0.40, 0.022922923326537618}};
+      {0.30, 0.00343308099076836},  // source: scripts/worksheets/rr_network.py:96 cwpa076_fn030
+      {0.35, 0.00883087752256243},  // source: scripts/worksheets/rr_network.py:97 cwpa076_fn035
+      {0.40, 0.0229229233265376},   // source: scripts/worksheets/rr_network.py:98 cwpa076_fn040
+  };
   for (const auto& [fn, rr] : expected) {
     NetworkInputs x = Typical(fn);
     x[kInCwpa] = 0.76;
@@ -67,7 +73,8 @@ TEST(RrNetwork, CwpaUpperEndRisesWithFn) {
 TEST(RrNetwork, LinearToZeroBelowFn018) {
   const RrNetwork net(NetworkRules());
   const double at018 = net.RrPerWeight(Typical(0.18));
-  EXPECT_NEAR(at018, 0.0005156334098423386, 0.0005 * kRel);
+  // source: scripts/worksheets/rr_network.py:99 typical_fn018
+  EXPECT_NEAR(at018, 0.000515633409842339, 0.0005 * kRel);
   EXPECT_NEAR(net.RrPerWeight(Typical(0.09)), 0.5 * at018, 1e-15);
   EXPECT_EQ(net.RrPerWeight(Typical(0.0)), 0.0);
 }
