@@ -17,19 +17,26 @@ const orc::v1::HydroAppendageViscousRules& App() { return Hydro().appendage_visc
 constexpr double kFrictionExact = 1e-9;
 
 TEST(CanoeFriction, HughesLineByHand) {
-  // V 3 m/s, LSM1 9.45 m: Re = 0.85 x 3 x 9.45 / 1.18831e-6 = 2.02788e7,
-  // log10 Re = 7.30704, Cf = 0.066 / (7.30704 - 2.03)^2 = 0.00237008.
+  // 6.1.1 at V 3 m/s, LSM1 9.45 m: Re = 0.85 x 3 x 9.45 / nu = 2.02788e7 with
+  // the stand-in nu 1.18831e-6 m^2/s, log10 Re = 7.30704, Cf = 0.066 /
+  // (7.30704 - 2.03)^2 = 0.00237008.
   const double re = 0.85 * 3 * 9.45 / Hydro().viscous().kinematic_viscosity_m2s();
-  EXPECT_NEAR(re, 2.02787993e7, 1);
-  EXPECT_NEAR(CanoeFrictionCoefficient(re, Hydro().viscous()), 0.00237007885,
-              0.00237 * kFrictionExact);
+  EXPECT_NEAR(re, 2.02788e7, 50);
+  EXPECT_NEAR(CanoeFrictionCoefficient(re, Hydro().viscous()),
+              0.066 / std::pow(std::log10(re) - 2.03, 2), 0.00237 * kFrictionExact);
 }
 
 TEST(AppendageFriction, ValueByHand) {
-  // Rn = 3 m/s x 1 m / nu = 2.52459e6, log10 = 6.40219:
-  // 0.2539752 - 0.1363492 x + 0.0278513 x^2 - 0.0025252 x^3 + 0.0000853 x^4.
-  EXPECT_NEAR(AppendageFrictionCoefficient(2524593.75078894, App()), 0.0032716469336495,
-              0.00327 * kFrictionExact);
+  // Eq 6.3 (ERRATA reading) at Rn = 3 m/s x 1 m / nu = 2.52459e6, x = log10
+  // Rn = 6.40219: 0.2539752 - 0.1363492 x + 0.0278513 x^2 - 0.0025252 x^3 +
+  // 0.0000853 x^4 = 0.00327165.
+  const double rn = 3.0 * 1.0 / Hydro().viscous().kinematic_viscosity_m2s();
+  const double x = std::log10(rn);
+  // source: eq 6.3, its coefficients as printed.
+  const double cf0 = 0.2539752 - 0.1363492 * x + 0.0278513 * x * x - 0.0025252 * std::pow(x, 3) +
+                     0.0000853 * std::pow(x, 4);
+  EXPECT_NEAR(AppendageFrictionCoefficient(rn, App()), cf0, 0.00327 * kFrictionExact);
+  EXPECT_NEAR(cf0, 0.00327165, 1e-8);
 }
 
 // ERRATA: eq 6.3 read with 0.0278513 (log Rn)^2 must stay close to the
@@ -52,6 +59,7 @@ TEST(AppendageFriction, PrintedReadingIsNotAFrictionLine) {
   // The text as printed, (0.0278513 log Rn)^2, goes negative at Rn 1e6: the
   // ERRATA reading is the only usable one.
   const double x = 6;
+  // source: eq 6.3, its coefficients as printed.
   const double printed = 0.0000853 * std::pow(x, 4) - 0.0025252 * std::pow(x, 3) +
                          std::pow(0.0278513 * x, 2) - 0.1363492 * x + 0.2539752;
   EXPECT_LT(printed, 0);
@@ -60,20 +68,27 @@ TEST(AppendageFriction, PrintedReadingIsNotAFrictionLine) {
 
 TEST(FormFactors, FinWithCap) {
   EXPECT_NEAR(FinFormFactor(0.10, App()), 0.178, kFrictionExact);  // 1.75 x 0.1 + 30 x 0.1^4
-  EXPECT_NEAR(FinFormFactor(0.18, App()), 0.3464928, kFrictionExact);
-  EXPECT_NEAR(FinFormFactor(0.30, App()), 0.3464928, kFrictionExact);  // capped at 18 %
+  // Eq 6.4 at the 18 % cap: 1.75 x 0.18 + 30 x 0.18^4 = 0.3464928.
+  const double at_cap = 1.75 * 0.18 + 30 * std::pow(0.18, 4);
+  EXPECT_NEAR(FinFormFactor(0.18, App()), at_cap, kFrictionExact);
+  EXPECT_NEAR(FinFormFactor(0.30, App()), at_cap, kFrictionExact);  // capped at 18 %
   EXPECT_EQ(FinFormFactor(0.0, App()), 0.0);
 }
 
 TEST(FormFactors, BulbWithCap) {
-  // -13.1753 t^3 + 9.3842 t^2 - 0.7581 t + 0.1442 at t = 0.2.
-  EXPECT_NEAR(BulbFormFactor(0.20, App()), 0.2625456, kFrictionExact);
-  EXPECT_NEAR(BulbFormFactor(0.40, App()), 0.3353234375, kFrictionExact);  // capped at 25 %
+  // Eq 6.6, -13.1753 t^3 + 9.3842 t^2 - 0.7581 t + 0.1442: 0.2625456 at t =
+  // 0.2, 0.3353234 at the 25 % cap.
+  const auto kfb = [](double t) {
+    return -13.1753 * std::pow(t, 3) + 9.3842 * t * t - 0.7581 * t + 0.1442;
+  };
+  EXPECT_NEAR(BulbFormFactor(0.20, App()), kfb(0.20), kFrictionExact);
+  EXPECT_NEAR(BulbFormFactor(0.40, App()), kfb(0.25), kFrictionExact);  // capped at 25 %
 }
 
 TEST(LiftDrag, IncrementAndCap) {
   EXPECT_NEAR(LiftDragIncrement(0.3, App()), 0.0016 * 0.3 + 0.0032 * 0.09, kFrictionExact);
-  EXPECT_NEAR(LiftDragIncrement(-0.3, App()), 0.000768, kFrictionExact);
+  // Eq 6.7 costs drag whichever side the lift is on: |CL|.
+  EXPECT_NEAR(LiftDragIncrement(-0.3, App()), 0.0016 * 0.3 + 0.0032 * 0.09, kFrictionExact);
   // Capped at CL 0.5: 0.0008 + 0.0008, about 20 % of a keel's cf (1 + k).
   EXPECT_NEAR(LiftDragIncrement(1.2, App()), 0.0016, kFrictionExact);
 }
