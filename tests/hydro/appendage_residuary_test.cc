@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "lib/rules/rules.h"
 #include "tests/hydro/sysser_boat.h"
 
@@ -37,7 +39,24 @@ TEST(AppendageResiduary, KeelByHand) {
   const AppendageResiduary a(AppendageRules());
   const HydroParameters p = testing::SysserLike();
   const auto& keel = p.conditions.front().appendages[0].strips;
-  EXPECT_NEAR(a.KeelRr(keel, 0.4, 9.45, kRhoG), 61.29857049902367, 1e-9);
+  // 6.3.3 strip by strip from the fixture's strips: the bottom strip is a
+  // bulb (chord ratio 2.00 / 0.95 >= 1.5), the others take the keel line
+  // with the long-chord reduction; the lines of the Figure 6.8 stand-in
+  // (0.22 at 0.1 LSM1, 0.11 at 0.2 LSM1) fall by 2.5 per LSM1 of depth (a
+  // stand-in). 1e-9 N: the same arithmetic.
+  ASSERT_EQ(keel.size(), 5u);
+  const double lsm1 = 9.45, fn = 0.4;
+  double rr = 0;
+  for (size_t i = 0; i < keel.size(); ++i) {
+    const AppendageStrip& s = keel[i];
+    const bool bulb = i == 0;
+    const double standard = (bulb ? 0.2 : 0.1) * lsm1;
+    double line = (bulb ? 0.11 : 0.22) * (1 - 2.5 * (s.depth_m - standard) / lsm1);
+    if (!bulb) line *= std::clamp((0.15 * lsm1 - s.chord_m) / (0.10 * lsm1), 0.0, 1.0);
+    rr += kRhoG * s.volume_m3 * fn * fn * line;
+  }
+  EXPECT_NEAR(a.KeelRr(keel, fn, lsm1, kRhoG), rr, 1e-9);
+  EXPECT_NEAR(rr, 61.2986, 1e-4);
 }
 
 TEST(AppendageResiduary, BulbByChordRatio) {
