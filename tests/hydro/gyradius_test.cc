@@ -92,8 +92,12 @@ TEST(Gyradius, AnchorAllowanceForCruiserRacers) {
   in.anchor_chain_x_m = 1.0;      // forward 30 % of LOA 11.5 m
   EXPECT_EQ(Of(in).anchor, 0.0);  // not a Cruiser/Racer
   in.cruiser_racer_division = true;
-  // 40 kg 4.23 m forward of the centre of gravity.
-  EXPECT_NEAR(Of(in).anchor, 0.0018290118968035342, kGyradiusExact);
+  // 40 kg 5.23 - 1.0 = 4.23 m forward of the centre of gravity: KYY to
+  // sqrt(2.141926^2 + 40 x 4.23^2 / 9840) over LSMH, 0.00182901 (the text
+  // gives no formula; the pitch inertia it describes, as for items 1-2).
+  const double lsmh = 0.3194 * (2 * 9.45 + 10.05), kyy = 0.222 * (10.05 + lsmh) / 2;
+  EXPECT_NEAR(Of(in).anchor, (std::sqrt(kyy * kyy + 40 * 4.23 * 4.23 / 9840) - kyy) / lsmh,
+              kGyradiusExact);
   in.anchor_chain_kg = 400;
   in.anchor_chain_x_m = 0;
   EXPECT_DOUBLE_EQ(Of(in).anchor, 0.013);  // capped (0.0265 uncapped)

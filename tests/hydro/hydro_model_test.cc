@@ -70,7 +70,8 @@ TEST(HydroModel, CanoeFrictionAtAConditionByHand) {
   // heel exactly: at 15 deg, 25.1 + 1.6 (15/40)^2 = 25.325 m^2 and 9.45 +
   // 0.15 (15/40)^2 = 9.47109375 m.
   s.heel_rad = units::Radians(15);
-  const double re15 = 0.85 * 3.0 * 9.47109375 / vr.kinematic_viscosity_m2s();
+  const double re15 =
+      0.85 * 3.0 * (9.45 + 0.15 * std::pow(15.0 / 40, 2)) / vr.kinematic_viscosity_m2s();
   const double cf15 = 0.066 / std::pow(std::log10(re15) - 2.03, 2);
   EXPECT_NEAR(m.Evaluate(s).viscous_canoe_n, q * 25.325 * cf15 * 1.05, 1e-9);
 }

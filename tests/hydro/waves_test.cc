@@ -31,13 +31,18 @@ TEST(Waves, BaseBoatByHand) {
   // f(Vt) at 20 kt, 30 ft: 0.75 x 1.9885 (25 ft) + 0.25 x 1.9991 (45 ft) =
   // 1.99115; RAW = 0.64 x 2 x 1025 x 9.81 x 9.144 x 1.99115 x 0.55 x 0.00146.
   EXPECT_NEAR(Model().WaveEnergy(20, 30), 1.99115, 1e-12);
-  EXPECT_NEAR(Model().AddedResistance(BaseBoat()), 188.17355216934493, 188 * 1e-12);
+  // 1e-12 relative: the same arithmetic (the base boat's other terms are
+  // zero to rounding).
+  const double raw = 0.64 * 2 * 1025 * 9.81 * units::FeetToMetres(30) * 1.99115 * 0.55 * 0.00146;
+  EXPECT_NEAR(Model().AddedResistance(BaseBoat()), raw, 188 * 1e-12);
 }
 
 TEST(Waves, GyradiusTermAndItsRange) {
   WavesInputs in = BaseBoat();
-  in.gyradius = 0.30;  // + 0.010395 x 0.05 in the bracket
-  EXPECT_NEAR(Model().AddedResistance(in), 255.16204788168534, 255 * 1e-12);
+  in.gyradius = 0.30;  // eq 6.69: + 0.010395 x 0.05 in the bracket
+  EXPECT_NEAR(Model().AddedResistance(in),
+              Model().AddedResistance(BaseBoat()) * (0.00146 + 0.010395 * 0.05) / 0.00146,
+              255 * 1e-12);
   in.gyradius = 0.40;  // held at the series' 0.32
   WavesInputs top = BaseBoat();
   top.gyradius = 0.32;
