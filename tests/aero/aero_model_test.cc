@@ -56,18 +56,36 @@ TEST(AeroModel, HandWorkedBeamReach) {
 
 // Close reach, V_T 8 at 60 degrees, V_s 3, heeled 20: the CE (still 6 m
 // along the mast, one sail) is 6 cos 20 = 5.63816 m above the water, where
-// V_T = 7.28851; the triangle with the cross component x cos 20 gives AWA
-// 41.9445 degrees and AWS 9.00579; kheff there 0.996888, heff 12.3156.
+// V_T = 7.28851 (eq 7.1); the triangle with the cross component x cos 20
+// (eqs 7.2-7.3) gives AWA 41.9445 degrees and AWS 9.00579; kheff there
+// 0.996888 (linear between the stand-in's 1.028 at 40 and 0.948 at 45
+// degrees), heff 12.3156 (eqs 5.42-5.45), then eqs 5.46-5.52 and 5.56 as in
+// the beam reach. Tolerance 1e-9 relative: the CE height converges to 1e-9 m.
 TEST(AeroModel, HandWorkedHeeledCloseReach) {
   const AeroModel model(SingleSail(), Rules());
   const AeroForces f = model.Evaluate(State(8, 60, 3, 20, 1, 2));
-  EXPECT_NEAR(f.sails.wind_height_m, 5.6381557247154506, 1e-9);
-  EXPECT_NEAR(f.sails.awa_rad, 0.73206975257243456, 1e-9);
-  EXPECT_NEAR(f.sails.aws_ms, 9.0057934344251347, 1e-9);
-  EXPECT_NEAR(f.sails.heff_m, 12.315552942342, 1e-8);
-  EXPECT_NEAR(f.thrust_n, 701.32785837649749, 701.3 * 1e-8);
-  EXPECT_NEAR(f.heeling_force_n, 972.66167441083121, 972.7 * 1e-8);
-  EXPECT_NEAR(f.heeling_moment_nm, 5835.9700464649868, 5836.0 * 1e-8);
+  const double height = 6 * std::cos(Radians(20));
+  const double factor = std::log(height / 0.005) / std::log(10 / 0.005);
+  const double along = factor * 8 * std::cos(Radians(60)) + 3;
+  const double across = factor * 8 * std::sin(Radians(60)) * std::cos(Radians(20));
+  const double awa = std::atan2(across, along), aws = std::hypot(across, along);
+  const double awa_deg = awa * 180 / kPi;
+  const double kheff = 1.028 + (0.948 - 1.028) * (awa_deg - 40) / 5;
+  const double heff = (1.1 + 0.5 * (0.68 + 0.31 * 0.9 - 1.1)) * kheff * 12;
+  const double efficiency = 0.01 + 20 / (kPi * heff * heff);
+  const double cl = 1.2, cd = 0.05 + efficiency * cl * cl * 1.06;
+  const double q_a = 0.5 * 1.225 * aws * aws * 20;
+  const double heeling = (cl * std::cos(awa) + cd * std::sin(awa)) * q_a;
+  EXPECT_NEAR(f.sails.wind_height_m, height, 1e-9);
+  EXPECT_NEAR(f.sails.awa_rad, awa, 1e-9);
+  EXPECT_NEAR(f.sails.aws_ms, aws, 9.0 * 1e-9);
+  EXPECT_NEAR(f.sails.heff_m, heff, 12.3 * 1e-9);
+  EXPECT_NEAR(f.thrust_n, (cl * std::sin(awa) - cd * std::cos(awa)) * q_a, 701.3 * 1e-9);
+  EXPECT_NEAR(f.heeling_force_n, heeling, 972.7 * 1e-9);
+  EXPECT_NEAR(f.heeling_moment_nm, 6 * heeling, 5836.0 * 1e-9);
+  // The comment's rounded figures, to catch a hand computation gone wrong.
+  EXPECT_NEAR(awa_deg, 41.9445, 1e-4);
+  EXPECT_NEAR(heff, 12.3156, 1e-4);
 }
 
 // A main and genoa with the real tables of Tables 5.2 and 5.5 (low sets).

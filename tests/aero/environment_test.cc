@@ -19,7 +19,7 @@ TEST(WindProfile, LogarithmicGradientOfEq71) {
   const WindProfile p;  // z0 = 0.005 m, z_ref = 10 m
   EXPECT_DOUBLE_EQ(p.Factor(10), 1.0);
   // log(5 / 0.005) / log(10 / 0.005) = log 1000 / log 2000.
-  EXPECT_NEAR(p.Factor(5), 0.9088072522638707, 1e-15);
+  EXPECT_NEAR(p.Factor(5), std::log(1000.0) / std::log(2000.0), 1e-15);
   EXPECT_NEAR(p.Factor(20), std::log(4000.0) / std::log(2000.0), 1e-15);
   EXPECT_GT(p.Factor(20), 1.0);
 }

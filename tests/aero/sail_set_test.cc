@@ -27,9 +27,12 @@ TEST(SailSet, CollectiveCoefficientsHandWorked) {
   EXPECT_NEAR(s.cl_max, (1.3 * 30 + 1.45 * 35) / 65, 1e-15);    // eq 5.36: 1.38077
   EXPECT_NEAR(s.cd0_max, (0.03 * 30 + 0.04 * 35) / 65, 1e-15);  // eq 5.37: 0.035385
   // eq 5.41: KPP = sum KPP_i CL_i^2 A_i / (A_ref CL_max^2) = 0.0151469.
-  EXPECT_NEAR(s.Kpp(), 0.015146859506055975, 1e-15);
+  const double cl_max = (1.3 * 30 + 1.45 * 35) / 65;
+  EXPECT_NEAR(s.Kpp(),
+              (0.0138 * 1.3 * 1.3 * 30 + 0.016 * 1.45 * 1.45 * 35) / (65 * cl_max * cl_max), 1e-15);
   // eq 5.39: heights weighted by |(CL_i, CD_i)| A_i: 4.86902.
-  EXPECT_NEAR(s.zce_m, 4.8690246819563194, 1e-14);
+  const double w_main = std::hypot(1.3, 0.03) * 30, w_jib = std::hypot(1.45, 0.04) * 35;
+  EXPECT_NEAR(s.zce_m, (6 * w_main + 4 * w_jib) / (w_main + w_jib), 1e-14);
   // f_cdj: the jib's share of the parasitic drag, 1.4 / 2.3.
   EXPECT_NEAR(s.fcdj, 1.4 / 2.3, 1e-15);
 }
@@ -123,9 +126,16 @@ TEST(SailDrag, TotalCoefficientsHandWorked) {
   // CL = 0.8 CL_max; CD = CD0max [0.8 x 1.008 f_cdj + (1 - f_cdj)]
   //   + (KPP + 65 / (pi 144)) CL_max^2 0.64 x 1.008.
   const SailSetTotals t = TotalCoefficients(s, 0.8, 12, 65, 1.008);
-  EXPECT_NEAR(t.cl, 1.1046153846153846, 1e-15);
-  EXPECT_NEAR(t.cd, 0.22656363001155194, 1e-15);
-  EXPECT_NEAR(t.efficiency, 0.15882840535290596, 1e-15);  // eq 5.46
+  const double cl_max = (1.3 * 30 + 1.45 * 35) / 65, cd0_max = (0.03 * 30 + 0.04 * 35) / 65;
+  const double kpp = (0.0138 * 1.3 * 1.3 * 30 + 0.016 * 1.45 * 1.45 * 35) / (65 * cl_max * cl_max);
+  const double fcdj = 1.4 / 2.3, efficiency = kpp + 65 / (units::kPi * 144);  // eq 5.46
+  // 1e-15: the same arithmetic (1.10462, 0.226564, 0.158828).
+  EXPECT_NEAR(t.cl, 0.8 * cl_max, 1e-15);
+  EXPECT_NEAR(
+      t.cd,
+      cd0_max * (0.8 * 1.008 * fcdj + (1 - fcdj)) + efficiency * cl_max * cl_max * 0.64 * 1.008,
+      1e-15);
+  EXPECT_NEAR(t.efficiency, efficiency, 1e-15);
   // Induced drag of eq 5.35 is the efficiency's span term times CL^2.
   const double cdi = s.cl_max * s.cl_max * 65 / (units::kPi * 144);
   EXPECT_NEAR(t.efficiency * s.cl_max * s.cl_max, s.kpp_cl2 + cdi, 1e-15);
