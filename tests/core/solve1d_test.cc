@@ -10,7 +10,10 @@ namespace {
 TEST(FindRoot, SolvesSmoothAndKinkedFunctions) {
   auto r = FindRoot([](double x) { return x * x * x - 2 * x - 5; }, 2, 3, 1e-12);
   EXPECT_TRUE(r.converged);
-  EXPECT_NEAR(r.x, 2.0945514815423265, 1e-11);  // Wallis's cubic
+  // Wallis's cubic: its real root by Cardano's formula, cbrt(5/2 + s) +
+  // cbrt(5/2 - s) with s = sqrt(25/4 - 8/27), 2.09455.
+  const double s = std::sqrt(25.0 / 4 - 8.0 / 27);
+  EXPECT_NEAR(r.x, std::cbrt(2.5 + s) + std::cbrt(2.5 - s), 1e-11);
   EXPECT_LT(r.evaluations, 15);
   auto k = FindRoot([](double x) { return x < 0.3 ? -1.0 : x - 0.2; }, 0, 1, 1e-10);
   EXPECT_TRUE(k.converged);

@@ -129,6 +129,7 @@ TEST(Rmv, Equation4_32AsRead) {
 TEST(DefaultRm, Equation4_33ByHand) {
   // BTR 4, VOL 5 m3, IMSL 9.5 m, SA 60 m2, HA 8 m, IMSB 3.3 m, DSPM 5125 kg.
   const double v3 = std::cbrt(5.0);
+  // source: eq 4.33's regression coefficients a0-a4 as printed (4.2.3).
   const double ratio =
       -0.00410481856369339 - 0.0000399900056441 * 4 - 0.0001700878169134 * v3 / 9.5 +
       0.00001918314177143 * 60 * 8 / (3.3 * 3.3 * 3.3) + 0.00360273975568493 * 3.3 / v3;

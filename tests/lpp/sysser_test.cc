@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "lib/core/text.h"
+#include "lib/core/units.h"
 #include "lib/lpp/lpp.h"
 #include "lib/offsets/off_parser.h"
 #include "lib/rules/rules.h"
@@ -59,7 +60,7 @@ TEST(Sysser1, TheFileFreeboardsFloatItAtTheDwl) {
   in.freeboard_forward_m = in.freeboard_aft_m = 1.19389;
   LppOptions o;
   o.heel_table_rad.clear();
-  for (int d = 0; d <= 30; ++d) o.heel_table_rad.push_back(d * 3.14159265358979 / 180);
+  for (int d = 0; d <= 30; ++d) o.heel_table_rad.push_back(units::Radians(d));
   const LppResult r = RunLpp(Sysser(path), path, in, o, orc::rules::DefaultRules().rules.lpp());
   EXPECT_NEAR(r.lpp.measurement_trim().plane().height_m(), 0.0, 1e-9);
   EXPECT_NEAR(r.lpp.measurement_trim().plane().slope(), 0.0, 1e-12);

@@ -207,7 +207,8 @@ TEST(Hullgen, RejectsImpossibleYachts) {
 
 TEST(Hullgen, LengthsThatAreNotRoundNumbersWork) {
   // The last grid station was LOA x 40 / 40, an ulp beyond the hull.
-  for (double loa : {14.7091, 14.71, 9.999999, 10.0000001, 7.3333}) {
+  for (double loa :
+       {14.7091, 14.71, 10 - 1e-6, 10 + 1e-7, 7.3333}) {  // odd, and either side of 10 m
     HullgenOptions o;
     o.loa_m = loa;
     o.lwl_m = 0.88 * loa;

@@ -221,6 +221,7 @@ TEST(OffParser, Sysser1RealHull) {
   EXPECT_EQ(hull.stations(2).code(), orc::v1::STATION_CODE_FORWARD_FREEBOARD);
   EXPECT_NEAR(hull.stations(2).x_m(), 0.6675, kTol);
   EXPECT_EQ(hull.stations(39).code(), orc::v1::STATION_CODE_AFT_FREEBOARD);
+  // source: SYSSER01_fullscale.off:1034, station 40 at X 13016.25 mm.
   EXPECT_NEAR(hull.stations(39).x_m(), 13.01625, kTol);
   for (const auto& s : hull.stations()) {
     // The flat deck plane at Z 1193.89 mm carries every sheer point.

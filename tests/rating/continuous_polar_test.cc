@@ -23,7 +23,7 @@ ContinuousPolar Arc(double speed_ms, double from_deg, double to_deg, double knot
 }
 
 // The chord of the sampled arc is inside the arc by at most 1 - cos(step/2).
-constexpr double kChord = 1 - 0.99999961923;  // 0.1 deg sampling
+const double kChord = 1 - std::cos(Radians(0.05));  // 0.1 deg sampling
 
 TEST(ContinuousPolar, ArcGivesTackingAndGybingOptima) {
   const double v = 2.0, beta = 40, gamma = 140;
