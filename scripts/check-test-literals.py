@@ -1,16 +1,18 @@
 #!/usr/bin/env python3
 """Lists the untraced many-digit literals of the unit tests (tests/**/*.cc)
 and fails when there is one; the convention it checks is written in
-docs/conventions.md ("Where an expected value comes from").
+docs/conventions.md ("Where an expected value comes from"). e2e.test_literals
+runs it on the whole tree.
 
-  check-test-literals.py [--all] [--list] [FILE...]
+  check-test-literals.py [--assertions] [--list] [FILE...]
 
 A literal is "many-digit" when it is a floating-point number with 7 or more
 significant digits (0.15295618930797455, 2.02787993e7; not 0.333333, 1e-12,
-1000000.0, nor an integer). Checked are the literals of every assertion
-(EXPECT_* and ASSERT_* macros, the whole call over as many lines as it takes);
-with --all, every literal of the code (inputs, tables, constants) is listed
-too, for review. Comments and strings are not code.
+1000000.0, nor an integer). Checked are the literals of the whole code of
+the test files (assertions, inputs, tables, constants: an expected value
+moved out of its assertion is still checked); --assertions checks only those
+of the EXPECT_* and ASSERT_* macros (the whole call over as many lines as it
+takes). --list lists the traced ones too. Comments and strings are not code.
 
 A literal is traced when the statement it is in (or the comment lines just
 above it) carries one of
@@ -209,10 +211,10 @@ def literals(path, everywhere):
 
 
 def main(argv):
-    everywhere = "--all" in argv
+    everywhere = "--assertions" not in argv
     listing = "--list" in argv
     files = [a for a in argv if not a.startswith("--")]
-    if any(a.startswith("--") and a not in ("--all", "--list") for a in argv):
+    if any(a.startswith("--") and a not in ("--assertions", "--list") for a in argv):
         print(__doc__.split("\n\n")[1], file=sys.stderr)
         return 2
     if not files:

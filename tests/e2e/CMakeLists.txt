@@ -30,6 +30,9 @@ add_test(NAME e2e.slurm
 set_tests_properties(e2e.slurm PROPERTIES RUN_SERIAL ON SKIP_RETURN_CODE 77 TIMEOUT 1800)
 add_test(NAME e2e.layering
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh ${PROJECT_SOURCE_DIR})
+# Every many-digit literal of the unit tests has a source (docs/conventions.md).
+add_test(NAME e2e.test_literals
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_literals_test.sh ${PROJECT_SOURCE_DIR})
 # The committed fixtures that are stage outputs are what the stages make today.
 add_test(NAME e2e.fixtures
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/regenerate-fixtures.sh --check ${CMAKE_BINARY_DIR}/bin)
