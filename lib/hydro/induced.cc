@@ -38,7 +38,13 @@ Table2D EfficiencyTable(const orc::v1::HydroInducedRules& r) {
                  {r.efficiency().begin(), r.efficiency().end()});
 }
 
-// Induced drag of one lifting component (eq 6.37).
+// Induced drag of one lifting component (eq 6.37). draft_m is the span
+// with its image: the hull and the free surface mirror a keel of draft T,
+// so that it sheds the vortex wake of a wing of span 2 T carrying twice its
+// force, F^2 / (pi q (sqrt(2) T)^2). The lift slopes here use the same
+// mirrored aspect ratio 2 T^2 / A, and eq 3.14's Teff = 1.31 Tmax is sqrt(2)
+// times the 0.92 of eq 4.20; eq 6.37 as printed, with T alone, gives a
+// beat 3-11 deg wider than ORC's published ones (docs/fidelity.md).
 double ComponentDrag(double force_n, double q_pa, double draft_m) {
   if (force_n == 0) return 0;
   return force_n * force_n / (units::kPi * q_pa * draft_m * draft_m);
@@ -64,6 +70,7 @@ InducedModel::InducedModel(const orc::v1::HydroInducedRules& rules, double water
              "induced.multiplier_ratio_off", "expected above multiplier_ratio_full");
   RulesCheck(rules.funsteady_divisor() > 0, "induced.funsteady_divisor", "expected > 0");
   RulesCheck(rules.foil_teff_tmax() > 0, "induced.foil_teff_tmax", "expected > 0");
+  RulesCheck(rules.image_draft_factor() > 0, "induced.image_draft_factor", "expected > 0");
 }
 
 double InducedModel::RudderAreaFactor(double heel_rad) const {
@@ -158,14 +165,16 @@ InducedResult InducedModel::Compute(const InducedInputs& in) const {
 
   r.root_factor = KeelRootFactor(in);
   r.funsteady = Funsteady(in.tws_kt, in.canoe_volume_m3);
-  r.effective_draft_m = draft * r.root_factor * r.funsteady;
+  r.effective_draft_m = rules_.image_draft_factor() * draft * r.root_factor * r.funsteady;
   if (in.foils) {
     // Eq 3.14: hull and appendages together on 1.31 Tmax.
     r.drag_n = ComponentDrag(in.side_force_n, in.q_pa, rules_.foil_teff_tmax() * in.max_draft_m);
     return r;
   }
-  r.hull_drag_n =
-      hull_cla > 0 ? ComponentDrag(r.hull_force_n, in.q_pa, in.canoe_effective_draft_m) : 0;
+  r.hull_drag_n = hull_cla > 0
+                      ? ComponentDrag(r.hull_force_n, in.q_pa,
+                                      rules_.image_draft_factor() * in.canoe_effective_draft_m)
+                      : 0;
   r.appendage_drag_n = ComponentDrag(r.appendage_force_n, in.q_pa, r.effective_draft_m);
   r.multiplier = Multiplier(in.heel_rad, in.drive_side_ratio);
   r.drag_n = r.multiplier * (r.hull_drag_n + r.appendage_drag_n);

@@ -114,7 +114,9 @@ TEST(HydroModel, MaterialLengthFactorUpwindOnly) {
 }
 
 TEST(HydroModel, CanoeResiduaryBlendsSurfacesAndNetwork) {
-  const HydroModel m(testing::SysserLike(), AllRules());
+  orc::v1::Rules rules = AllRules();
+  rules.mutable_hydro()->mutable_rr_network()->set_network_share(0.5);  // the text's 50:50
+  const HydroModel m(testing::SysserLike(), rules);
   HydroState s = Upwind();
   s.upwind = false;
   const HydroForces f = m.Evaluate(s);
@@ -124,6 +126,11 @@ TEST(HydroModel, CanoeResiduaryBlendsSurfacesAndNetwork) {
   const HydroForces fast = m.Evaluate(s);
   EXPECT_EQ(fast.network_share, 0.0);
   EXPECT_DOUBLE_EQ(fast.residuary_canoe_n, fast.residuary_surfaces_n);
+  // The rules file's stand-in share 0: the surfaces alone at every speed.
+  s = Upwind();
+  s.upwind = false;
+  const HydroForces standin = HydroModel(testing::SysserLike(), AllRules()).Evaluate(s);
+  EXPECT_DOUBLE_EQ(standin.residuary_canoe_n, standin.residuary_surfaces_n);
 }
 
 // The drag curve rises with speed at every heel, so the solver's drive

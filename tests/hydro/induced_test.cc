@@ -129,7 +129,9 @@ TEST(Induced, MultiplierOfFigure610) {
 // / (2 + sqrt(AR^2 + 4)), AR = 2 T^2 / A), the rudder's area 2 sin(90 deg
 // heel / 30 deg) times its own, the neutral BTR-LVR efficiency (1, a
 // stand-in), the leeway where their sum carries the side force, each
-// share's DI by eq 6.37, the appendages' on MHSD times the keel root factor
+// share's DI by eq 6.37 on its span with the image in the hull and the free
+// surface (sqrt(2) times the draft: the rules' reading of eq 6.37), the
+// appendages' on MHSD times the keel root factor
 // (eqs 6.39-6.47; fact_Fn the rules' stand-in, linear between 0.5625 at Fn
 // 0.3 and 1 at 0.4), funsteady 1 (conventional), and the multiplier of
 // Figure 6.10 (the rules' stand-in: 1.15 at 5 deg, 1 from 20 deg) fully
@@ -160,8 +162,10 @@ InducedByHand WorkInduced(double heel_deg, double yaw_rad, double multiplier) {
     return 0.5 + 0.5 * std::sin(std::numbers::pi * tratio);
   };
   r.root_factor = 0.5 * (beff(0.5 + h_dyn + 0.5 * h_w) + beff(0.5 + h_dyn - 0.5 * h_w));
-  r.hull_drag_n = r.hull_force_n * r.hull_force_n / (std::numbers::pi * q * t_canoe * t_canoe);
-  const double span = mhsd * r.root_factor;
+  const double image = std::numbers::sqrt2;
+  r.hull_drag_n = r.hull_force_n * r.hull_force_n /
+                  (std::numbers::pi * q * (image * t_canoe) * (image * t_canoe));
+  const double span = image * mhsd * r.root_factor;
   r.appendage_drag_n =
       r.appendage_force_n * r.appendage_force_n / (std::numbers::pi * q * span * span);
   r.drag_n = multiplier * (r.hull_drag_n + r.appendage_drag_n);
@@ -171,7 +175,7 @@ InducedByHand WorkInduced(double heel_deg, double yaw_rad, double multiplier) {
 // At 20 deg: hull slope(2 x 0.8^2 / 5) x 5 = 2.00245 m^2/rad; appendages
 // 1.7 + 0.7 x 2 sin 60 = 2.91244 m^2 at MHSD 1.9, slope(2.47902) x 2.91244 =
 // 8.74894; leeway 0.3 / 10.7514 = 0.0279036 rad; hull 558.756 N, appendages
-// 2441.244 N; root factor 0.998605; DI = 15.528 + 52.696 N; multiplier 1.
+// 2441.244 N; root factor 0.998605; DI = 7.764 + 26.348 N; multiplier 1.
 TEST(Induced, LiftLinesAndDragByHand) {
   const InducedResult r = Model().Compute(Case());
   const InducedByHand h = WorkInduced(20, 0, 1.0);
@@ -179,13 +183,13 @@ TEST(Induced, LiftLinesAndDragByHand) {
   EXPECT_NEAR(r.hull_force_n, h.hull_force_n, 558 * kInducedRel);
   EXPECT_NEAR(r.appendage_force_n, h.appendage_force_n, 2441 * kInducedRel);
   EXPECT_NEAR(r.root_factor, h.root_factor, kInducedRel);
-  EXPECT_NEAR(r.hull_drag_n, h.hull_drag_n, 15.5 * kInducedRel);
-  EXPECT_NEAR(r.appendage_drag_n, h.appendage_drag_n, 52.7 * kInducedRel);
-  EXPECT_NEAR(r.drag_n, h.drag_n, 68.2 * kInducedRel);
+  EXPECT_NEAR(r.hull_drag_n, h.hull_drag_n, 7.76 * kInducedRel);
+  EXPECT_NEAR(r.appendage_drag_n, h.appendage_drag_n, 26.3 * kInducedRel);
+  EXPECT_NEAR(r.drag_n, h.drag_n, 34.1 * kInducedRel);
   EXPECT_EQ(r.multiplier, 1.0);
   // The comment's rounded figures, to catch a hand computation gone wrong.
   EXPECT_NEAR(h.leeway_rad, 0.0279036, 1e-7);
-  EXPECT_NEAR(h.drag_n, 68.224, 1e-3);
+  EXPECT_NEAR(h.drag_n, 34.112, 1e-3);
 }
 
 TEST(Induced, HullAsymmetryLoadsTheHull) {
@@ -193,11 +197,11 @@ TEST(Induced, HullAsymmetryLoadsTheHull) {
   in.hull_yaw_asymmetry_rad = 0.01;
   const InducedResult r = Model().Compute(in);
   // The hull's line starts at 0.01 rad: leeway (0.3 - 2.00245 x 0.01) /
-  // 10.7514 = 0.0260411 rad, hull 721.705 N, DI 71.8014 N.
+  // 10.7514 = 0.0260411 rad, hull 721.705 N, DI 35.9007 N.
   const InducedByHand h = WorkInduced(20, 0.01, 1.0);
   EXPECT_NEAR(r.leeway_rad, h.leeway_rad, 0.026 * kInducedRel);
   EXPECT_NEAR(r.hull_force_n, h.hull_force_n, 721 * kInducedRel);
-  EXPECT_NEAR(r.drag_n, h.drag_n, 71.8 * kInducedRel);
+  EXPECT_NEAR(r.drag_n, h.drag_n, 35.9 * kInducedRel);
   EXPECT_GT(r.drag_n, Model().Compute(Case()).drag_n);  // asymmetry costs drag
   // Twin daggerboards: the asymmetry is not used (table of 6.5).
   const InducedModel twin = Model(InducedConfiguration::kCantingKeelTwinDaggerboards);
@@ -207,7 +211,7 @@ TEST(Induced, HullAsymmetryLoadsTheHull) {
 TEST(Induced, SmallHeelMultiplied) {
   InducedInputs in = Case();
   in.heel_rad = units::Radians(5);  // rudder 2 sin 15 deg of its area, multiplier 1.15
-  EXPECT_NEAR(Model().Compute(in).drag_n, WorkInduced(5, 0, 1.15).drag_n, 79.8 * kInducedRel);
+  EXPECT_NEAR(Model().Compute(in).drag_n, WorkInduced(5, 0, 1.15).drag_n, 39.9 * kInducedRel);
 }
 
 TEST(Induced, CanardDraftAndNoHullLift) {
@@ -217,8 +221,10 @@ TEST(Induced, CanardDraftAndNoHullLift) {
   const InducedResult r =
       Model(InducedConfiguration::kCantingKeelCanard, false, canard).Compute(in);
   // Eq 6.38: 0.5 + 1.8 cos(10 - 20 deg) = 2.27267 m, deeper than MHSD 1.9;
-  // the 19 % LSM1 cut-off (1.7955 m) then applies to canting keels.
-  EXPECT_NEAR(r.effective_draft_m, 0.19 * 9.45 * r.root_factor * r.funsteady, 1e-12);
+  // the 19 % LSM1 cut-off (1.7955 m) then applies to canting keels, and the
+  // span's image (sqrt(2)) to the result.
+  EXPECT_NEAR(r.effective_draft_m, std::numbers::sqrt2 * 0.19 * 9.45 * r.root_factor * r.funsteady,
+              1e-12);
   EXPECT_EQ(r.hull_force_n, 0.0);
   EXPECT_NEAR(r.appendage_force_n, 3000, 1e-9);
 }

@@ -79,8 +79,16 @@ TEST(RrNetwork, LinearToZeroBelowFn018) {
   EXPECT_EQ(net.RrPerWeight(Typical(0.0)), 0.0);
 }
 
+// The network at the text's 50:50 share (6.3.2); the rules file holds 0
+// until the three networks are known (its stand-in).
+orc::v1::HydroRrNetworkRules TextShare() {
+  orc::v1::HydroRrNetworkRules r = NetworkRules();
+  r.set_network_share(0.5);
+  return r;
+}
+
 TEST(RrNetwork, ShareBetweenTheLinesOfFigure67) {
-  const RrNetwork net(NetworkRules());
+  const RrNetwork net(TextShare());
   // LVR 5.5: red line Fn 0.58, blue line 0.68 (stand-in).
   EXPECT_DOUBLE_EQ(net.Share(0.50, 5.5), 0.5);
   EXPECT_NEAR(net.Share(0.63, 5.5), 0.25, 1e-12);
@@ -89,6 +97,8 @@ TEST(RrNetwork, ShareBetweenTheLinesOfFigure67) {
   EXPECT_NEAR(net.Share(0.59, 5.15), 0.25, 1e-12);
   // Held beyond the end points.
   EXPECT_DOUBLE_EQ(net.Share(0.80, 12.0), net.Share(0.80, 7.5));
+  // The rules file's share: the 2013 surfaces alone.
+  EXPECT_EQ(RrNetwork(NetworkRules()).Share(0.30, 5.5), 0.0);
 }
 
 // ERRATA: on the reference case the network tracks Rr / (W Fn^2) of the 2013
