@@ -42,3 +42,7 @@ set_tests_properties(e2e.print PROPERTIES SKIP_RETURN_CODE 77)
 # The tree is formatted with .clang-format (skipped without clang-format).
 add_test(NAME e2e.format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
 set_tests_properties(e2e.format PROPERTIES SKIP_RETURN_CODE 2)
+# Computed against published on a fixed sample of the shared feed (docs/fidelity.md).
+add_test(NAME e2e.fidelity
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fidelity_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(e2e.fidelity PROPERTIES RUN_SERIAL ON SKIP_RETURN_CODE 77 TIMEOUT 900)
