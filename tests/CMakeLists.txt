@@ -115,7 +115,7 @@ orc_test(aero_test
           aero/robustness_test.cc aero/fleet_test.cc
   DEPS orc_aero orc_io)
 orc_test(vpp_test
-  SOURCES vpp/vpp_solve_test.cc vpp/yacht_model_test.cc
+  SOURCES vpp/vpp_solve_test.cc vpp/yacht_model_test.cc vpp/special_runs_test.cc
   DEPS orc_vpp orc_sample_stages)
 
 # A timed run of the aero model's evaluation (not a test).

@@ -714,6 +714,14 @@ void CheckMovableBallast(const Checker& c, const Boat& boat) {
     const std::string f = Item("movable_ballast", "water_ballast", i);
     c.Require(t.has_volume_m3(), f + ".volume_m3", "the volume of one side's tank in m^3");
     c.Above(true, t.volume_m3(), f + ".volume_m3", 0, 100, "m^3");
+    // The runs of 3.4.4 empty the standard tanks and never the fresh water
+    // ones; a boat with both kinds has no runs in the text.
+    const bool fresh = t.kind() == orc::v1::WATER_BALLAST_KIND_FRESH_WATER;
+    if (i > 0 && fresh != (mb.water_ballast(0).kind() == orc::v1::WATER_BALLAST_KIND_FRESH_WATER)) {
+      c.Fail(f + ".kind",
+             "tanks of both kinds, standard and fresh water — expected every tank of one kind "
+             "(3.4.4)");
+    }
   }
 }
 

@@ -165,9 +165,19 @@ double ShareDown(const orc::v1::DimensionedAppendage& d, bool boards_down) {
   return boards_down ? 1 : up;
 }
 
+using HeelRows = google::protobuf::RepeatedPtrField<orc::v1::Hydrostatics>;
+using WettingRows = google::protobuf::RepeatedPtrField<orc::v1::AppendageWetting>;
+
 struct Context {
   const orc::v1::Lpp& lpp;
   const HydroRun& run;
+  // The heel table sailed: lpp's, or the heavier one of the water ballast
+  // (3.4.4), and its appendage wetting.
+  const HeelRows& heel_table;
+  const WettingRows& wetting;
+  // How far the appendages described at the sailing waterplane sit deeper
+  // in this heel table (the heavier trim's sinkage), m.
+  double sinkage_m = 0;
   double cant_rad = 0;     // the keel's cant in this run
   double tip_depth_m = 0;  // twin-keel tip depth, for bulbs entered by their dimensions
 };
@@ -198,7 +208,7 @@ AppendageCondition AppendageAt(const Context& ctx, const Source& src,
     return a;
   }
   const orc::v1::DimensionedAppendage& d = ctx.lpp.dimensioned_appendages(src.index);
-  const auto& wetting = ctx.lpp.heel_appendage_wetting();
+  const auto& wetting = ctx.wetting;
   double immersed =
       heel_row < wetting.size() && src.index < wetting[heel_row].immersed_wetted_area_m2_size()
           ? wetting[heel_row].immersed_wetted_area_m2(src.index)
@@ -225,15 +235,15 @@ AppendageCondition AppendageAt(const Context& ctx, const Source& src,
 // the offsets), with the upright corrections of eqs 4.26 and 4.27 (bulb or
 // wing, centreboard) kept in proportion. A canted keel's fin stands at the
 // heel less its cant, where the centreline keel's table is read.
-double MhsdAtHeel(const orc::v1::Lpp& lpp, double heel_rad) {
+double MhsdAtHeel(const orc::v1::Lpp& lpp, const HeelRows& table, double heel_rad) {
   std::vector<double> heels;
-  for (const auto& row : lpp.heel_table()) heels.push_back(row.plane().heel_rad());
+  for (const auto& row : table) heels.push_back(row.plane().heel_rad());
   // The C1 cubic of the hydro model's heel blend, so the canted keel's
   // draft has no kinks either.
   const CubicWeights w = CubicWeightsAt(heels, std::fabs(heel_rad));
   double mhsd = 0;
   for (int k = 0; k < w.count; ++k) {
-    mhsd += w.weight[size_t(k)] * lpp.heel_table(int(w.first) + k).mhsd_m();
+    mhsd += w.weight[size_t(k)] * table.Get(int(w.first) + k).mhsd_m();
   }
   const double hull_keel = lpp.draft().mhsd_hull_keel_m();
   return hull_keel > 0 ? mhsd * lpp.draft().mhsd_m() / hull_keel : mhsd;
@@ -275,12 +285,12 @@ HullCondition ConditionAt(const Context& ctx, const std::vector<Source>& sources
   c.max_draft_m = mix([](const auto& h) { return h.tmax_m(); });
   const double lift = volume ? upright.tc_m() - volume->tc_m() : 0.0;
   const double keel_angle = c.heel_rad - (ctx.run.keel_canted ? ctx.cant_rad : 0.0);
-  double mhsd = MhsdAtHeel(ctx.lpp, keel_angle);
+  double mhsd = MhsdAtHeel(ctx.lpp, ctx.heel_table, keel_angle);
   // Boards down (3.4.2, 3.4.3): the deepest of the keel and each board at
   // this heel (eqs 4.21-4.26 on the heeled flotation, lpp's
   // heel_appendage_wetting).
-  if (heel_row < ctx.lpp.heel_appendage_wetting_size()) {
-    const auto& boards = ctx.lpp.heel_appendage_wetting(heel_row).board_mhsd_m();
+  if (heel_row < ctx.wetting.size()) {
+    const auto& boards = ctx.wetting.Get(heel_row).board_mhsd_m();
     for (int i = 0; i < boards.size() && i < ctx.lpp.dimensioned_appendages_size(); ++i) {
       const auto& d = ctx.lpp.dimensioned_appendages(i);
       if (!d.retractable() || ctx.run.boards_down) mhsd = std::max(mhsd, boards[i]);
@@ -303,7 +313,8 @@ HullCondition ConditionAt(const Context& ctx, const std::vector<Source>& sources
       c.canard_root_depth_m = std::max(DepthBelow(row.plane(), d.x_m(), d.root_z_m()) - lift, 0.0);
     }
   }
-  for (const Source& s : sources) c.appendages.push_back(AppendageAt(ctx, s, row, heel_row, lift));
+  for (const Source& s : sources)
+    c.appendages.push_back(AppendageAt(ctx, s, row, heel_row, lift - ctx.sinkage_m));
   return c;
 }
 
@@ -316,8 +327,19 @@ HydroParameters HydroParametersFrom(const orc::v1::Lpp& lpp, const orc::v1::Boat
   if (lpp.heel_table_size() == 0) {
     throw InputError("lpp.pb: heel_table: empty — expected the hull at the heel angles of the VPP");
   }
-  const orc::v1::Hydrostatics& upright = lpp.heel_table(0);
-  p.displacement_kg = lpp.sailing_trim().displacement_kg();
+  const orc::v1::WaterBallastCondition& wb = lpp.stability().water_ballast();
+  if (run.water_ballast &&
+      (wb.heel_table_size() != lpp.heel_table_size() ||
+       wb.heel_appendage_wetting_size() != lpp.heel_appendage_wetting_size())) {
+    throw InputError("lpp.pb: stability.water_ballast.heel_table: " +
+                     std::to_string(wb.heel_table_size()) + " rows — expected " +
+                     std::to_string(lpp.heel_table_size()) +
+                     ", the heel table at the heavier displacement with the tank full (3.4.4)");
+  }
+  const HeelRows& heel_table = run.water_ballast ? wb.heel_table() : lpp.heel_table();
+  const orc::v1::Hydrostatics& sailing = run.water_ballast ? wb.sailing_trim() : lpp.sailing_trim();
+  const orc::v1::Hydrostatics& upright = heel_table.Get(0);
+  p.displacement_kg = run.water_ballast ? wb.displacement_kg() : lpp.sailing_trim().displacement_kg();
   const bool strut = p.propeller.installation == PropellerInstallation::kStrutDrive;
   const std::vector<Source> sources = Sources(lpp, strut);
   for (const Source& s : sources) {
@@ -332,7 +354,19 @@ HydroParameters HydroParametersFrom(const orc::v1::Lpp& lpp, const orc::v1::Boat
     }
   }
 
-  Context ctx{lpp, run};
+  Context ctx{lpp, run, heel_table,
+              run.water_ballast ? wb.heel_appendage_wetting() : lpp.heel_appendage_wetting()};
+  // The sinkage of the heavier trim at the middle of the waterline (the
+  // appendages' stations are near it).
+  const auto sink_at = [&](double x) {
+    const orc::v1::Plane& a = sailing.plane();
+    const orc::v1::Plane& b = lpp.sailing_trim().plane();
+    return (a.height_m() + a.slope() * x) - (b.height_m() + b.slope() * x);
+  };
+  if (run.water_ballast) {
+    ctx.sinkage_m = sink_at(0.5 * (lpp.sailing_trim().x_waterline_forward_m() +
+                                   lpp.sailing_trim().x_waterline_aft_m()));
+  }
   if (run.keel_canted) ctx.cant_rad = lpp.stability().movable_ballast().cant_rad();
   for (const auto& d : lpp.dimensioned_appendages()) {
     if (d.kind() == orc::v1::APPENDAGE_KIND_TWIN_KEEL) ctx.tip_depth_m = d.depth_tip_m();
@@ -354,7 +388,7 @@ HydroParameters HydroParametersFrom(const orc::v1::Lpp& lpp, const orc::v1::Boat
     p.foils.push_back(f);
   }
   std::vector<const orc::v1::Hydrostatics*> volumes = {nullptr};
-  if (!p.foils.empty() && lpp.volume_table_size() > 1) {
+  if (!p.foils.empty() && lpp.volume_table_size() > 1 && !run.water_ballast) {
     const double v0 = lpp.volume_table(0).volume_m3();
     for (int k = 1; k < lpp.volume_table_size(); ++k) {
       const double f = lpp.volume_table(k).volume_m3() / v0;
@@ -364,8 +398,8 @@ HydroParameters HydroParametersFrom(const orc::v1::Lpp& lpp, const orc::v1::Boat
     }
   }
   for (size_t v = 0; v < volumes.size(); ++v) {
-    for (int h = 0; h < lpp.heel_table_size(); ++h) {
-      const orc::v1::Hydrostatics& row = lpp.heel_table(h);
+    for (int h = 0; h < heel_table.size(); ++h) {
+      const orc::v1::Hydrostatics& row = heel_table.Get(h);
       if (v == 0) p.heel_rad.push_back(row.plane().heel_rad());
       const orc::v1::Hydrostatics* vol = volumes[v];
       p.conditions.push_back(ConditionAt(
@@ -377,16 +411,19 @@ HydroParameters HydroParametersFrom(const orc::v1::Lpp& lpp, const orc::v1::Boat
   if (t.present()) {
     TransomData& d = p.transom;
     d.present = true;
-    d.lower_edge_height_m = t.z_tran_m();
-    d.profile_height_m = t.h_tprof_m();
+    // Heights above the sailing waterplane, of the heavier trim's with the
+    // tank full (sunk there by sink).
+    const double sink = run.water_ballast ? sink_at(t.x_m()) : 0.0;
+    d.lower_edge_height_m = t.z_tran_m() - sink;
+    d.profile_height_m = t.h_tprof_m() - sink;
     d.overhang_m = std::max(t.overhang_m(), 0.0);
-    d.ams1_m2 = lpp.sailing_trim().ams1_m2();
-    d.area_height_m.assign(t.area_height_m().begin(), t.area_height_m().end());
+    d.ams1_m2 = sailing.ams1_m2();
+    for (double h : t.area_height_m()) d.area_height_m.push_back(h - sink);
     d.area_m2.assign(t.area_m2().begin(), t.area_m2().end());
     d.crew_mass_kg = lpp.sailing_trim_weights().crew_default_kg();
     // GML = BML - BG, BG being a small fraction of BML for a yacht.
     d.gml_m = upright.bml_m();
-    d.lcf_to_transom_m = std::max(t.x_m() - lpp.sailing_trim().lcf_m(), 0.0);
+    d.lcf_to_transom_m = std::max(t.x_m() - sailing.lcf_m(), 0.0);
   }
 
   GyradiusInputs& g = p.gyradius;

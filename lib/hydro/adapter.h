@@ -13,11 +13,18 @@
 
 namespace orc::hydro {
 
-// The VPP run of 3.4 a model is built for: canting keel on the centreline
-// or fully canted, lifting boards up or down.
+// The VPP run of 3.4-3.5 a model is built for: canting keel on the
+// centreline or fully canted, lifting boards up or down, the windward water
+// ballast tank full, semi- or full foiling.
 struct HydroRun {
   bool keel_canted = false;
   bool boards_down = false;
+  // 3.4.4: the hull at the heavier displacement of lpp's
+  // stability.water_ballast (its heel table and appendage wetting).
+  bool water_ballast = false;
+  // 3.5.3: the foils' lift coefficient fixed by eq 3.19, the hull out of
+  // the water when they carry the weight.
+  bool full_foiling = false;
 };
 
 // Fills from the boat file and rig.pb: propeller, centreboard, hull
@@ -28,7 +35,7 @@ void ApplyBoat(const orc::v1::Boat& boat, const orc::v1::RigAnalysis& rig, const
                HydroParameters* p);
 
 // The parameters of one VPP run: ApplyBoat, then the conditions from
-// lpp.pb's heel table (and, for yachts with foils, its volume table, the
+// lpp.pb's heel table (stability.water_ballast's with the tank full) (and, for yachts with foils, its volume table, the
 // two combined as heel row + volume row - upright row), its appendages
 // (strips of the stripped ones, one strip per dimensioned one, boards up or
 // down as the run says), the canoe body's lift line, MHSD at every heel and

@@ -138,6 +138,10 @@ LppInputs InputsFromBoat(const orc::v1::Boat& boat, const SailAreas& areas,
     WaterBallastInput w;
     w.name = t.name();
     w.volume_m3 = t.volume_m3();
+    w.fresh_water = t.kind() == orc::v1::WATER_BALLAST_KIND_FRESH_WATER;
+    // Fresh water ballast is fresh water (1000 kg/m3); the standard tanks
+    // are filled from the sea.
+    if (w.fresh_water) w.density_kgm3 = 1000;
     if (t.has_lcg_m()) w.x_m = t.lcg_m();
     if (t.has_vcg_m()) w.z_m = t.vcg_m();
     if (t.has_arm_m()) w.arm_m = t.arm_m();

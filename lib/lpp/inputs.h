@@ -79,6 +79,9 @@ struct WaterBallastInput {
   std::string name;
   double volume_m3 = 0;  // one side's tank
   double density_kgm3 = 1025;
+  // Fresh water ballast (3.4.4, 2016): never emptied, shifted to windward
+  // upwind and kept aboard downwind.
+  bool fresh_water = false;
   // Position; unset takes the defaults of 3.4.4 (VCG 0.5 freeboard aft, LCG
   // 0.70 LOA, arm 0.90 crew arm).
   std::optional<double> x_m, z_m, arm_m;

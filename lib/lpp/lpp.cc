@@ -90,6 +90,52 @@ int KeelBody(const hull::HullGeometry& g) {
   return -1;
 }
 
+// The heel table's rows for a loading: at each heel of the grid the free
+// trim flotation described, with the wetting and board MHSD of every
+// dimensioned appendage of lpp (already described).
+void AddHeelRows(const HullModel& model, const DescribeContext& cs, const Waterplane& upright,
+                 const Loading& loading, const std::vector<PlacedAppendage>& placed,
+                 const LppOptions& options, const orc::v1::LppRules& rules,
+                 const orc::v1::Lpp& lpp,
+                 google::protobuf::RepeatedPtrField<orc::v1::Hydrostatics>* rows,
+                 google::protobuf::RepeatedPtrField<orc::v1::AppendageWetting>* wetting) {
+  const double mhsd_factor = rules.beam_depth().mhsd_factor();
+  for (double heel : options.heel_table_rad) {
+    Waterplane p;
+    RightingArmAt(model, upright, loading, heel, &p);
+    *rows->Add() = Describe(cs, p, &loading.g);
+    const double btr = rows->Get(rows->size() - 1).btr();
+    const Flotation fh = Float(model, p);
+    orc::v1::AppendageWetting* wet = wetting->Add();
+    for (size_t k = 0; k < placed.size(); ++k) {
+      const PlacedAppendage& a = placed[k];
+      wet->add_immersed_wetted_area_m2(
+          ImmersedWettedArea(lpp.dimensioned_appendages(int(k)), a, p));
+      wet->add_root_depth_m(a.ribbons.empty() ? 0.0
+                                              : p.Depth(a.ribbons.front().leading_edge.front()));
+      wet->add_board_mhsd_m(
+          IsBoard(a.input.kind)
+              ? mhsd_factor * ReducedDraft(CanoeSectionAt(fh, a.input.x_m), BoardDraft(a, p), btr)
+              : 0.0);
+    }
+  }
+}
+
+// What the movable ballast's curves are computed on (after the stability
+// of the sailing trim, whose crew arm places the water).
+BallastContext BallastContextOf(const HullModel& model, const MeasurementTrim& measurement,
+                                const SailingTrim& sailing, const LppOptions& options,
+                                const orc::v1::Lpp& out) {
+  return {&model,
+          &sailing.loading,
+          sailing.plane,
+          measurement.loa_m,
+          out.inputs().freeboard_aft_m(),
+          out.stability().crew().carm_m(),
+          options.rm_curve_step_rad,
+          options.mesh_samples};
+}
+
 }  // namespace
 
 HullModel StrippedHull(const orc::v1::Hull& hull, const std::string& hull_file,
@@ -386,14 +432,7 @@ void DescribeMovableBallast(const HullModel& model, const MeasurementTrim& measu
                      "bulb_cg_depth_m in the boat file");
   }
   orc::v1::Stability* stab = out->mutable_stability();
-  const BallastContext bc{&model,
-                          &sailing.loading,
-                          sailing.plane,
-                          measurement.loa_m,
-                          out->inputs().freeboard_aft_m(),
-                          stab->crew().carm_m(),
-                          options.rm_curve_step_rad,
-                          options.mesh_samples};
+  const BallastContext bc = BallastContextOf(model, measurement, sailing, options, *out);
   *stab->mutable_movable_ballast() =
       BallastedStabilityOf(bc, inputs, keel, rules.stability(), warnings);
 }
@@ -405,26 +444,8 @@ void BuildVppTables(const HullModel& model, const SailingTrim& sailing,
   DescribeContext cs = sailing.context;
   cs.appendages = &appendages;
   const Loading& sailing_loading = sailing.loading;
-  const double mhsd_factor = rules.beam_depth().mhsd_factor();
-  for (double heel : options.heel_table_rad) {
-    Waterplane p;
-    RightingArmAt(model, sailing.plane, sailing_loading, heel, &p);
-    *out->add_heel_table() = Describe(cs, p, &sailing_loading.g);
-    const double btr = out->heel_table(out->heel_table_size() - 1).btr();
-    const Flotation fh = Float(model, p);
-    orc::v1::AppendageWetting* wet = out->add_heel_appendage_wetting();
-    for (size_t k = 0; k < placed.size(); ++k) {
-      const PlacedAppendage& a = placed[k];
-      wet->add_immersed_wetted_area_m2(
-          ImmersedWettedArea(out->dimensioned_appendages(int(k)), a, p));
-      wet->add_root_depth_m(a.ribbons.empty() ? 0.0
-                                              : p.Depth(a.ribbons.front().leading_edge.front()));
-      wet->add_board_mhsd_m(
-          IsBoard(a.input.kind)
-              ? mhsd_factor * ReducedDraft(CanoeSectionAt(fh, a.input.x_m), BoardDraft(a, p), btr)
-              : 0.0);
-    }
-  }
+  AddHeelRows(model, cs, sailing.plane, sailing_loading, placed, options, rules, *out,
+              out->mutable_heel_table(), out->mutable_heel_appendage_wetting());
   // Foiling yachts get the heel table at every volume too (3.5.2).
   bool foils = false;
   for (const PlacedAppendage& a : placed) {
@@ -446,6 +467,50 @@ void BuildVppTables(const HullModel& model, const SailingTrim& sailing,
       *out->add_heel_volume_table() = Describe(cs, p, &sailing_loading.g);
     }
   }
+}
+
+void DescribeWaterBallast(const HullModel& model, const MeasurementTrim& measurement,
+                          const SailingTrim& sailing,
+                          const std::vector<orc::v1::Appendage>& appendages,
+                          const std::vector<PlacedAppendage>& placed, const LppInputs& inputs,
+                          const LppOptions& options, const orc::v1::LppRules& rules,
+                          orc::v1::Lpp* out, std::vector<std::string>* warnings) {
+  if (inputs.water_ballast.empty()) return;
+  orc::v1::Stability* stab = out->mutable_stability();
+  const BallastContext bc = BallastContextOf(model, measurement, sailing, options, *out);
+  const BallastedLoading full = LoadBallast(bc, inputs, nullptr, rules.stability(), {true, true});
+  orc::v1::WaterBallastCondition* wb = stab->mutable_water_ballast();
+  const double rho = sailing.loading.density_kgm3;
+  wb->set_water_kg(full.water_kg);
+  wb->set_x_m(full.water.x);
+  wb->set_z_m(full.water.z);
+  wb->set_arm_m(-full.water.y);
+  wb->set_displacement_kg(full.loading.volume_m3 * rho);
+  const Equilibrium upright =
+      SolveFreeTrim(model, sailing.plane, full.loading.volume_m3, full.loading.g);
+  DescribeContext cs = sailing.context;
+  cs.appendages = &appendages;
+  *wb->mutable_sailing_trim() = Describe(cs, upright.flotation.plane, &full.loading.g);
+  AddHeelRows(model, cs, upright.flotation.plane, full.loading, placed, options, rules, *out,
+              wb->mutable_heel_table(), wb->mutable_heel_appendage_wetting());
+  const std::vector<double> heels = Heels(0, units::kPi, options.rm_curve_step_rad);
+  for (const auto& r : RightingArmCurve(model, upright.flotation.plane, full.loading, heels,
+                                        warnings)) {
+    *wb->add_curve() = r;
+  }
+  bool fresh = false;
+  for (const WaterBallastInput& w : inputs.water_ballast) fresh = fresh || w.fresh_water;
+  if (fresh) {
+    const BallastedLoading centred =
+        LoadBallast(bc, inputs, nullptr, rules.stability(), {true, false});
+    for (const auto& r : RightingArmCurve(model, upright.flotation.plane, centred.loading, heels,
+                                          warnings)) {
+      *wb->add_centreline_curve() = r;
+    }
+  }
+  const orc::v1::Hydrostatics& h = wb->sailing_trim();
+  *wb->mutable_rmv() = RmvTerms(wb->displacement_kg(), h.lengths().lsm1_m(), h.b_m(), h.ams1_m2(),
+                                rules.stability());
 }
 
 void DescribeDimensions(const HullModel& model, const MeasurementTrim& measurement,
@@ -497,6 +562,8 @@ LppResult RunLpp(const orc::v1::Hull& hull, const std::string& hull_file, const 
   DescribeStability(model, measurement, light, sailing, inputs, options, rules, out, warnings);
   DescribeMovableBallast(model, measurement, sailing, inputs, options, rules, out, warnings);
   BuildVppTables(model, sailing, appendages, placed, options, rules, out);
+  DescribeWaterBallast(model, measurement, sailing, appendages, placed, inputs, options, rules,
+                       out, warnings);
   DescribeDimensions(model, measurement, sailing, out);
   return result;
 }

@@ -113,6 +113,18 @@ void BuildVppTables(const HullModel& model, const SailingTrim& sailing,
                     const std::vector<PlacedAppendage>& placed, const LppOptions& options,
                     const orc::v1::LppRules& rules, orc::v1::Lpp* out);
 
+// 3.4.4: the sailing trim with one side's water ballast tanks filled (the
+// heavier displacement of the runs with the tanks full): its hydrostatics
+// upright and at every heel of the heel table, its righting arm curve with
+// the water to windward and, for fresh water ballast, on the centreline,
+// and RMV; nothing without tanks.
+void DescribeWaterBallast(const HullModel& model, const MeasurementTrim& measurement,
+                          const SailingTrim& sailing,
+                          const std::vector<orc::v1::Appendage>& appendages,
+                          const std::vector<PlacedAppendage>& placed, const LppInputs& inputs,
+                          const LppOptions& options, const orc::v1::LppRules& rules,
+                          orc::v1::Lpp* out, std::vector<std::string>* warnings);
+
 // Dimensions, the sheer profile and freeboards at the ends.
 void DescribeDimensions(const HullModel& model, const MeasurementTrim& measurement,
                         const SailingTrim& sailing, orc::v1::Lpp* out);

@@ -55,7 +55,8 @@ VppModels::VppModels(const VppSolveInputs& in, const orc::v1::Rules& rules,
   for (const VppRun& run : runs_) {
     hydro_.push_back(std::make_unique<hydro::HydroModel>(
         hydro::HydroParametersFrom(lpp_, *in.boat, rig_, run.hydro), rules));
-    righting_.push_back(std::make_unique<RightingMoment>(lpp_, run.curve, in.lpp_path));
+    righting_.push_back(
+        std::make_unique<RightingMoment>(lpp_, run.curve, in.lpp_path, run.hydro.water_ballast));
   }
 
   // Flat_8 (5.1.3): the flat of the jib upwind at 8 kt and 52 degrees, in

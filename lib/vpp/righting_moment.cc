@@ -10,12 +10,33 @@
 namespace orc::vpp {
 namespace {
 
-CubicSpline CurveOf(const orc::v1::Lpp& lpp, RightingMoment::Curve which,
-                    const std::string& where) {
-  const bool ballast = which == RightingMoment::Curve::kBallastToWindward;
-  const auto& curve = ballast ? lpp.stability().movable_ballast().curve() : lpp.stability().curve();
-  const std::string field =
-      where + (ballast ? ": stability.movable_ballast.curve" : ": stability.curve");
+using Curve = RightingMoment::Curve;
+
+const google::protobuf::RepeatedPtrField<orc::v1::RightingArm>& CurveField(
+    const orc::v1::Lpp& lpp, Curve which, std::string* field) {
+  const orc::v1::Stability& s = lpp.stability();
+  switch (which) {
+    case Curve::kBallastToWindward:
+      *field = "stability.movable_ballast.curve";
+      return s.movable_ballast().curve();
+    case Curve::kKeelCanted:
+      *field = "stability.movable_ballast.keel_canted_curve";
+      return s.movable_ballast().keel_canted_curve();
+    case Curve::kWaterToWindward:
+      *field = "stability.water_ballast.curve";
+      return s.water_ballast().curve();
+    case Curve::kWaterOnCentreline:
+    case Curve::kWaterOnCentrelineKeelCanted:
+      *field = "stability.water_ballast.centreline_curve";
+      return s.water_ballast().centreline_curve();
+    case Curve::kSailing: break;
+  }
+  *field = "stability.curve";
+  return s.curve();
+}
+
+CubicSpline SplineOf(const google::protobuf::RepeatedPtrField<orc::v1::RightingArm>& curve,
+                     const std::string& field, const CubicSpline* minus = nullptr) {
   std::vector<double> heels, moments;
   // The ballasted curve runs from -180 to 180 degrees, the ballast to
   // windward on the positive side (4.4.1), which is the side sailed.
@@ -29,7 +50,7 @@ CubicSpline CurveOf(const orc::v1::Lpp& lpp, RightingMoment::Curve which,
       throw InputError(field + ": righting_moment_nm: not a finite number");
     }
     heels.push_back(r.heel_rad());
-    moments.push_back(r.righting_moment_nm());
+    moments.push_back(r.righting_moment_nm() - (minus ? (*minus)(r.heel_rad()) : 0.0));
   }
   if (heels.size() < 4 || heels.front() != 0 || heels.back() < units::Radians(60)) {
     throw InputError(field + ": " + std::to_string(heels.size()) +
@@ -38,16 +59,32 @@ CubicSpline CurveOf(const orc::v1::Lpp& lpp, RightingMoment::Curve which,
   return CubicSpline(heels, moments);
 }
 
+CubicSpline CurveOf(const orc::v1::Lpp& lpp, Curve which, const std::string& where) {
+  std::string field;
+  const auto& curve = CurveField(lpp, which, &field);
+  return SplineOf(curve, where + ": " + field);
+}
+
 }  // namespace
 
-RightingMoment::RightingMoment(const orc::v1::Lpp& lpp, Curve curve, const std::string& where)
+RightingMoment::RightingMoment(const orc::v1::Lpp& lpp, Curve curve, const std::string& where,
+                               bool water_ballast)
     : curve_(CurveOf(lpp, curve, where)),
-      rmv_coefficient_nm_(lpp.stability().rmv().coefficient_nm()),
+      rmv_coefficient_nm_(water_ballast ? lpp.stability().water_ballast().rmv().coefficient_nm()
+                                        : lpp.stability().rmv().coefficient_nm()),
       crew_upright_nm_(lpp.stability().crew().crew_rm_upright_nm()),
       crew_arm_m_(lpp.stability().crew().crew_arm_m()) {
-  const double lsm1 = lpp.sailing_trim().lengths().lsm1_m();
+  if (curve == Curve::kWaterOnCentrelineKeelCanted) {
+    const CubicSpline dry = CurveOf(lpp, Curve::kSailing, where);
+    delta_ = SplineOf(lpp.stability().movable_ballast().keel_canted_curve(),
+                      where + ": stability.movable_ballast.keel_canted_curve", &dry);
+  }
+  const double lsm1 = water_ballast ? lpp.stability().water_ballast().sailing_trim().lengths().lsm1_m()
+                                    : lpp.sailing_trim().lengths().lsm1_m();
+  const std::string lsm1_field =
+      water_ballast ? "stability.water_ballast.sailing_trim" : "sailing_trim";
   if (!(lsm1 > 0))
-    throw InputError(where + ": sailing_trim.lengths.lsm1_m: not positive — expected LSM1");
+    throw InputError(where + ": " + lsm1_field + ".lengths.lsm1_m: not positive — expected LSM1");
   if (!std::isfinite(rmv_coefficient_nm_)) {
     throw InputError(where + ": stability.rmv.coefficient_nm: not a finite number");
   }

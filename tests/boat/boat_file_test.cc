@@ -92,7 +92,7 @@ TEST(BoatFile, EverySampleFleetBoatReads) {
     EXPECT_FALSE(loaded.boat.identity().name().empty());
     ++boats;
   }
-  EXPECT_EQ(boats, 6);
+  EXPECT_EQ(boats, 8);
 }
 
 TEST(BoatFile, DefaultsAreAppliedAndRecorded) {

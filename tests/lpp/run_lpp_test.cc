@@ -227,6 +227,71 @@ TEST(RunLpp, MovableBallastCurveIsAsymmetric) {
   EXPECT_GT(up, -down);
 }
 
+// 3.4.4: the tank full makes the boat heavier by its water exactly (one
+// side's 0.4 m^3 of sea water), sinks it (more volume, wetted surface and
+// draft, at every heel of the table), and its righting moment with the
+// water to windward exceeds the dry boat's at every heel to 40 degrees;
+// the fresh-water curve (water on the centreline) only for fresh water.
+TEST(RunLpp, WaterBallastTankFullIsHeavier) {
+  LppInputs in = Measured();
+  WaterBallastInput wb;
+  wb.volume_m3 = 0.4;
+  in.water_ballast.push_back(wb);
+  const LppResult r = Lpp(orc::testing::BoxHull(Yacht()), in);
+  const orc::v1::Stability& st = r.lpp.stability();
+  const orc::v1::WaterBallastCondition& w = st.water_ballast();
+  const double dry = r.lpp.sailing_trim_weights().displacement_kg();
+  EXPECT_NEAR(w.water_kg(), 0.4 * 1025, 1e-9);
+  EXPECT_NEAR(w.displacement_kg(), dry + 0.4 * 1025, 1e-6 * dry);
+  // Free trim found to lpp's volume tolerance (1e-6 here is 4 g).
+  EXPECT_NEAR(w.sailing_trim().displacement_kg(), w.displacement_kg(), 1e-5 * dry);
+  EXPECT_GT(w.sailing_trim().wetted_area_canoe_m2(), r.lpp.sailing_trim().wetted_area_canoe_m2());
+  EXPECT_GT(w.sailing_trim().tc_m(), r.lpp.sailing_trim().tc_m());
+  ASSERT_EQ(w.heel_table_size(), r.lpp.heel_table_size());
+  ASSERT_EQ(w.heel_appendage_wetting_size(), r.lpp.heel_appendage_wetting_size());
+  for (int h = 0; h < w.heel_table_size(); ++h) {
+    EXPECT_NEAR(w.heel_table(h).plane().heel_rad(), r.lpp.heel_table(h).plane().heel_rad(), 1e-12);
+    EXPECT_GT(w.heel_table(h).volume_m3(), r.lpp.heel_table(h).volume_m3()) << h;
+    EXPECT_GT(w.heel_table(h).wetted_area_canoe_m2(), r.lpp.heel_table(h).wetted_area_canoe_m2())
+        << h;
+  }
+  ASSERT_EQ(w.curve_size(), st.curve_size());
+  for (int i = 1; i < w.curve_size() && units::Degrees(w.curve(i).heel_rad()) <= 40; ++i) {
+    EXPECT_GT(w.curve(i).righting_moment_nm(), st.curve(i).righting_moment_nm()) << i;
+  }
+  // The same loading as the ballasted curve of 4.4.1 on its windward side.
+  for (const auto& b : st.movable_ballast().curve()) {
+    if (std::fabs(units::Degrees(b.heel_rad()) - 20) < 1e-6) {
+      EXPECT_NEAR(b.righting_moment_nm(), w.curve(10).righting_moment_nm(),
+                  1e-9 * b.righting_moment_nm());
+    }
+  }
+  // RMV of eq 4.32 at the heavier displacement: the same constant times
+  // DSPL LSM1 bracket (the bracket moves with B / sqrt(AMS1)).
+  const auto per = [](const orc::v1::Rmv& rmv, double dspl, double lsm1) {
+    return rmv.coefficient_nm() / (dspl * lsm1 * rmv.bracket());
+  };
+  EXPECT_NEAR(per(w.rmv(), w.displacement_kg(), w.sailing_trim().lengths().lsm1_m()),
+              per(st.rmv(), dry, r.lpp.sailing_trim().lengths().lsm1_m()), 1e-12);
+  EXPECT_NE(w.rmv().coefficient_nm(), st.rmv().coefficient_nm());
+  EXPECT_EQ(w.centreline_curve_size(), 0);
+
+  in.water_ballast[0].fresh_water = true;
+  const LppResult f = Lpp(orc::testing::BoxHull(Yacht()), in);
+  const orc::v1::WaterBallastCondition& fw = f.lpp.stability().water_ballast();
+  ASSERT_EQ(fw.centreline_curve_size(), fw.curve_size());
+  // On the centreline the water rights less than to windward, but the
+  // heavier boat rights at least as much as the dry one would with its
+  // weight on the centreline at 0.5 freeboard aft (it sits higher than
+  // the boat's centre of gravity, so not more than to windward).
+  EXPECT_NEAR(fw.centreline_curve(0).righting_moment_nm(), 0, 1e-6 * dry * 9.81);
+  for (int i = 1; i < fw.curve_size() && units::Degrees(fw.curve(i).heel_rad()) <= 40; ++i) {
+    EXPECT_LT(fw.centreline_curve(i).righting_moment_nm(), fw.curve(i).righting_moment_nm()) << i;
+  }
+  // Nothing without tanks.
+  EXPECT_FALSE(Lpp(orc::testing::BoxHull(Yacht()), Measured()).lpp.stability().has_water_ballast());
+}
+
 TEST(RunLpp, CantingKeelSwingsTheBulbToWindward) {
   LppInputs in = Measured();
   CantingKeelInput ck;

@@ -130,21 +130,32 @@ TEST(YachtModel, CrewDerivativeIsTheResidualsDifference) {
   }
 }
 
-// canted (boards down, windward tank full, on the ballasted curve).
+// The runs of 3.4 for the sample boats: rc12 has one; ck15 (canting keel,
+// water ballast, bilgeboards) the four of 3.4.4 in the text's order, the
+// boards down with the keel canted (3.4.3), the tank-full runs on the
+// heavier trim.
 TEST(Runs, OfTheSampleBoats) {
   EXPECT_EQ(RunsOf(SampleBoatStages("rc12").boat, SampleBoatStages("rc12").lpp, "lpp.pb").size(),
             1u);
   const auto& ck = SampleBoatStages("ck15");
   const std::vector<VppRun> runs = RunsOf(ck.boat, ck.lpp, "lpp.pb");
-  ASSERT_EQ(runs.size(), 2u);
-  EXPECT_FALSE(runs[0].hydro.keel_canted);
-  EXPECT_TRUE(runs[1].hydro.keel_canted);
-  EXPECT_TRUE(runs[1].hydro.boards_down);
-  EXPECT_EQ(runs[1].curve, RightingMoment::Curve::kBallastToWindward);
-  EXPECT_NE(runs[1].name.find("canted"), std::string::npos);
+  ASSERT_EQ(runs.size(), 4u);
+  using C = RightingMoment::Curve;
+  const C curves[] = {C::kSailing, C::kKeelCanted, C::kWaterToWindward, C::kBallastToWindward};
+  for (size_t r = 0; r < 4; ++r) {
+    EXPECT_EQ(runs[r].hydro.keel_canted, r % 2 == 1) << r;
+    EXPECT_EQ(runs[r].hydro.boards_down, r % 2 == 1) << r;
+    EXPECT_EQ(runs[r].hydro.water_ballast, r >= 2) << r;
+    EXPECT_EQ(runs[r].curve, curves[r]) << r;
+  }
+  EXPECT_EQ(runs[0].name, "tanks empty, keel on centreline, boards up");
+  EXPECT_EQ(runs[3].name, "windward tank full, keel canted, boards down");
   orc::v1::Lpp no_curve = ck.lpp;
   no_curve.mutable_stability()->mutable_movable_ballast()->clear_curve();
   EXPECT_THROW(RunsOf(ck.boat, no_curve, "lpp.pb"), InputError);
+  orc::v1::Lpp no_tank = ck.lpp;
+  no_tank.mutable_stability()->clear_water_ballast();
+  EXPECT_THROW(RunsOf(ck.boat, no_tank, "lpp.pb"), InputError);
 }
 
 }  // namespace
