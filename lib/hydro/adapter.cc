@@ -331,15 +331,16 @@ HydroParameters HydroParametersFrom(const orc::v1::Lpp& lpp, const orc::v1::Boat
   if (run.water_ballast &&
       (wb.heel_table_size() != lpp.heel_table_size() ||
        wb.heel_appendage_wetting_size() != lpp.heel_appendage_wetting_size())) {
-    throw InputError("lpp.pb: stability.water_ballast.heel_table: " +
-                     std::to_string(wb.heel_table_size()) + " rows — expected " +
-                     std::to_string(lpp.heel_table_size()) +
-                     ", the heel table at the heavier displacement with the tank full (3.4.4)");
+    throw InputError(
+        "lpp.pb: stability.water_ballast.heel_table: " + std::to_string(wb.heel_table_size()) +
+        " rows — expected " + std::to_string(lpp.heel_table_size()) +
+        ", the heel table at the heavier displacement with the tank full (3.4.4)");
   }
   const HeelRows& heel_table = run.water_ballast ? wb.heel_table() : lpp.heel_table();
   const orc::v1::Hydrostatics& sailing = run.water_ballast ? wb.sailing_trim() : lpp.sailing_trim();
   const orc::v1::Hydrostatics& upright = heel_table.Get(0);
-  p.displacement_kg = run.water_ballast ? wb.displacement_kg() : lpp.sailing_trim().displacement_kg();
+  p.displacement_kg =
+      run.water_ballast ? wb.displacement_kg() : lpp.sailing_trim().displacement_kg();
   const bool strut = p.propeller.installation == PropellerInstallation::kStrutDrive;
   const std::vector<Source> sources = Sources(lpp, strut);
   for (const Source& s : sources) {

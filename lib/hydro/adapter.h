@@ -35,8 +35,8 @@ void ApplyBoat(const orc::v1::Boat& boat, const orc::v1::RigAnalysis& rig, const
                HydroParameters* p);
 
 // The parameters of one VPP run: ApplyBoat, then the conditions from
-// lpp.pb's heel table (stability.water_ballast's with the tank full) (and, for yachts with foils, its volume table, the
-// two combined as heel row + volume row - upright row), its appendages
+// lpp.pb's heel table (stability.water_ballast's with the tank full) (and, for yachts with foils,
+// its volume table, the two combined as heel row + volume row - upright row), its appendages
 // (strips of the stripped ones, one strip per dimensioned one, boards up or
 // down as the run says), the canoe body's lift line, MHSD at every heel and
 // its transom. InputError naming the lpp.pb field when the file cannot give

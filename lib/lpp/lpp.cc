@@ -95,8 +95,7 @@ int KeelBody(const hull::HullGeometry& g) {
 // dimensioned appendage of lpp (already described).
 void AddHeelRows(const HullModel& model, const DescribeContext& cs, const Waterplane& upright,
                  const Loading& loading, const std::vector<PlacedAppendage>& placed,
-                 const LppOptions& options, const orc::v1::LppRules& rules,
-                 const orc::v1::Lpp& lpp,
+                 const LppOptions& options, const orc::v1::LppRules& rules, const orc::v1::Lpp& lpp,
                  google::protobuf::RepeatedPtrField<orc::v1::Hydrostatics>* rows,
                  google::protobuf::RepeatedPtrField<orc::v1::AppendageWetting>* wetting) {
   const double mhsd_factor = rules.beam_depth().mhsd_factor();
@@ -494,8 +493,8 @@ void DescribeWaterBallast(const HullModel& model, const MeasurementTrim& measure
   AddHeelRows(model, cs, upright.flotation.plane, full.loading, placed, options, rules, *out,
               wb->mutable_heel_table(), wb->mutable_heel_appendage_wetting());
   const std::vector<double> heels = Heels(0, units::kPi, options.rm_curve_step_rad);
-  for (const auto& r : RightingArmCurve(model, upright.flotation.plane, full.loading, heels,
-                                        warnings)) {
+  for (const auto& r :
+       RightingArmCurve(model, upright.flotation.plane, full.loading, heels, warnings)) {
     *wb->add_curve() = r;
   }
   bool fresh = false;
@@ -503,8 +502,8 @@ void DescribeWaterBallast(const HullModel& model, const MeasurementTrim& measure
   if (fresh) {
     const BallastedLoading centred =
         LoadBallast(bc, inputs, nullptr, rules.stability(), {true, false});
-    for (const auto& r : RightingArmCurve(model, upright.flotation.plane, centred.loading, heels,
-                                          warnings)) {
+    for (const auto& r :
+         RightingArmCurve(model, upright.flotation.plane, centred.loading, heels, warnings)) {
       *wb->add_centreline_curve() = r;
     }
   }
@@ -562,8 +561,8 @@ LppResult RunLpp(const orc::v1::Hull& hull, const std::string& hull_file, const 
   DescribeStability(model, measurement, light, sailing, inputs, options, rules, out, warnings);
   DescribeMovableBallast(model, measurement, sailing, inputs, options, rules, out, warnings);
   BuildVppTables(model, sailing, appendages, placed, options, rules, out);
-  DescribeWaterBallast(model, measurement, sailing, appendages, placed, inputs, options, rules,
-                       out, warnings);
+  DescribeWaterBallast(model, measurement, sailing, appendages, placed, inputs, options, rules, out,
+                       warnings);
   DescribeDimensions(model, measurement, sailing, out);
   return result;
 }

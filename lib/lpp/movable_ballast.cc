@@ -82,19 +82,21 @@ BallastedLoading LoadBallast(const BallastContext& c, const LppInputs& inputs,
       moved = {moved.x + m * x, moved.y + m * (-d * std::sin(a)),
                moved.z + m * (pivot - d * std::cos(a))};
     }
-    out.canted = std::make_unique<HullModel>(CantKeel(c.model->geometry(), a, pivot), c.mesh_samples);
+    out.canted =
+        std::make_unique<HullModel>(CantKeel(c.model->geometry(), a, pivot), c.mesh_samples);
     out.model = out.canted.get();
   }
-  if (out.water_kg > 0) out.water = {water.x / out.water_kg, water.y / out.water_kg, water.z / out.water_kg};
-  if (out.moved_kg > 0) out.moved = {moved.x / out.moved_kg, moved.y / out.moved_kg, moved.z / out.moved_kg};
+  if (out.water_kg > 0)
+    out.water = {water.x / out.water_kg, water.y / out.water_kg, water.z / out.water_kg};
+  if (out.moved_kg > 0)
+    out.moved = {moved.x / out.moved_kg, moved.y / out.moved_kg, moved.z / out.moved_kg};
   out.loading = sailing;
   out.loading.volume_m3 = mass / sailing.density_kgm3;
   out.loading.g = {moment.x / mass, moment.y / mass, moment.z / mass};
   return out;
 }
 
-std::vector<orc::v1::RightingArm> BallastedCurve(const BallastContext& c,
-                                                 const BallastedLoading& b,
+std::vector<orc::v1::RightingArm> BallastedCurve(const BallastContext& c, const BallastedLoading& b,
                                                  const std::vector<double>& heels,
                                                  std::vector<std::string>* warnings) {
   const Equilibrium upright =

@@ -50,10 +50,10 @@ struct BallastedLoading {
   Loading loading;
   const HullModel* model = nullptr;  // the context's, or canted below
   std::unique_ptr<HullModel> canted;
-  double water_kg = 0;               // the water aboard
-  hull::Point3 water;                // its centre (y: to port, windward)
-  double moved_kg = 0;               // what moved from the centreline (water, keel)
-  hull::Point3 moved;                // its centre at its place
+  double water_kg = 0;  // the water aboard
+  hull::Point3 water;   // its centre (y: to port, windward)
+  double moved_kg = 0;  // what moved from the centreline (water, keel)
+  hull::Point3 moved;   // its centre at its place
 };
 BallastedLoading LoadBallast(const BallastContext& context, const LppInputs& inputs,
                              const orc::v1::Appendage* keel, const orc::v1::StabilityRules& rules,

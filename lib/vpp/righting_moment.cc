@@ -12,8 +12,9 @@ namespace {
 
 using Curve = RightingMoment::Curve;
 
-const google::protobuf::RepeatedPtrField<orc::v1::RightingArm>& CurveField(
-    const orc::v1::Lpp& lpp, Curve which, std::string* field) {
+const google::protobuf::RepeatedPtrField<orc::v1::RightingArm>& CurveField(const orc::v1::Lpp& lpp,
+                                                                           Curve which,
+                                                                           std::string* field) {
   const orc::v1::Stability& s = lpp.stability();
   switch (which) {
     case Curve::kBallastToWindward:
@@ -79,8 +80,9 @@ RightingMoment::RightingMoment(const orc::v1::Lpp& lpp, Curve curve, const std::
     delta_ = SplineOf(lpp.stability().movable_ballast().keel_canted_curve(),
                       where + ": stability.movable_ballast.keel_canted_curve", &dry);
   }
-  const double lsm1 = water_ballast ? lpp.stability().water_ballast().sailing_trim().lengths().lsm1_m()
-                                    : lpp.sailing_trim().lengths().lsm1_m();
+  const double lsm1 = water_ballast
+                          ? lpp.stability().water_ballast().sailing_trim().lengths().lsm1_m()
+                          : lpp.sailing_trim().lengths().lsm1_m();
   const std::string lsm1_field =
       water_ballast ? "stability.water_ballast.sailing_trim" : "sailing_trim";
   if (!(lsm1 > 0))

@@ -38,8 +38,7 @@ std::vector<VppRun> RunsOf(const orc::v1::Boat& boat, const orc::v1::Lpp& lpp,
   }
   if (tanks) {
     const auto& wb = lpp.stability().water_ballast();
-    Require(wb.heel_table_size() > 0 && wb.curve_size() > 0, lpp_path,
-            "stability.water_ballast",
+    Require(wb.heel_table_size() > 0 && wb.curve_size() > 0, lpp_path, "stability.water_ballast",
             "the heavier sailing trim with the windward tank full (3.4.4), from lpp 1.1 or later");
     if (fresh) {
       Require(wb.centreline_curve_size() > 0, lpp_path, "stability.water_ballast.centreline_curve",
