@@ -259,6 +259,7 @@ HullCondition ConditionAt(const Context& ctx, const std::vector<Source>& sources
   c.heel_rad = row.plane().heel_rad();
   c.buoyancy_fraction = fraction;
   c.canoe_volume_m3 = mix([](const auto& h) { return h.canoe_volume_m3(); });
+  c.volume_m3 = mix([](const auto& h) { return h.volume_m3(); });
   c.lsm1_m = mix([](const auto& h) { return h.lengths().lsm1_m(); });
   c.rrlsm4_m = mix([](const auto& h) { return h.lengths().lsm4_m(); });
   c.rrlsm6_m = mix([](const auto& h) { return h.lengths().lsm6_m(); });
@@ -324,6 +325,7 @@ HydroParameters HydroParametersFrom(const orc::v1::Lpp& lpp, const orc::v1::Boat
                                     const orc::v1::RigAnalysis& rig, const HydroRun& run) {
   HydroParameters p;
   ApplyBoat(boat, rig, run, &p);
+  p.full_foiling = run.full_foiling;
   if (lpp.heel_table_size() == 0) {
     throw InputError("lpp.pb: heel_table: empty — expected the hull at the heel angles of the VPP");
   }

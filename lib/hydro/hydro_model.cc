@@ -18,6 +18,7 @@ namespace {
 constexpr double HullCondition::*kScalarFields[] = {&HullCondition::heel_rad,
                                                     &HullCondition::buoyancy_fraction,
                                                     &HullCondition::canoe_volume_m3,
+                                                    &HullCondition::volume_m3,
                                                     &HullCondition::lsm1_m,
                                                     &HullCondition::rrlsm4_m,
                                                     &HullCondition::rrlsm6_m,
@@ -324,13 +325,34 @@ HydroForces HydroModel::Evaluate(const HydroState& state) const {
   // Foils first: their lift sets the hull's buoyancy (eq 3.17).
   double side_force = state.side_force_n;
   if (!p_.foils.empty()) {
-    const FoilForces foil = FoilLoads(p_.foils, state.foil_cl, q, state.heel_rad, rules_.foils());
+    const double weight = p_.displacement_kg * units::kGravity;
+    const double cl_max = rules_.foils().cl_max();
+    double cl = std::min(state.foil_cl, cl_max);
+    if (p_.full_foiling) {
+      // Eq 3.19: the CL that carries the weight at this speed and heel;
+      // beyond CL max (below the take-off speed of eq 3.18 at this heel)
+      // the foils cannot, and the boat sails semi-foiling at CL max.
+      const double flying_cl = hydro::FlyingCl(p_.foils, weight, q, state.heel_rad);
+      f.flying = flying_cl <= cl_max;
+      cl = std::min(flying_cl, cl_max);
+    }
+    FoilForces foil = FoilLoads(p_.foils, cl, q, state.heel_rad, rules_.foils());
+    // Semi-foiling (3.5.2) the hull stays in the water: the lift is held to
+    // what leaves it the smallest volume of lpp's volume table, so that eq
+    // 3.17 always has its hull draft (the lift is linear in CL).
+    const double max_lift = (1 - p_.buoyancy_fraction.back()) * weight;
+    if (!f.flying && foil.vertical_force_n > max_lift) {
+      cl *= max_lift / foil.vertical_force_n;
+      foil = FoilLoads(p_.foils, cl, q, state.heel_rad, rules_.foils());
+    }
+    if (f.flying) foil.vertical_force_n = weight;  // eq 3.19 exactly, not to rounding
+    f.foil_cl = cl;
     f.foil_side_force_n = foil.side_force_n;
     f.foil_vertical_force_n = foil.vertical_force_n;
     f.foil_roll_moment_nm = foil.roll_moment_nm;
     f.induced_foils_n = foil.induced_drag_n;
-    const double weight = p_.displacement_kg * units::kGravity;
-    f.flying = foil.vertical_force_n >= weight;
+    // Eq 3.17: F_z_hydrostatic = W - F_z_foil, the hull at the volume that
+    // gives it.
     f.buoyancy_fraction =
         std::clamp(1 - foil.vertical_force_n / weight, p_.buoyancy_fraction.back(), 1.0);
     side_force -= foil.side_force_n;  // eq 3.15
@@ -339,6 +361,7 @@ HydroForces HydroModel::Evaluate(const HydroState& state) const {
 
   const Blend blend = BlendAt(state.heel_rad, f.buoyancy_fraction);
   HullCondition c = Scalars(blend);
+  f.hydrostatic_lift_n = f.flying ? 0.0 : rho_ * units::kGravity * c.volume_m3;
   // The cubic blend may dip a hair below zero where a quantity grows from
   // zero with heel.
   c.canoe_lateral_area_m2 = std::max(c.canoe_lateral_area_m2, 0.0);

@@ -65,7 +65,11 @@ struct HydroForces {
   double foil_vertical_force_n = 0;
   double foil_roll_moment_nm = 0;  // righting positive
   double buoyancy_fraction = 1;    // of the conditions used (3.5.2)
-  bool flying = false;             // the foils carry the whole weight (3.5.3)
+  // F_z_hydrostatic of eq 3.17: rho g times the immersed volume of the hull
+  // condition used (0 flying; 0 too where lpp gave no volumes).
+  double hydrostatic_lift_n = 0;
+  double foil_cl = 0;   // the lift coefficient the foils work at (eqs 3.16, 3.19)
+  bool flying = false;  // full foiling, the foils carry the whole weight (3.5.3)
 };
 
 // The parts of the rules data the hydro model and HydroParametersFrom read.

@@ -61,6 +61,7 @@ struct HullCondition {
   double buoyancy_fraction = 1;
 
   double canoe_volume_m3 = 0;  // Vol, canoe body volume (LVR, eqs 6.48, 6.50)
+  double volume_m3 = 0;        // immersed volume of hull and appendages (eq 3.17)
   double lsm1_m = 0;           // LSM1 = RRLSM1, sailing waterplane
   double rrlsm4_m = 0;         // RRLSM4 (Table 6.1)
   double rrlsm6_m = 0;         // RRLSM6
@@ -239,6 +240,9 @@ struct HydroParameters {
   std::vector<Appendage> appendages;
 
   double displacement_kg = 0;  // sailing trim (W of eqs 3.17-3.19)
+  // 3.5.3: the full-foiling run, the foils' CL fixed by eq 3.19 (else the
+  // semi-foiling one of 3.5.2, CL a control).
+  bool full_foiling = false;
   HullMaterial material = HullMaterial::kCored;
   InducedConfiguration configuration = InducedConfiguration::kConventional;
   bool keel_trim_tab = false;  // eqs 6.13-6.15

@@ -87,6 +87,11 @@ class BoatModel {
     return false;
   }
 
+  // Whether an equilibrium is in the regime the model describes (the
+  // full-foiling run of 3.5.3 flying): points out of it are not sailed by
+  // this run, which is no failure (another run sails them).
+  virtual bool InRegime(const Wind&, const Motion&, std::span<const double>) const { return true; }
+
   // Why an equilibrium the solver found is no sailing state (a stalled
   // keel, say), or "" when it is one.
   virtual std::string Unsailable(const Wind&, const Motion&, std::span<const double>) const {

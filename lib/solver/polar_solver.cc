@@ -52,12 +52,33 @@ class WindSolver {
   }
 
   orc::v1::WindPolar Solve() {
+    // The runs with a take-off speed (full foiling, 3.5.3) after the
+    // others, once one of those reaches it; checked again after the fine
+    // grid, where a faster angle may reach it.
     for (size_t c = 0; c < configs_.size(); ++c) {
-      for (size_t r = 0; r < configs_[c].runs.size(); ++r) Survey(c, r);
+      for (size_t r = 0; r < configs_[c].runs.size(); ++r) {
+        if (!Gated(c, r)) Survey(c, r);
+      }
+    }
+    std::vector<std::vector<bool>> open(configs_.size());
+    for (size_t c = 0; c < configs_.size(); ++c) {
+      for (size_t r = 0; r < configs_[c].runs.size(); ++r) {
+        open[c].push_back(!Gated(c, r) || TakenOff(c, r));
+        if (Gated(c, r) && open[c][r]) Survey(c, r);
+      }
     }
     for (size_t c = 0; c < configs_.size(); ++c) {
       for (const auto& [from, to] : CompetitiveIntervals(c)) {
-        for (size_t r = 0; r < configs_[c].runs.size(); ++r) Fine(c, r, from, to);
+        for (size_t r = 0; r < configs_[c].runs.size(); ++r) {
+          if (open[c][r]) Fine(c, r, from, to);
+        }
+      }
+    }
+    for (size_t c = 0; c < configs_.size(); ++c) {
+      for (size_t r = 0; r < configs_[c].runs.size(); ++r) {
+        if (open[c][r] || !TakenOff(c, r)) continue;
+        Survey(c, r);
+        for (const auto& [from, to] : CompetitiveIntervals(c)) Fine(c, r, from, to);
       }
     }
     orc::v1::WindPolar wind;
@@ -80,6 +101,23 @@ class WindSolver {
            o.equilibrium.status == EquilibriumStatus::kOverpowered;
   }
 
+  bool Gated(size_t c, size_t r) const { return configs_[c].runs[r].takeoff_speed_ms > 0; }
+
+  // Eq 3.18's rule (3.5.3): some run without a take-off speed reaches this
+  // run's at one solved angle.
+  bool TakenOff(size_t c, size_t r) const {
+    const double takeoff = configs_[c].runs[r].takeoff_speed_ms;
+    for (size_t o = 0; o < configs_.size(); ++o) {
+      for (size_t k = 0; k < configs_[o].runs.size(); ++k) {
+        if (Gated(o, k)) continue;
+        for (const auto& [key, opt] : solved_[o][k]) {
+          if (opt.ok() && opt.equilibrium.motion.speed_ms >= takeoff) return true;
+        }
+      }
+    }
+    return false;
+  }
+
   // One optimum, never throwing: a model that fails is a point not converged.
   Optimum SolvePoint(size_t c, size_t r, double twa, const Optimum* start) {
     const Run& run = configs_[c].runs[r];
@@ -87,6 +125,12 @@ class WindSolver {
     try {
       o = Optimize(*run.model, {{tws_, twa}, Objective::kSpeed, 0, 0}, BoundsOf(run), start,
                    options_.optimizer);
+      // Out of its regime (a full-foiling run that does not fly) the run
+      // does not sail here: no drive of its own.
+      if (o.ok() && !run.model->InRegime({tws_, twa}, o.equilibrium.motion, o.controls)) {
+        o.equilibrium.status = EquilibriumStatus::kNoDrive;
+        o.optimal = false;
+      }
     } catch (const std::exception& e) {
       o = Optimum();
       o.twa_rad = twa;
@@ -364,7 +408,10 @@ class WindSolver {
         }
         summary_.evaluations += o.evaluations;
         ++summary_.points;
-        if (!o.ok() || VmgOf(o, sign) < seed_vmg) o = *seed;  // the grid point is the better answer
+        const bool in_regime =
+            o.ok() && run.model->InRegime({tws_, o.twa_rad}, o.equilibrium.motion, o.controls);
+        // The grid point is the better answer.
+        if (!in_regime || VmgOf(o, sign) < seed_vmg) o = *seed;
         if (!winner || VmgOf(o, sign) > VmgOf(*winner, sign)) {
           winner = o;
           winner_config = int(c);

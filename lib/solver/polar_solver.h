@@ -17,6 +17,11 @@ struct Run {
   std::string name;  // "" for a boat with one run
   const BoatModel* model = nullptr;
   std::vector<ControlSpec> bounds;  // empty: the model's own
+  // Full foiling (3.5.3): when positive, the run is sailed at a wind speed
+  // only if a run without a take-off speed (semi-foiling) reaches this
+  // speed at one angle at least, of any configuration (eq 3.18); and only
+  // where its model is in its regime (BoatModel::InRegime).
+  double takeoff_speed_ms = 0;
 };
 
 // One sail configuration (7.2): the runs it is sailed in (best of runs at

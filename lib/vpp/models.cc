@@ -112,8 +112,12 @@ std::vector<solver::Configuration> VppModels::SolverConfigurations() const {
     cfg.twa_min_rad = set.limits().min_twa_rad();
     cfg.twa_max_rad = set.limits().max_twa_rad();
     cfg.non_spinnaker = set.non_spinnaker();
-    for (size_t r = 0; r < runs_.size(); ++r)
-      cfg.runs.push_back({runs_[r].name, yacht_[size_t(c)][r].get(), {}});
+    for (size_t r = 0; r < runs_.size(); ++r) {
+      // The full-foiling run flies at a wind speed only where the
+      // semi-foiling runs reach the take-off speed (3.5.3, eq 3.18).
+      const double takeoff = runs_[r].hydro.full_foiling ? hydro_[r]->takeoff_speed_ms() : 0.0;
+      cfg.runs.push_back({runs_[r].name, yacht_[size_t(c)][r].get(), {}, takeoff});
+    }
     out.push_back(std::move(cfg));
   }
   return out;

@@ -64,15 +64,21 @@ std::string PolarReport(const orc::v1::Polar& polar) {
         const std::string run = config.runs_size() > 1 && p.run() < config.runs_size()
                                     ? "  " + config.runs(p.run())
                                     : "";
+        // Foils (3.5): the lift coefficient they work at, and flying.
+        char foil[32] = "";
+        if (p.foil_cl() != 0 || p.flying()) {
+          std::snprintf(foil, sizeof(foil), "  CL %.3f%s", p.foil_cl(),
+                        p.flying() ? " flying" : "");
+        }
         Line(&out,
              "    %5.1f %6.3f %5.1f %5.1f %5.3f %5.3f %5.2f %5.1f %5.2f %7.0f %7.0f | %6.0f %6.0f "
              "%6.0f "
-             "%6.0f %6.0f %6.0f %6.0f %6.0f%s%s",
+             "%6.0f %6.0f %6.0f %6.0f %6.0f%s%s%s",
              Degrees(p.twa_rad()), MsToKnots(p.speed_ms()), Degrees(p.heel_rad()),
              Degrees(p.leeway_rad()), p.flat(), p.reef(), p.crew_arm_m(), Degrees(p.awa_rad()),
              MsToKnots(p.aws_ms()), p.thrust_n(), p.side_force_n(), d.viscous_hull_n(),
              d.viscous_appendages_n(), d.residuary_hull_n(), d.residuary_appendages_n(),
-             d.induced_n(), d.added_waves_n(), other, d.total_n(), run.c_str(),
+             d.induced_n(), d.added_waves_n(), other, d.total_n(), foil, run.c_str(),
              p.converged() ? "" : "  NOT CONVERGED");
       }
     }

@@ -26,7 +26,8 @@ YachtModel::YachtModel(const YachtParts& parts, const orc::v1::VppRules& rules,
     controls_[kReef].breakpoints = {1.0};
   }
   const hydro::HydroParameters& p = parts.hydro->parameters();
-  if (!p.foils.empty()) {
+  // Full foiling (3.5.3) the CL is fixed by eq 3.19: no control.
+  if (!p.foils.empty() && !p.full_foiling) {
     controls_.push_back({"foil_cl",
                          0.0,
                          parts.foil_cl_max,
@@ -53,6 +54,11 @@ YachtModel::YachtModel(const YachtParts& parts, const orc::v1::VppRules& rules,
   max_speed_ms_ = 3 * std::sqrt(units::kGravity * p.conditions.front().lsm1_m);
   heel_onset_rad_ = units::Radians(rules.spinnaker_heel_onset_deg());
   heel_drag_per_deg2_ = rules.spinnaker_heel_drag_per_deg2();
+  flying_windage_factor_ = rules.flying_hull_windage_factor();
+  if (!(flying_windage_factor_ >= 0)) {
+    throw InputError("rules data: vpp.flying_hull_windage_factor: " +
+                     FormatNumber(flying_windage_factor_) + " — expected zero or more (3.5.3)");
+  }
   if (!(weight_n_ > 0 && force_per_q_m2_ > 0 && force_arm_m_ > 0 && max_speed_ms_ > 0)) {
     throw InputError(
         name + ": displacement, LSM1 or righting moment not positive — expected a floating yacht");
@@ -71,6 +77,17 @@ YachtModel::State YachtModel::Compute(const solver::Wind& wind, const solver::Mo
   a.flat = u[kFlat];
   a.reef = u[kReef];
   s.aero = parts_.aero->Evaluate(a);
+  // Flying (3.5.3, decided by eq 3.19 at this speed and heel alone), the
+  // hull has emerged: its windage grows (vpp.flying_hull_windage_factor).
+  const hydro::HydroParameters& hp = parts_.hydro->parameters();
+  if (hp.full_foiling && flying_windage_factor_ > 0 &&
+      parts_.hydro->FlyingCl(motion.speed_ms, heel) <= parts_.foil_cl_max) {
+    const aero::WindageForces& hull = s.aero.windage[size_t(aero::WindageKind::kHull)];
+    s.flying_windage_n = flying_windage_factor_ * hull.thrust_n;
+    s.aero.thrust_n += s.flying_windage_n;
+    s.aero.heeling_force_n += flying_windage_factor_ * hull.heeling_force_n;
+    s.aero.heeling_moment_nm += flying_windage_factor_ * hull.heeling_moment_nm;
+  }
 
   hydro::HydroState h;
   h.speed_ms = motion.speed_ms;
@@ -111,10 +128,17 @@ solver::Residuals YachtModel::Evaluate(const solver::Wind& wind, const solver::M
 bool YachtModel::ControlDerivative(const solver::Wind&, const solver::Motion& motion,
                                    std::span<const double> u, size_t control,
                                    solver::Residuals* d) const {
-  if (control != kCrew || u.size() > kFoilCl) return false;
+  if (control != kCrew || u.size() > kFoilCl || parts_.hydro->parameters().full_foiling)
+    return false;
   const double heel = std::clamp(motion.heel_rad, 0.0, max_heel_rad_);
   *d = {0.0, -parts_.righting->Crew(heel, 1.0)};
   return true;
+}
+
+bool YachtModel::InRegime(const solver::Wind& wind, const solver::Motion& motion,
+                          std::span<const double> controls) const {
+  if (!parts_.hydro->parameters().full_foiling) return true;
+  return Compute(wind, motion, controls).hydro.flying;
 }
 
 std::string YachtModel::Unsailable(const solver::Wind& wind, const solver::Motion& motion,
@@ -144,7 +168,7 @@ void YachtModel::Describe(const solver::Wind& wind, const solver::Motion& motion
   p->set_side_force_n(s.aero.heeling_force_n);
   p->set_heeling_moment_nm(s.heeling_moment_nm);
   p->set_righting_moment_nm(s.righting_moment_nm);
-  p->set_foil_cl(u.size() > kFoilCl ? u[kFoilCl] : 0.0);
+  p->set_foil_cl(s.hydro.foil_cl);
   p->set_flying(s.hydro.flying);
   orc::v1::DragComponents* d = p->mutable_drag();
   d->set_viscous_hull_n(s.hydro.viscous_canoe_n);

@@ -66,6 +66,10 @@ class YachtModel : public solver::BoatModel {
                          solver::Residuals* d) const override;
   std::string Unsailable(const solver::Wind& wind, const solver::Motion& motion,
                          std::span<const double> controls) const override;
+  // The full-foiling run (3.5.3) is in its regime only flying: where the
+  // foils cannot carry the weight the boat is semi-foiling, another run.
+  bool InRegime(const solver::Wind& wind, const solver::Motion& motion,
+                std::span<const double> controls) const override;
 
   // Every force and moment at a state, for reports and tests.
   struct State {
@@ -75,6 +79,7 @@ class YachtModel : public solver::BoatModel {
     double drag_n = 0;              // FRW with the heel limit
     double heeling_moment_nm = 0;   // HM_total, eq 3.5
     double righting_moment_nm = 0;  // RM_total, eq 3.8, with the foils' roll moment
+    double flying_windage_n = 0;    // the emerged hull's windage flying (3.5.3), in the thrust
     solver::Residuals residuals;
   };
   State Compute(const solver::Wind& wind, const solver::Motion& motion,
@@ -95,6 +100,7 @@ class YachtModel : public solver::BoatModel {
   double max_leeway_rad_ = 0;
   double heel_onset_rad_ = 0;
   double heel_drag_per_deg2_ = 0;
+  double flying_windage_factor_ = 0;
 };
 
 }  // namespace orc::vpp

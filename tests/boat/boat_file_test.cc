@@ -92,7 +92,7 @@ TEST(BoatFile, EverySampleFleetBoatReads) {
     EXPECT_FALSE(loaded.boat.identity().name().empty());
     ++boats;
   }
-  EXPECT_EQ(boats, 8);
+  EXPECT_EQ(boats, 10);
 }
 
 TEST(BoatFile, DefaultsAreAppliedAndRecorded) {

@@ -203,10 +203,35 @@ TEST(HydroModel, FoilsLiftTheHull) {
   EXPECT_GT(semi.foil_vertical_force_n, 0);
   EXPECT_GT(semi.induced_foils_n, 0);
   EXPECT_LT(semi.viscous_canoe_n, none.viscous_canoe_n);  // less wetted hull
+  // Eq 3.17 at the reported state: foil lift plus the hull's buoyancy (rho
+  // g times the volume of the condition used) is the weight, to the
+  // volume table's interpolation (1e-9 of it: linear between rows).
+  const double weight = 9840 * 9.81;
+  EXPECT_NEAR(semi.foil_vertical_force_n + semi.hydrostatic_lift_n, weight, 1e-9 * weight);
+  EXPECT_NEAR(semi.foil_cl, 0.2, 1e-15);
+  // Semi-foiling the hull stays in the water: at CL 0.9 above the take-off
+  // speed the lift is held to what leaves the table's smallest volume, and
+  // eq 3.17 still holds.
   s.foil_cl = 0.9;
   s.speed_ms = 14.5;  // above the take-off speed
-  const HydroForces flying = m.Evaluate(s);
+  const HydroForces held = m.Evaluate(s);
+  EXPECT_FALSE(held.flying);
+  EXPECT_NEAR(held.buoyancy_fraction, 0.5, 1e-12);
+  EXPECT_LT(held.foil_cl, 0.9);
+  EXPECT_NEAR(held.foil_vertical_force_n + held.hydrostatic_lift_n, weight, 1e-9 * weight);
+
+  // Full foiling (3.5.3): the CL is eq 3.19's whatever the control, the
+  // hull is out of the water and drags nothing.
+  HydroParameters fp = testing::SysserLikeWithFoil();
+  fp.full_foiling = true;
+  const HydroModel ff(fp, AllRules());
+  s.foil_cl = 0.1;
+  const HydroForces flying = ff.Evaluate(s);
   EXPECT_TRUE(flying.flying);
+  EXPECT_NEAR(flying.foil_cl, ff.FlyingCl(s.speed_ms, s.heel_rad), 1e-15);
+  EXPECT_LT(flying.foil_cl, 0.9);
+  EXPECT_EQ(flying.foil_vertical_force_n, weight);
+  EXPECT_EQ(flying.hydrostatic_lift_n, 0);
   EXPECT_EQ(flying.viscous_canoe_n, 0);
   EXPECT_EQ(flying.residuary_canoe_n, 0);
   EXPECT_EQ(flying.added_waves_n, 0);
@@ -215,11 +240,18 @@ TEST(HydroModel, FoilsLiftTheHull) {
   // eq 3.18 inverted with CL 0.9 (3.5.3): the foil's 1.2 m^2 canted 20 deg
   // projects 1.2 cos 20 on the waterplane; 1e-12 m/s: the same arithmetic.
   const double a_xfoil = 1.2 * std::cos(units::Radians(20));
-  EXPECT_NEAR(m.takeoff_speed_ms(), std::sqrt(9840 * 9.81 / (0.5 * 1025 * 0.9 * a_xfoil)), 1e-12);
-  // At the flying CL the foils carry the weight exactly (eq 3.19).
-  s.foil_cl = m.FlyingCl(s.speed_ms, s.heel_rad);
-  EXPECT_LT(s.foil_cl, 0.9);
-  EXPECT_NEAR(m.Evaluate(s).foil_vertical_force_n, 9840 * 9.81, 1e-6);
+  EXPECT_NEAR(m.takeoff_speed_ms(), std::sqrt(weight / (0.5 * 1025 * 0.9 * a_xfoil)), 1e-12);
+  // Below the take-off speed the foils cannot carry the boat: semi-foiling
+  // at CL max, the hull in the water (at 0.6 of it they carry 0.36 of the
+  // weight; nearer take-off the lift is held as semi-foiling).
+  s.heel_rad = 0;
+  s.speed_ms = 0.6 * ff.takeoff_speed_ms();
+  const HydroForces low = ff.Evaluate(s);
+  EXPECT_FALSE(low.flying);
+  EXPECT_EQ(low.foil_cl, 0.9);
+  EXPECT_GT(low.viscous_canoe_n, 0);
+  s.speed_ms = 1.05 * ff.takeoff_speed_ms();
+  EXPECT_TRUE(ff.Evaluate(s).flying);
 }
 
 TEST(HydroModel, NeverNaN) {

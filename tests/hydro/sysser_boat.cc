@@ -35,6 +35,7 @@ HullCondition ConditionAt(double heel_deg, double fraction) {
   h.heel_rad = heel;
   h.buoyancy_fraction = fraction;
   h.canoe_volume_m3 = 9.183 * sink;
+  h.volume_m3 = 9840.0 / 1025 * fraction;  // the displacement (9840 kg) at this buoyancy
   h.lsm1_m = (9.45 + 0.15 * x * x) * std::pow(sink, 0.15);
   h.rrlsm4_m = (10.05 + 0.10 * x * x) * std::pow(sink, 0.15);
   h.rrlsm6_m = (9.70 + 0.12 * x * x) * std::pow(sink, 0.15);

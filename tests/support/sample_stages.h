@@ -19,7 +19,7 @@ struct SampleStages {
 const SampleStages& SampleBoatStages(const std::string& name);
 
 // The sample fleet's boat names.
-inline constexpr const char* kSampleBoats[] = {"cb11", "ck15", "cr10", "maxi20",
-                                               "rc12", "sb8",  "wb12", "fw11"};
+inline constexpr const char* kSampleBoats[] = {"cb11", "ck15", "cr10", "maxi20", "rc12",
+                                               "sb8",  "wb12", "fw11", "dss10"};
 
 }  // namespace orc::testing

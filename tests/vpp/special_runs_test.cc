@@ -8,6 +8,7 @@
 #include "lib/core/error.h"
 #include "lib/core/units.h"
 #include "lib/hydro/adapter.h"
+#include "lib/hydro/foils.h"
 #include "lib/rules/rules.h"
 #include "lib/solver/optimizer.h"
 #include "lib/vpp/models.h"
@@ -161,6 +162,148 @@ TEST(FreshWaterBallast, ToWindwardUpwindOnTheCentrelineDownwind) {
   ASSERT_NE(spinnaker, c);
   // 1e-5: the optimiser's relative tolerance on the speed.
   EXPECT_GE(RunSpeed(m, spinnaker, 0, 6, 150), (1 - 1e-5) * RunSpeed(m, spinnaker, 1, 6, 150));
+}
+
+// foil9's runs (3.5): semi-foiling with the foil's CL a control, and full
+// foiling with none (eq 3.19 fixes it); a DSS boat (dss10) has the
+// semi-foiling model only, in its one run.
+TEST(Foils, SemiAndFullFoilingRuns) {
+  const auto& f9 = SampleBoatStages("foil9");
+  const std::vector<VppRun> runs = RunsOf(f9.boat, f9.lpp, "lpp.pb");
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(runs[0].name, "semi-foiling");
+  EXPECT_EQ(runs[1].name, "full foiling");
+  EXPECT_FALSE(runs[0].hydro.full_foiling);
+  EXPECT_TRUE(runs[1].hydro.full_foiling);
+  const VppModels m(SpecialInputs(f9), SpecialRules(), {});
+  const size_t c = UpwindOf(f9);
+  EXPECT_EQ(m.model(c, 0).Controls().size(), 4u);
+  EXPECT_EQ(m.model(c, 0).Controls()[YachtModel::kFoilCl].upper, 0.9);
+  EXPECT_EQ(m.model(c, 1).Controls().size(), 3u);
+  const auto configs = m.SolverConfigurations();
+  EXPECT_EQ(configs[c].runs[0].takeoff_speed_ms, 0);
+  EXPECT_GT(configs[c].runs[1].takeoff_speed_ms, KnotsToMs(8));
+  EXPECT_LT(configs[c].runs[1].takeoff_speed_ms, KnotsToMs(14));
+
+  const auto& d = SampleBoatStages("dss10");
+  const std::vector<VppRun> dss = RunsOf(d.boat, d.lpp, "lpp.pb");
+  ASSERT_EQ(dss.size(), 1u);
+  const VppModels dm(SpecialInputs(d), SpecialRules(), {});
+  EXPECT_EQ(dm.model(UpwindOf(d), 0).Controls().size(), 4u);
+}
+
+// The DSS (eqs 3.9-3.15): a horizontal board to leeward lifts straight up
+// (normal_z 1 upright), its centre half way out along it; its lift rights
+// the boat (its roll moment enters RM_total, eq 3.8 with 3.5) and the
+// optimiser uses it more in a breeze than in light air, where its drag
+// costs more than its righting gains.
+TEST(Dss, ItsLiftRightsTheBoatAndIsUsedInABreeze) {
+  const auto& d = SampleBoatStages("dss10");
+  const hydro::HydroParameters p = hydro::HydroParametersFrom(d.lpp, d.boat, d.rig, {});
+  ASSERT_EQ(p.foils.size(), 1u);
+  EXPECT_NEAR(p.foils[0].normal_z, 1, 1e-3);
+  EXPECT_NEAR(p.foils[0].centre_y_m, 2.5, 0.05);
+  const VppModels m(SpecialInputs(d), SpecialRules(), {});
+  const size_t c = UpwindOf(d);
+  const YachtModel& y = m.model(c, 0);
+  const solver::Wind wind{KnotsToMs(16), Radians(45)};
+  const solver::Motion motion{KnotsToMs(7), Radians(15)};
+  const YachtModel::State off = y.Compute(wind, motion, std::vector<double>{1, 1, 1, 0});
+  const YachtModel::State on = y.Compute(wind, motion, std::vector<double>{1, 1, 1, 0.5});
+  EXPECT_GT(on.hydro.foil_roll_moment_nm, 0);
+  EXPECT_NEAR(on.righting_moment_nm - off.righting_moment_nm,
+              on.hydro.foil_roll_moment_nm - off.hydro.foil_roll_moment_nm,
+              1e-9 * on.righting_moment_nm);
+  EXPECT_GT(on.hydro.induced_foils_n, 0);
+  // Eq 3.15: the hull and keel carry the aero side force less the foil's;
+  // heeled 15 deg the board's lift tilts to leeward with the boat, which
+  // the keel must then carry too (eqs 3.10-3.11 with the normal rotated by
+  // the heel; 1e-9: the same arithmetic).
+  const double h = Radians(15), ny = p.foils[0].normal_y, nz = p.foils[0].normal_z;
+  EXPECT_LT(on.hydro.foil_side_force_n, 0);
+  EXPECT_NEAR(on.hydro.foil_side_force_n / on.hydro.foil_vertical_force_n,
+              -(ny * std::cos(h) + nz * std::sin(h)) / (-ny * std::sin(h) + nz * std::cos(h)),
+              1e-9);
+  auto best_cl = [&](double tws_kt) {
+    solver::Optimum o;
+    for (double tws = 4; tws <= tws_kt + 1e-9; tws += 2) {
+      const solver::Optimum start = o;
+      o = solver::MaximizeSpeed(y, {KnotsToMs(tws), Radians(45)}, start.ok() ? &start : nullptr);
+    }
+    EXPECT_TRUE(o.ok()) << tws_kt;
+    return o.controls[YachtModel::kFoilCl];
+  };
+  EXPECT_GT(best_cl(16), best_cl(4) + 0.3);
+}
+
+// foil9's polar: every full-foiling point flies (CL of eq 3.19, at least
+// the take-off speed, no canoe-body drag, the foils' roll moment alone
+// righting the boat); the boat flies at a wind speed only where a
+// semi-foiling point reaches the take-off speed (3.5.3), and it does fly
+// in a breeze; eq 3.17 holds at every semi-foiling point re-evaluated.
+TEST(Foils, FlyingOnlyAboveTheTakeoffSpeedWithTheVerticalEquilibrium) {
+  const auto& f9 = SampleBoatStages("foil9");
+  const VppModels m(SpecialInputs(f9), SpecialRules(), {});
+  const VppSolveResult r = RunVppSolve({}, SpecialInputs(f9), SpecialRules());
+  const double takeoff = m.SolverConfigurations()[0].runs[1].takeoff_speed_ms;
+  const double weight = f9.lpp.sailing_trim().displacement_kg() * units::kGravity;
+  const double rho = SpecialRules().hydro().viscous().water_density_kgm3();
+  const std::vector<hydro::FoilGeometry> foils =
+      hydro::HydroParametersFrom(f9.lpp, f9.boat, f9.rig, {}).foils;
+  int flying_winds = 0, semi_points = 0;
+  for (const auto& w : r.polar.winds()) {
+    bool flies = false, reaches = false;
+    for (const auto& cp : w.configurations()) {
+      const YachtModel& full = m.model(size_t(cp.configuration()), 1);
+      const YachtModel& semi = m.model(size_t(cp.configuration()), 0);
+      for (const auto& p : cp.points()) {
+        if (!p.converged()) continue;
+        const solver::Wind wind{w.tws_ms(), p.twa_rad()};
+        const solver::Motion motion{p.speed_ms(), p.heel_rad()};
+        const std::vector<double> u = m.ControlsOf(size_t(cp.configuration()), p);
+        if (p.run() == 1) {
+          flies = true;
+          EXPECT_TRUE(p.flying());
+          EXPECT_GE(p.speed_ms(), takeoff);
+          EXPECT_EQ(p.drag().viscous_hull_n(), 0);
+          EXPECT_EQ(p.drag().residuary_hull_n(), 0);
+          EXPECT_EQ(p.drag().added_waves_n(), 0);
+          const YachtModel::State s = full.Compute(wind, motion, u);
+          // Eq 3.19 at the reported speed and heel.
+          const double q = 0.5 * rho * p.speed_ms() * p.speed_ms();
+          EXPECT_NEAR(p.foil_cl(), hydro::FlyingCl(foils, weight, q, p.heel_rad()), 1e-12);
+          EXPECT_LE(p.foil_cl(), 0.9);
+          EXPECT_EQ(s.hydro.foil_vertical_force_n, weight);
+          EXPECT_NEAR(s.righting_moment_nm, s.hydro.foil_roll_moment_nm, 1e-9 * weight);
+          // The emerged hull's windage (vpp.flying_hull_windage_factor 1):
+          // once more the hull's own.
+          const double hull = s.aero.windage[size_t(aero::WindageKind::kHull)].thrust_n;
+          EXPECT_NE(s.flying_windage_n, 0);
+          EXPECT_NEAR(s.flying_windage_n, hull, 1e-9 * std::fabs(hull));
+        } else {
+          EXPECT_FALSE(p.flying());
+          reaches |= p.speed_ms() >= takeoff;
+          const YachtModel::State s = semi.Compute(wind, motion, u);
+          // Eq 3.17 re-evaluated: to the volume table's interpolation.
+          EXPECT_NEAR(s.hydro.foil_vertical_force_n + s.hydro.hydrostatic_lift_n, weight,
+                      1e-6 * weight)
+              << units::MsToKnots(w.tws_ms()) << " TWA " << units::Degrees(p.twa_rad());
+          ++semi_points;
+        }
+      }
+    }
+    if (flies) {
+      ++flying_winds;
+      EXPECT_TRUE(reaches) << "flies at " << units::MsToKnots(w.tws_ms())
+                           << " without semi-foiling to the take-off speed";
+    }
+  }
+  EXPECT_GT(semi_points, 100);
+  EXPECT_GE(flying_winds, 3);
+  // Light air: no flying.
+  for (const auto& cp : r.polar.winds(2).configurations()) {
+    for (const auto& p : cp.points()) EXPECT_EQ(p.run(), 0);
+  }
 }
 
 }  // namespace
