@@ -55,7 +55,8 @@ VppModels::VppModels(const VppSolveInputs& in, const orc::v1::Rules& rules,
   for (const VppRun& run : runs_) {
     hydro_.push_back(std::make_unique<hydro::HydroModel>(
         hydro::HydroParametersFrom(lpp_, *in.boat, rig_, run.hydro), rules));
-    righting_.push_back(std::make_unique<RightingMoment>(lpp_, run.curve, in.lpp_path));
+    righting_.push_back(
+        std::make_unique<RightingMoment>(lpp_, run.curve, in.lpp_path, run.hydro.water_ballast));
   }
 
   // Flat_8 (5.1.3): the flat of the jib upwind at 8 kt and 52 degrees, in
@@ -111,8 +112,12 @@ std::vector<solver::Configuration> VppModels::SolverConfigurations() const {
     cfg.twa_min_rad = set.limits().min_twa_rad();
     cfg.twa_max_rad = set.limits().max_twa_rad();
     cfg.non_spinnaker = set.non_spinnaker();
-    for (size_t r = 0; r < runs_.size(); ++r)
-      cfg.runs.push_back({runs_[r].name, yacht_[size_t(c)][r].get(), {}});
+    for (size_t r = 0; r < runs_.size(); ++r) {
+      // The full-foiling run flies at a wind speed only where the
+      // semi-foiling runs reach the take-off speed (3.5.3, eq 3.18).
+      const double takeoff = runs_[r].hydro.full_foiling ? hydro_[r]->takeoff_speed_ms() : 0.0;
+      cfg.runs.push_back({runs_[r].name, yacht_[size_t(c)][r].get(), {}, takeoff});
+    }
     out.push_back(std::move(cfg));
   }
   return out;

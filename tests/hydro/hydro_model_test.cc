@@ -70,7 +70,8 @@ TEST(HydroModel, CanoeFrictionAtAConditionByHand) {
   // heel exactly: at 15 deg, 25.1 + 1.6 (15/40)^2 = 25.325 m^2 and 9.45 +
   // 0.15 (15/40)^2 = 9.47109375 m.
   s.heel_rad = units::Radians(15);
-  const double re15 = 0.85 * 3.0 * 9.47109375 / vr.kinematic_viscosity_m2s();
+  const double re15 =
+      0.85 * 3.0 * (9.45 + 0.15 * std::pow(15.0 / 40, 2)) / vr.kinematic_viscosity_m2s();
   const double cf15 = 0.066 / std::pow(std::log10(re15) - 2.03, 2);
   EXPECT_NEAR(m.Evaluate(s).viscous_canoe_n, q * 25.325 * cf15 * 1.05, 1e-9);
 }
@@ -113,7 +114,9 @@ TEST(HydroModel, MaterialLengthFactorUpwindOnly) {
 }
 
 TEST(HydroModel, CanoeResiduaryBlendsSurfacesAndNetwork) {
-  const HydroModel m(testing::SysserLike(), AllRules());
+  orc::v1::Rules rules = AllRules();
+  rules.mutable_hydro()->mutable_rr_network()->set_network_share(0.5);  // the text's 50:50
+  const HydroModel m(testing::SysserLike(), rules);
   HydroState s = Upwind();
   s.upwind = false;
   const HydroForces f = m.Evaluate(s);
@@ -123,6 +126,11 @@ TEST(HydroModel, CanoeResiduaryBlendsSurfacesAndNetwork) {
   const HydroForces fast = m.Evaluate(s);
   EXPECT_EQ(fast.network_share, 0.0);
   EXPECT_DOUBLE_EQ(fast.residuary_canoe_n, fast.residuary_surfaces_n);
+  // The rules file's stand-in share 0: the surfaces alone at every speed.
+  s = Upwind();
+  s.upwind = false;
+  const HydroForces standin = HydroModel(testing::SysserLike(), AllRules()).Evaluate(s);
+  EXPECT_DOUBLE_EQ(standin.residuary_canoe_n, standin.residuary_surfaces_n);
 }
 
 // The drag curve rises with speed at every heel, so the solver's drive
@@ -203,10 +211,35 @@ TEST(HydroModel, FoilsLiftTheHull) {
   EXPECT_GT(semi.foil_vertical_force_n, 0);
   EXPECT_GT(semi.induced_foils_n, 0);
   EXPECT_LT(semi.viscous_canoe_n, none.viscous_canoe_n);  // less wetted hull
+  // Eq 3.17 at the reported state: foil lift plus the hull's buoyancy (rho
+  // g times the volume of the condition used) is the weight, to the
+  // volume table's interpolation (1e-9 of it: linear between rows).
+  const double weight = 9840 * 9.81;
+  EXPECT_NEAR(semi.foil_vertical_force_n + semi.hydrostatic_lift_n, weight, 1e-9 * weight);
+  EXPECT_NEAR(semi.foil_cl, 0.2, 1e-15);
+  // Semi-foiling the hull stays in the water: at CL 0.9 above the take-off
+  // speed the lift is held to what leaves the table's smallest volume, and
+  // eq 3.17 still holds.
   s.foil_cl = 0.9;
   s.speed_ms = 14.5;  // above the take-off speed
-  const HydroForces flying = m.Evaluate(s);
+  const HydroForces held = m.Evaluate(s);
+  EXPECT_FALSE(held.flying);
+  EXPECT_NEAR(held.buoyancy_fraction, 0.5, 1e-12);
+  EXPECT_LT(held.foil_cl, 0.9);
+  EXPECT_NEAR(held.foil_vertical_force_n + held.hydrostatic_lift_n, weight, 1e-9 * weight);
+
+  // Full foiling (3.5.3): the CL is eq 3.19's whatever the control, the
+  // hull is out of the water and drags nothing.
+  HydroParameters fp = testing::SysserLikeWithFoil();
+  fp.full_foiling = true;
+  const HydroModel ff(fp, AllRules());
+  s.foil_cl = 0.1;
+  const HydroForces flying = ff.Evaluate(s);
   EXPECT_TRUE(flying.flying);
+  EXPECT_NEAR(flying.foil_cl, ff.FlyingCl(s.speed_ms, s.heel_rad), 1e-15);
+  EXPECT_LT(flying.foil_cl, 0.9);
+  EXPECT_EQ(flying.foil_vertical_force_n, weight);
+  EXPECT_EQ(flying.hydrostatic_lift_n, 0);
   EXPECT_EQ(flying.viscous_canoe_n, 0);
   EXPECT_EQ(flying.residuary_canoe_n, 0);
   EXPECT_EQ(flying.added_waves_n, 0);
@@ -215,11 +248,18 @@ TEST(HydroModel, FoilsLiftTheHull) {
   // eq 3.18 inverted with CL 0.9 (3.5.3): the foil's 1.2 m^2 canted 20 deg
   // projects 1.2 cos 20 on the waterplane; 1e-12 m/s: the same arithmetic.
   const double a_xfoil = 1.2 * std::cos(units::Radians(20));
-  EXPECT_NEAR(m.takeoff_speed_ms(), std::sqrt(9840 * 9.81 / (0.5 * 1025 * 0.9 * a_xfoil)), 1e-12);
-  // At the flying CL the foils carry the weight exactly (eq 3.19).
-  s.foil_cl = m.FlyingCl(s.speed_ms, s.heel_rad);
-  EXPECT_LT(s.foil_cl, 0.9);
-  EXPECT_NEAR(m.Evaluate(s).foil_vertical_force_n, 9840 * 9.81, 1e-6);
+  EXPECT_NEAR(m.takeoff_speed_ms(), std::sqrt(weight / (0.5 * 1025 * 0.9 * a_xfoil)), 1e-12);
+  // Below the take-off speed the foils cannot carry the boat: semi-foiling
+  // at CL max, the hull in the water (at 0.6 of it they carry 0.36 of the
+  // weight; nearer take-off the lift is held as semi-foiling).
+  s.heel_rad = 0;
+  s.speed_ms = 0.6 * ff.takeoff_speed_ms();
+  const HydroForces low = ff.Evaluate(s);
+  EXPECT_FALSE(low.flying);
+  EXPECT_EQ(low.foil_cl, 0.9);
+  EXPECT_GT(low.viscous_canoe_n, 0);
+  s.speed_ms = 1.05 * ff.takeoff_speed_ms();
+  EXPECT_TRUE(ff.Evaluate(s).flying);
 }
 
 TEST(HydroModel, NeverNaN) {
