@@ -70,7 +70,8 @@ TEST(HydroModel, CanoeFrictionAtAConditionByHand) {
   // heel exactly: at 15 deg, 25.1 + 1.6 (15/40)^2 = 25.325 m^2 and 9.45 +
   // 0.15 (15/40)^2 = 9.47109375 m.
   s.heel_rad = units::Radians(15);
-  const double re15 = 0.85 * 3.0 * 9.47109375 / vr.kinematic_viscosity_m2s();
+  const double re15 =
+      0.85 * 3.0 * (9.45 + 0.15 * std::pow(15.0 / 40, 2)) / vr.kinematic_viscosity_m2s();
   const double cf15 = 0.066 / std::pow(std::log10(re15) - 2.03, 2);
   EXPECT_NEAR(m.Evaluate(s).viscous_canoe_n, q * 25.325 * cf15 * 1.05, 1e-9);
 }
@@ -113,7 +114,9 @@ TEST(HydroModel, MaterialLengthFactorUpwindOnly) {
 }
 
 TEST(HydroModel, CanoeResiduaryBlendsSurfacesAndNetwork) {
-  const HydroModel m(testing::SysserLike(), AllRules());
+  orc::v1::Rules rules = AllRules();
+  rules.mutable_hydro()->mutable_rr_network()->set_network_share(0.5);  // the text's 50:50
+  const HydroModel m(testing::SysserLike(), rules);
   HydroState s = Upwind();
   s.upwind = false;
   const HydroForces f = m.Evaluate(s);
@@ -123,6 +126,11 @@ TEST(HydroModel, CanoeResiduaryBlendsSurfacesAndNetwork) {
   const HydroForces fast = m.Evaluate(s);
   EXPECT_EQ(fast.network_share, 0.0);
   EXPECT_DOUBLE_EQ(fast.residuary_canoe_n, fast.residuary_surfaces_n);
+  // The rules file's stand-in share 0: the surfaces alone at every speed.
+  s = Upwind();
+  s.upwind = false;
+  const HydroForces standin = HydroModel(testing::SysserLike(), AllRules()).Evaluate(s);
+  EXPECT_DOUBLE_EQ(standin.residuary_canoe_n, standin.residuary_surfaces_n);
 }
 
 // The drag curve rises with speed at every heel, so the solver's drive
