@@ -34,7 +34,8 @@ TEST(RulesRead, ChangesWithItsPartsAlone) {
   EXPECT_EQ(PartsSha256(edited, parts), before);
   // In a part: one number of the LPP's, one of the girths.
   orc::v1::Rules lpp = Defaults();
-  lpp.mutable_lpp()->mutable_trim()->set_crew_coefficient(lpp.lpp().trim().crew_coefficient() + 0.1);
+  lpp.mutable_lpp()->mutable_trim()->set_crew_coefficient(lpp.lpp().trim().crew_coefficient() +
+                                                          0.1);
   EXPECT_NE(PartsSha256(lpp, parts), before);
   orc::v1::Rules girths = Defaults();
   girths.mutable_rig()->mutable_mainsail()->mutable_default_girths()->set_mhw(
