@@ -262,8 +262,9 @@ Equilibrium SolveEquilibrium(const BoatModel& model, const Wind& wind,
   Motion m;
   if (!Newton(p, guess, &m)) {
     m = Bracketed(p);
+    // No drive at any speed of the scan: nothing for Newton to polish.
     Motion polished;
-    if (Newton(p, m, &polished)) m = polished;
+    if (m.speed_ms > options.min_speed_ms && Newton(p, m, &polished)) m = polished;
   }
   if (m.heel_rad >= 0 && m.speed_ms > options.min_speed_ms) {
     const Motion larger = LargestNearby(p, m);

@@ -226,9 +226,82 @@ bool LooksUpright(const SqpResult& r) {
          r.c.size() == 2 && r.c(1) < 0;
 }
 
+// The control of `o` that sits on a breakpoint of `bounds` (within a
+// thousandth of its range), or -1; its breakpoint in *at.
+long AtBreakpoint(const Optimum& o, std::span<const ControlSpec> bounds, double* at) {
+  for (size_t i = 0; i < bounds.size() && i < o.controls.size(); ++i) {
+    const ControlSpec& c = bounds[i];
+    for (double bp : c.breakpoints) {
+      if (bp > c.lower && bp < c.upper &&
+          std::fabs(o.controls[i] - bp) <= 1e-3 * (c.upper - c.lower)) {
+        *at = bp;
+        return long(i);
+      }
+    }
+  }
+  return -1;
+}
+
+// Whether `side` narrows `bounds` to one side of one of their breakpoints.
+bool IsSideOf(std::span<const ControlSpec> side, std::span<const ControlSpec> bounds) {
+  if (side.size() != bounds.size()) return false;
+  int narrowed = 0;
+  for (size_t i = 0; i < bounds.size(); ++i) {
+    const ControlSpec& s = side[i];
+    const ControlSpec& b = bounds[i];
+    if (s.lower == b.lower && s.upper == b.upper) continue;
+    const bool at_bp = std::find(b.breakpoints.begin(), b.breakpoints.end(),
+                                 s.lower == b.lower ? s.upper : s.lower) != b.breakpoints.end();
+    if (!at_bp || (s.lower != b.lower && s.upper != b.upper)) return false;
+    ++narrowed;
+  }
+  return narrowed == 1;
+}
+
+Optimum OptimizeOnce(const BoatModel& model, const Request& request,
+                     std::span<const ControlSpec> bounds, const Optimum* start,
+                     const OptimizerOptions& options, Mode mode, bool* upright_hint);
+
+// The neighbour was solved on one side of a breakpoint: that side first, a
+// smooth problem. Its optimum inside the side is the answer; on the
+// breakpoint, the other side is solved from it too and the better taken.
+// Empty where the side did not converge (the whole problem is solved then).
+std::optional<Optimum> OptimizeSideFirst(const BoatModel& model, const Request& request,
+                                         std::span<const ControlSpec> bounds, const Optimum& start,
+                                         const OptimizerOptions& options, Mode mode,
+                                         bool* upright_hint) {
+  Optimum from = start;
+  from.side.clear();
+  Optimum o = OptimizeOnce(model, request, start.side, &from, options, mode, upright_hint);
+  o.side = start.side;
+  if (!o.optimal) return std::nullopt;
+  double bp = 0;
+  const long i = AtBreakpoint(o, bounds, &bp);
+  if (i < 0) return o;
+  std::vector<ControlSpec> other(bounds.begin(), bounds.end());
+  (start.side[size_t(i)].upper == bp ? other[size_t(i)].lower : other[size_t(i)].upper) = bp;
+  Optimum across = o;
+  across.side.clear();
+  across.warm.hessian.resize(0, 0);  // the variable's scale changes
+  bool hint = false;
+  Optimum p = OptimizeOnce(model, request, other, &across, options, mode, &hint);
+  p.side = other;
+  Optimum out = Better(request, o, p);
+  out.evaluations = o.evaluations + p.evaluations;
+  out.sqp_runs = o.sqp_runs + p.sqp_runs;
+  return out;
+}
+
 Optimum OptimizeOnce(const BoatModel& model, const Request& request,
                      std::span<const ControlSpec> bounds, const Optimum* start,
                      const OptimizerOptions& options, Mode mode, bool* upright_hint) {
+  if (start && start->ok() && (start->upright == (mode == Mode::kUpright)) &&
+      IsSideOf(start->side, bounds)) {
+    if (std::optional<Optimum> o =
+            OptimizeSideFirst(model, request, bounds, *start, options, mode, upright_hint)) {
+      return *o;
+    }
+  }
   const Layout layout = MakeLayout(model, request, bounds, options, mode);
   Problem problem(model, request, layout);
   const SqpProblem sqp = problem.Sqp();
@@ -334,8 +407,11 @@ Optimum OptimizeOnce(const BoatModel& model, const Request& request,
           (side == 0 ? narrow[i].upper : narrow[i].lower) = bp;
           Optimum from = here;
           from.warm.hessian.resize(0, 0);  // the variable's scale changes
+          from.side.clear();
           bool hint = false;
-          consider(OptimizeOnce(model, request, narrow, &from, options, mode, &hint));
+          Optimum o = OptimizeOnce(model, request, narrow, &from, options, mode, &hint);
+          o.side = narrow;
+          consider(o);
         }
         break;
       }

@@ -40,6 +40,10 @@ struct Optimum {
   int evaluations = 0;     // boat-model evaluations, in all
   int sqp_runs = 0;        // SQP solves it took (cold starts, breakpoint branches)
   SqpStart warm;           // the solution as a start for a neighbouring problem
+  // The control bounds it was solved on where they were narrowed to one
+  // side of a breakpoint (ControlSpec::breakpoints); empty: the request's.
+  // A neighbour starting from it solves that side first.
+  std::vector<ControlSpec> side;
   bool ok() const { return equilibrium.ok(); }
 };
 

@@ -68,17 +68,16 @@ class WindSolver {
       }
     }
     for (size_t c = 0; c < configs_.size(); ++c) {
-      for (const auto& [from, to] : CompetitiveIntervals(c)) {
-        for (size_t r = 0; r < configs_[c].runs.size(); ++r) {
-          if (open[c][r]) Fine(c, r, from, to);
-        }
+      for (size_t r = 0; r < configs_[c].runs.size(); ++r) {
+        if (!open[c][r]) continue;
+        for (const auto& [from, to] : CompetitiveIntervals(c, r)) Fine(c, r, from, to);
       }
     }
     for (size_t c = 0; c < configs_.size(); ++c) {
       for (size_t r = 0; r < configs_[c].runs.size(); ++r) {
         if (open[c][r] || !TakenOff(c, r)) continue;
         Survey(c, r);
-        for (const auto& [from, to] : CompetitiveIntervals(c)) Fine(c, r, from, to);
+        for (const auto& [from, to] : CompetitiveIntervals(c, r)) Fine(c, r, from, to);
       }
     }
     orc::v1::WindPolar wind;
@@ -262,24 +261,34 @@ class WindSolver {
     return best;
   }
 
+  // The survey's speed of one run at an angle (0 if it does not sail there).
+  double RunSpeed(size_t c, size_t r, long key) const {
+    auto it = solved_[c][r].find(key);
+    return it != solved_[c][r].end() && it->second.ok() ? it->second.equilibrium.motion.speed_ms
+                                                        : 0.0;
+  }
+
   // Angle intervals of the survey where the configuration is within the
-  // margin of the fastest (of all, or of the non-spinnaker set), widened by
-  // one survey step on each side.
-  std::vector<std::pair<double, double>> CompetitiveIntervals(size_t c) const {
+  // margin of the fastest (of all, or of the non-spinnaker set) and, of a
+  // configuration with several runs, the run within the margin of the
+  // configuration's fastest run; widened by one survey step on each side.
+  std::vector<std::pair<double, double>> CompetitiveIntervals(size_t c, size_t r) const {
     const Configuration& cfg = configs_[c];
     const std::vector<double> angles = CoarseAngles(cfg);
+    const double keep = 1 - options_.competitive_margin;
     std::vector<bool> competitive(angles.size(), false);
     for (size_t i = 0; i < angles.size(); ++i) {
       const long key = Key(angles[i]);
       const double own = BestOfRuns(c, key);
       if (!(own > 0)) continue;
+      if (cfg.runs.size() > 1 && !(RunSpeed(c, r, key) >= (1 - options_.run_margin) * own))
+        continue;
       double best_all = 0, best_set = 0;
       for (size_t o = 0; o < configs_.size(); ++o) {
         const double v = BestOfRuns(o, key);
         best_all = std::max(best_all, v);
         if (configs_[o].non_spinnaker) best_set = std::max(best_set, v);
       }
-      const double keep = 1 - options_.competitive_margin;
       competitive[i] = own >= keep * best_all || (cfg.non_spinnaker && own >= keep * best_set);
     }
     std::vector<std::pair<double, double>> out;
@@ -486,7 +495,8 @@ PolarOptions::PolarOptions()
       run_min_rad(Radians(120)),
       run_max_rad(Radians(180)),
       coarse_step_rad(Radians(10)),
-      competitive_margin(0.05) {
+      competitive_margin(0.05),
+      run_margin(0.02) {
   for (int kt = 2; kt <= 24; kt += 2) tws_ms.push_back(units::KnotsToMs(kt));
   for (double deg : {52.0, 60.0, 75.0, 90.0, 110.0, 120.0, 135.0, 150.0, 165.0, 180.0}) {
     fixed_twa_rad.push_back(Radians(deg));
@@ -519,6 +529,9 @@ bool PolarOptions::IsValid(std::string* why) const {
   }
   if (problem.empty() && !(competitive_margin >= 0 && competitive_margin < 1)) {
     problem = "competitive_margin must be in [0, 1)";
+  }
+  if (problem.empty() && !(run_margin >= 0 && run_margin < 1)) {
+    problem = "run_margin must be in [0, 1)";
   }
   if (problem.empty() && !optimizer.IsValid(&problem)) problem = "optimizer: " + problem;
   if (why) *why = problem;

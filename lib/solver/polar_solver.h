@@ -53,6 +53,10 @@ struct PolarOptions {
   // a configuration counts as competitive there.
   double coarse_step_rad = 0;
   double competitive_margin = 0;
+  // Of a configuration with several runs (3.4), a run is solved finely only
+  // where on the survey it is within this margin of the configuration's
+  // fastest run (the runs' speeds differ smoothly with the angle).
+  double run_margin = 0;
   OptimizerOptions optimizer;
 
   PolarOptions();  // the defaults above, in SI

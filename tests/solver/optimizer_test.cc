@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "lib/core/solve1d.h"
 #include "tests/solver/toy_boat.h"
@@ -155,6 +156,64 @@ TEST(Optimizer, BeatAndRunVmgWithTheAngleFree) {
     EXPECT_NEAR(o.equilibrium.motion.speed_ms * std::cos(o.twa_rad), beat, 1e-7 * beat);
     EXPECT_NEAR(o.twa_rad, beat_twa, 1e-3);
   }
+}
+
+// A toy whose heel costs drag (as HeelingBoat, upright best), so that in a
+// breeze the best flat lies inside its range, with a breakpoint of flat.
+class KinkedBoat : public ToyBoat {
+ public:
+  double penalty = 1.5;
+  Residuals Evaluate(const Wind& wind, const Motion& m, std::span<const double> u) const override {
+    Residuals out = ToyBoat::Evaluate(wind, m, u);
+    out.drive_n -= b * m.speed_ms * m.speed_ms * penalty * m.heel_rad * m.heel_rad;
+    return out;
+  }
+};
+
+// The fastest equilibrium over a fine grid of flat, the crew to windward.
+double BestByGrid(const BoatModel& boat, const Wind& wind) {
+  double best = 0;
+  for (double flat = 0.3; flat <= 1.0 + 1e-12; flat += 1e-3) {
+    const Equilibrium e = SolveEquilibrium(boat, wind, std::vector<double>{flat, 1.0}, {2, 0.3});
+    if (e.ok()) best = std::max(best, e.motion.speed_ms);
+  }
+  return best;
+}
+
+// A neighbour solved on one side of a breakpoint (Optimum::side) starts the
+// next problem on that side: the optimum is the same as from cold (to 1e-6
+// relative, the optimiser's tolerance on speed) whether it lies on that
+// side, on the other or on the breakpoint, and cheaper where it stays on
+// the side. The cold optimum is checked against a grid of flat (to 1e-5:
+// the grid's step of 1e-3 in flat, at a smooth maximum).
+TEST(Optimizer, ANeighboursSideOfABreakpointIsSolvedFirst) {
+  KinkedBoat boat;
+  boat.SetKink(0.7, 0.2);
+  const double twa = 0.8;
+  std::set<int> where;  // -1 below the breakpoint, 0 on it, 1 above
+  for (double tws : {4.0, 5.0, 5.5, 6.0, 7.0, 8.0, 10.0, 12.0}) {
+    const Optimum cold = MaximizeSpeed(boat, {tws, twa});
+    ASSERT_TRUE(cold.ok()) << tws;
+    const double best = cold.equilibrium.motion.speed_ms;
+    EXPECT_GE(best, BestByGrid(boat, {tws, twa}) * (1 - 1e-5)) << tws;
+    const double flat = cold.controls[0];
+    where.insert(std::fabs(flat - 0.7) < 1e-4 ? 0 : flat < 0.7 ? -1 : 1);
+    for (bool above : {false, true}) {
+      std::vector<ControlSpec> side = boat.Controls();
+      (above ? side[0].lower : side[0].upper) = 0.7;
+      Optimum from = MaximizeSpeed(boat, {tws - 0.5, twa}, side);
+      ASSERT_TRUE(from.ok()) << tws;
+      from.side = side;
+      const Optimum warm = MaximizeSpeed(boat, {tws, twa}, &from);
+      ASSERT_TRUE(warm.ok()) << tws << (above ? " above" : " below");
+      EXPECT_NEAR(warm.equilibrium.motion.speed_ms, best, 1e-6 * best)
+          << tws << (above ? " above" : " below");
+      const bool inside = above ? flat > 0.7 + 1e-4 : flat < 0.7 - 1e-4;
+      if (inside) EXPECT_LT(warm.evaluations, cold.evaluations) << tws;
+    }
+  }
+  EXPECT_EQ(where, (std::set<int>{-1, 0, 1}))
+      << "the winds must put the optimum on each side and on the breakpoint";
 }
 
 TEST(Optimizer, RespectsNarrowerBounds) {

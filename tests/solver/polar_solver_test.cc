@@ -152,6 +152,40 @@ TEST(PolarSolver, AConfigurationIsSailedOnlyWhereItDrives) {
   EXPECT_GT(polar.winds(0).twa_rad(0), Radians(40));
 }
 
+// Of two runs of one configuration (3.4), a run slower than the other by
+// more than the run margin everywhere on the survey is sailed on the survey
+// only; one within the margin is solved on the fine grid too. The polar is
+// the faster run's either way.
+TEST(PolarSolver, ARunClearlySlowerOnTheSurveyIsNotSolvedFinely) {
+  ToyBoat fast, close, slow;
+  close.b = fast.b * 1.0203;  // 1 % slower: sqrt(1.0203) = 1.010
+  slow.b = fast.b * 1.108;    // 5 % slower
+  auto polar_of = [&](const ToyBoat* other, PolarSummary* summary) {
+    std::vector<solver::Run> runs{{"fast", &fast, {}}};
+    if (other) runs.push_back({"other", other, {}});
+    std::vector<Configuration> configurations{
+        {"main + jib", orc::v1::SAIL_SET_KIND_UPWIND, Radians(30), Radians(150), true, runs}};
+    PolarOptions options = FewWinds();
+    options.tws_ms = {units::KnotsToMs(10)};
+    return SolvePolar(configurations, options, summary);
+  };
+  PolarSummary alone, with_slow, with_close;
+  const orc::v1::Polar a = polar_of(nullptr, &alone);
+  const orc::v1::Polar b = polar_of(&slow, &with_slow);
+  polar_of(&close, &with_close);
+  // The survey's angles, 30-150 every 10 degrees, and a beat and a run VMG.
+  const long survey = 13 + 2;
+  EXPECT_LE(with_slow.points - alone.points, survey);
+  EXPECT_GT(with_close.points - alone.points, survey);
+  const auto& pa = a.winds(0).configurations(0).points();
+  const auto& pb = b.winds(0).configurations(0).points();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (int i = 0; i < pa.size(); ++i) {
+    EXPECT_EQ(pb[i].run(), 0) << units::Degrees(pb[i].twa_rad());
+    EXPECT_EQ(pb[i].speed_ms(), pa[i].speed_ms()) << units::Degrees(pb[i].twa_rad());
+  }
+}
+
 // A model that throws at some angles: those points are kept, marked and
 // named; the rest of the polar is solved.
 class FaultyBoat : public ToyBoat {

@@ -26,6 +26,18 @@ class ToyBoat : public BoatModel {
   // A dip of the drag (the hydro model's RR blending zone may dip 2 %): the
   // drag times 1 - dip_depth exp(-((v - dip_speed) / dip_width)^2).
   double dip_depth = 0, dip_speed = 0, dip_width = 1;
+  // A breakpoint of flat (as RED = 1 of 5.1.3, where the mainsail starts
+  // reefing): below kink_at the drive also falls by kink_slope per unit of
+  // flat, so the forces kink there. Off while kink_at is 0; set by SetKink.
+  double kink_at = 0, kink_slope = 0;
+  void SetKink(double at, double slope) {
+    kink_at = at;
+    kink_slope = slope;
+    controls_[0].breakpoints = {at};
+  }
+  double KinkFactor(double flat) const {
+    return flat < kink_at ? 1 - kink_slope * (kink_at - flat) : 1.0;
+  }
 
   double Drive(double twa) const { return std::max(0.0, std::sin(twa - twa0)) + lift; }
 
@@ -43,7 +55,7 @@ class ToyBoat : public BoatModel {
     const double dip = 1 - dip_depth * std::exp(-std::pow((v - dip_speed) / dip_width, 2));
     const double drag = b * v * v * (v > step_speed ? step_factor : 1.0) * dip +
                         induced * side * side / std::max(v * v, 1e-4);
-    return {a * q * cos2 * u[0] * Drive(wind.twa_rad) - drag,
+    return {a * q * cos2 * u[0] * KinkFactor(u[0]) * Drive(wind.twa_rad) - drag,
             c * q * cos2 * u[0] - (k * std::sin(m.heel_rad) + u[1] * r * std::cos(m.heel_rad))};
   }
   double ForceScale(const Wind&) const override { return 1000; }
@@ -69,7 +81,8 @@ class ToyBoat : public BoatModel {
   }
   double ExactSpeed(double tws, double twa, double flat, double crew) const {
     const double h = ExactHeel(tws, flat, crew);
-    return std::sqrt(a * tws * tws * std::pow(std::cos(h), 2) * flat * Drive(twa) / b);
+    return std::sqrt(a * tws * tws * std::pow(std::cos(h), 2) * flat * KinkFactor(flat) *
+                     Drive(twa) / b);
   }
 
  private:
