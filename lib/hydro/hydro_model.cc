@@ -258,8 +258,10 @@ HydroModel::Residuary HydroModel::ResiduaryAt(const Blend& b, const HullConditio
   x[kInLcf] = c.lcf_fraction;
   x[kInCwpa] = c.cwpa;
   x[kInCm] = c.cm;
-  r.network_n = weight_n * network_.RrPerWeight(x);
   r.share = network_.Share(x[kInFn], x[kInLvr]);
+  // The networks are the dearest part of the model: evaluated only where
+  // they have a share (none with the rules' share of 0).
+  if (r.share > 0) r.network_n = weight_n * network_.RrPerWeight(x);
   r.canoe_n = r.share * r.network_n + (1 - r.share) * r.surfaces_n;  // eq 6.35, 6.3 50:50
 
   const double fn = speed_ms / std::sqrt(units::kGravity * c.lsm1_m);

@@ -51,7 +51,7 @@ struct HydroForces {
   double transom_n = 0;               // 6.6
   double residuary_canoe_n = 0;       // 6.3: blend of the two below
   double residuary_surfaces_n = 0;    // 6.3.1
-  double residuary_network_n = 0;     // 6.3.2
+  double residuary_network_n = 0;     // 6.3.2; 0 where the network has no share
   double network_share = 0;           // the network's share in residuary_canoe_n
   double residuary_appendages_n = 0;  // 6.3.3
   double induced_n = 0;               // 6.5 (hull and appendages)

@@ -12,16 +12,14 @@ namespace {
 
 namespace pb = google::protobuf;
 
-std::string Join(const std::string& prefix, const std::string& name) {
-  return prefix.empty() ? name : prefix + "." + name;
-}
-
-std::string Walk(const pb::Message& message, const std::string& prefix) {
+// The first field that is not a finite number, as its path from the
+// message down ("winds[3].speed_ms"), or "". The path is built only on the
+// way back from a bad field: a good message costs no strings.
+std::string Walk(const pb::Message& message) {
   const pb::Reflection* reflection = message.GetReflection();
   std::vector<const pb::FieldDescriptor*> fields;
   reflection->ListFields(message, &fields);
   for (const pb::FieldDescriptor* field : fields) {
-    const std::string name = Join(prefix, std::string(field->name()));
     const bool is_float = field->cpp_type() == pb::FieldDescriptor::CPPTYPE_DOUBLE ||
                           field->cpp_type() == pb::FieldDescriptor::CPPTYPE_FLOAT;
     const bool is_message = field->cpp_type() == pb::FieldDescriptor::CPPTYPE_MESSAGE;
@@ -34,22 +32,23 @@ std::string Walk(const pb::Message& message, const std::string& prefix) {
       return i < 0 ? reflection->GetDouble(message, field)
                    : reflection->GetRepeatedDouble(message, field, i);
     };
+    const auto name = [&] { return std::string(field->name()); };
     if (field->is_repeated()) {
       const int n = reflection->FieldSize(message, field);
       for (int i = 0; i < n; ++i) {
-        const std::string item = name + "[" + std::to_string(i) + "]";
+        const auto item = [&] { return name() + "[" + std::to_string(i) + "]"; };
         if (is_float) {
-          if (!std::isfinite(value_at(i))) return item;
+          if (!std::isfinite(value_at(i))) return item();
         } else {
-          std::string bad = Walk(reflection->GetRepeatedMessage(message, field, i), item);
-          if (!bad.empty()) return bad;
+          std::string bad = Walk(reflection->GetRepeatedMessage(message, field, i));
+          if (!bad.empty()) return item() + "." + bad;
         }
       }
     } else if (is_float) {
-      if (!std::isfinite(value_at(-1))) return name;
+      if (!std::isfinite(value_at(-1))) return name();
     } else {
-      std::string bad = Walk(reflection->GetMessage(message, field), name);
-      if (!bad.empty()) return bad;
+      std::string bad = Walk(reflection->GetMessage(message, field));
+      if (!bad.empty()) return name() + "." + bad;
     }
   }
   return "";
@@ -57,7 +56,7 @@ std::string Walk(const pb::Message& message, const std::string& prefix) {
 
 }  // namespace
 
-std::string FindNonFinite(const pb::Message& message) { return Walk(message, ""); }
+std::string FindNonFinite(const pb::Message& message) { return Walk(message); }
 
 void CheckFinite(const pb::Message& message) {
   std::string bad = FindNonFinite(message);
