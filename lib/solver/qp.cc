@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
+
+#include "lib/core/error.h"
 
 namespace orc::solver {
 namespace {
@@ -13,17 +16,31 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // scaled to variables of order one.
 constexpr double kTiny = 1e-12;
 
+// The working matrices live on the stack (the QP is solved ~50,000 times a
+// polar; heap storage was most of its cost): at most kMaxN variables and
+// kMaxRows equalities, as the VPP's problems have.
+constexpr int kMaxN = 8, kMaxRows = 4, kMaxC = kMaxRows + 2 * kMaxN;
+using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxC, 1>;
+using MatNC = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxN, kMaxC>;
+using MatNN = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxN, kMaxN>;
+using MatCC = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxC, kMaxC>;
+
 }  // namespace
 
 QpSolution SolveQp(const QpProblem& qp) {
   const int n = int(qp.g.size());
   const int me = int(qp.A.rows());
   const int nc = me + 2 * n;
+  if (n > kMaxN || me > kMaxRows) {
+    throw InternalError("SolveQp: " + std::to_string(n) + " variables and " + std::to_string(me) +
+                        " equalities, more than the " + std::to_string(kMaxN) + " and " +
+                        std::to_string(kMaxRows) + " it is built for");
+  }
   // Every constraint as s_i(d) = c_i' d - e_i, equalities first (s = 0),
   // then the lower bounds (d_j - lower_j >= 0) and the upper ones
   // (upper_j - d_j >= 0).
-  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(n, nc);
-  Eigen::VectorXd e(nc);
+  MatNC C = MatNC::Zero(n, nc);
+  Vec e(nc);
   for (int i = 0; i < me; ++i) {
     C.col(i) = qp.A.row(i).transpose();
     e(i) = qp.b(i);
@@ -36,14 +53,16 @@ QpSolution SolveQp(const QpProblem& qp) {
   }
   std::vector<bool> flipped(size_t(me), false);
 
-  const Eigen::LLT<Eigen::MatrixXd> llt(qp.G);
+  const Eigen::LLT<MatNN> llt(MatNN(qp.G));
   QpSolution out;
   if (llt.info() != Eigen::Success) return out;
-  const Eigen::MatrixXd Ginv = llt.solve(Eigen::MatrixXd::Identity(n, n));
+  const MatNN Ginv = llt.solve(MatNN::Identity(n, n));
 
-  Eigen::VectorXd d = -Ginv * qp.g;
+  Vec d = -Ginv * qp.g;
   std::vector<int> active;
   std::vector<double> u;  // multipliers of the active constraints
+  active.reserve(size_t(nc));
+  u.reserve(size_t(nc));
   auto slack = [&](int i) { return C.col(i).dot(d) - e(i); };
   auto drop = [&](size_t l) {
     active.erase(active.begin() + long(l));
@@ -77,16 +96,16 @@ QpSolution SolveQp(const QpProblem& qp) {
     double up = 0;
     for (;;) {
       if (++out.iterations > max_iterations) return out;
-      const Eigen::VectorXd np = C.col(p);
-      Eigen::VectorXd z, r;
+      const Vec np = C.col(p);
+      Vec z, r;
       const int k = int(active.size());
       if (k == 0) {
         z = Ginv * np;
       } else {
-        Eigen::MatrixXd N(n, k);
+        MatNC N(n, k);
         for (int j = 0; j < k; ++j) N.col(j) = C.col(active[size_t(j)]);
-        const Eigen::MatrixXd GN = Ginv * N;
-        const Eigen::LDLT<Eigen::MatrixXd> m(N.transpose() * GN);
+        const MatNC GN = Ginv * N;
+        const Eigen::LDLT<MatCC> m(MatCC(N.transpose() * GN));
         r = m.solve(GN.transpose() * np);
         z = Ginv * np - GN * r;
       }

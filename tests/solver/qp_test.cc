@@ -6,6 +6,7 @@
 #include <limits>
 #include <random>
 
+#include "lib/core/error.h"
 #include "lib/solver/sqp.h"
 
 namespace orc::solver {
@@ -67,7 +68,7 @@ TEST(Qp, MatchesTheBruteForceOptimumOnRandomProblems) {
   std::uniform_real_distribution<double> u(-1, 1);
   int solved = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    const int n = 2 + trial % 4, me = trial % 3;
+    const int n = 2 + trial % 7, me = trial % 3;  // up to the 8 variables it is built for
     QpProblem qp;
     Eigen::MatrixXd M(n, n);
     for (int i = 0; i < n; ++i)
@@ -114,6 +115,14 @@ TEST(Qp, InconsistentConstraintsAreInfeasible) {
   qp.lower = Eigen::VectorXd::Constant(2, -1);
   qp.upper = Eigen::VectorXd::Constant(2, 1);
   EXPECT_FALSE(SolveQp(qp).feasible);
+}
+
+TEST(Qp, AProblemLargerThanItIsBuiltForIsRefused) {
+  QpProblem qp;
+  qp.G = Eigen::MatrixXd::Identity(9, 9);
+  qp.g = qp.lower = qp.upper = Eigen::VectorXd::Zero(9);
+  qp.A = Eigen::MatrixXd(0, 9);
+  EXPECT_THROW(SolveQp(qp), InternalError);
 }
 
 // Rosenbrock's valley on a circle, a classic of constrained optimisation:
