@@ -12,3 +12,4 @@ target_link_libraries(hydro_bench PRIVATE orc_hydro orc_rules benchmark::benchma
 add_executable(vpp_bench vpp_bench.cc)
 target_compile_options(vpp_bench PRIVATE ${ORC_WARNINGS})
 target_link_libraries(vpp_bench PRIVATE orc_vpp orc_sample_stages benchmark::benchmark)
+target_compile_definitions(vpp_bench PRIVATE ORC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

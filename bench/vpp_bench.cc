@@ -1,11 +1,17 @@
 // Cost of a sample boat's whole polar (RunVppSolve: every sail configuration
 // and run, TWS 2-24 kt every 2 kt, the 2-degree grid, the certificate's
 // angles and the VMG optima), the job of one vpp-solve process without its
-// file reading and writing. The stages before it (off2hull, lpp, riganal)
-// are computed once per boat outside the timing. Counters: model
-// evaluations and SQP solves per polar.
+// file reading and writing. One benchmark per folder of
+// pipelines/sample-fleet, so that no sample boat is left out. The stages
+// before it (off2hull, lpp, riganal) are computed once per boat outside the
+// timing. Counters: model evaluations, SQP solves, points solved per polar.
 //   ninja -C build vpp_bench && build/bin/vpp_bench
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
 
 #include "lib/rules/rules.h"
 #include "lib/vpp/vpp_solve.h"
@@ -15,7 +21,7 @@ namespace {
 
 using namespace orc;
 
-void BM_Polar(benchmark::State& state, const char* name) {
+void BM_Polar(benchmark::State& state, const std::string& name) {
   const testing::SampleStages& s = testing::SampleBoatStages(name);
   const vpp::VppSolveInputs inputs{&s.lpp, &s.rig, &s.boat, "lpp.pb", "rig.pb"};
   const v1::Rules& rules = rules::DefaultRules().rules;
@@ -33,13 +39,22 @@ void BM_Polar(benchmark::State& state, const char* name) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_Polar, cb11, "cb11")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
-BENCHMARK_CAPTURE(BM_Polar, ck15, "ck15")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
-BENCHMARK_CAPTURE(BM_Polar, cr10, "cr10")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
-BENCHMARK_CAPTURE(BM_Polar, maxi20, "maxi20")
-    ->Unit(benchmark::kMillisecond)
-    ->MeasureProcessCPUTime();
-BENCHMARK_CAPTURE(BM_Polar, rc12, "rc12")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
-BENCHMARK_CAPTURE(BM_Polar, sb8, "sb8")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
-
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  std::vector<std::string> boats;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(ORC_SOURCE_DIR) +
+                                                               "/pipelines/sample-fleet")) {
+    if (std::filesystem::exists(entry.path() / "boat.txtpb"))
+      boats.push_back(entry.path().filename());
+  }
+  std::sort(boats.begin(), boats.end());
+  for (const std::string& boat : boats) {
+    benchmark::RegisterBenchmark(("BM_Polar/" + boat).c_str(), BM_Polar, boat)
+        ->Unit(benchmark::kMillisecond)
+        ->MeasureProcessCPUTime();
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
