@@ -133,8 +133,15 @@ void Immersion::AddVolume(const Immersion& other) {
   immersed = immersed || other.immersed;
 }
 
+GeometrySums::GeometrySums(const HullGeometry& geometry) {
+  for (const SectionStation& st : geometry.stations) {
+    std::vector<ContourSums>& here = pieces.emplace_back();
+    for (const Piece& piece : st.pieces) here.push_back(SumContour(piece.contour));
+  }
+}
+
 Immersion ImmerseBody(const HullGeometry& geometry, int body, const Waterplane& plane,
-                      const ImmersionOptions& options) {
+                      const ImmersionOptions& options, const GeometrySums* sums) {
   Immersion im;
   im.options = options;
   // The body's sections at its stations, runs broken where it is absent.
@@ -147,10 +154,13 @@ Immersion ImmerseBody(const HullGeometry& geometry, int body, const Waterplane& 
     node.x = st.x;
     node.station = int(i);
     const SectionFrame frame(plane, st.x);
-    for (const Piece& piece : st.pieces) {
+    for (size_t j = 0; j < st.pieces.size(); ++j) {
+      const Piece& piece = st.pieces[j];
       if (piece.body != body) continue;
       present = true;
-      node.m += ImmersedMoments(piece.contour, frame, options.attenuated, options.k);
+      node.m += sums ? ImmersedMoments(piece.contour, sums->pieces[i][j], frame, options.attenuated,
+                                       options.k)
+                     : ImmersedMoments(piece.contour, frame, options.attenuated, options.k);
     }
     if (!present) continue;
     node.centroid_moment = CentroidMoment(node.m, frame);

@@ -64,6 +64,14 @@ struct Immersion {
   void AddVolume(const Immersion& other);
 };
 
+// The contour sums of every piece of a geometry (SumContour), made once for
+// the many flotations of a hull.
+struct GeometrySums {
+  GeometrySums() = default;
+  explicit GeometrySums(const HullGeometry& geometry);
+  std::vector<std::vector<ContourSums>> pieces;  // [station][piece]
+};
+
 // The immersed part of one body.
 //
 // Sections are exact polygons; along x the sectional integrals are
@@ -80,7 +88,9 @@ struct Immersion {
 // is nearer the end than half the next spacing, the zone is blended
 // linearly with the zone to the second station, so that the integrals
 // change smoothly as stations near the ends wet and dry.
+// sums, where given, are GeometrySums(geometry): a model floated many times
+// makes them once; without them each section makes its own.
 Immersion ImmerseBody(const HullGeometry& geometry, int body, const Waterplane& plane,
-                      const ImmersionOptions& options);
+                      const ImmersionOptions& options, const GeometrySums* sums = nullptr);
 
 }  // namespace orc::hull

@@ -20,7 +20,7 @@ constexpr double kCoupledVolume = 1e-3;
 }  // namespace
 
 HullModel::HullModel(hull::HullGeometry geometry, int mesh_samples)
-    : geometry_(std::move(geometry)) {
+    : geometry_(std::move(geometry)), sums_(geometry_) {
   for (int b = 0; b < bodies(); ++b) meshes_.emplace_back(geometry_, b, mesh_samples);
   for (const hull::SectionStation& st : geometry_.stations) {
     StationBox box{st.x, 1e300, -1e300, 1e300, -1e300};
@@ -49,13 +49,13 @@ Flotation Float(const HullModel& model, const Waterplane& plane,
                 const hull::ImmersionOptions& canoe_options) {
   Flotation f;
   f.plane = plane;
-  f.canoe = hull::ImmerseBody(model.geometry(), 0, plane, canoe_options);
+  f.canoe = hull::ImmerseBody(model.geometry(), 0, plane, canoe_options, model.sums());
   hull::Immersion all = f.canoe;
   f.waterplane_area = f.canoe.waterplane_area;
   f.waterplane_x = f.canoe.waterplane_x;
   f.waterplane_xx = f.canoe.waterplane_xx;
   for (int b = 1; b < model.bodies(); ++b) {
-    f.appendages.push_back(hull::ImmerseBody(model.geometry(), b, plane, {}));
+    f.appendages.push_back(hull::ImmerseBody(model.geometry(), b, plane, {}, model.sums()));
     const hull::Immersion& a = f.appendages.back();
     all.AddVolume(a);
     f.waterplane_area += a.waterplane_area;

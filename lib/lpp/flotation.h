@@ -17,6 +17,8 @@ class HullModel {
   const hull::HullGeometry& geometry() const { return geometry_; }
   int bodies() const { return int(geometry_.bodies.size()); }
   const hull::SurfaceMesh& mesh(int body) const { return meshes_[size_t(body)]; }
+  // The geometry's contour sums, for ImmerseBody.
+  const hull::GeometrySums* sums() const { return &sums_; }
   // Bounds of the plane function cos(heel) z - sin(heel) y - slope x over
   // the hull (its extremes over each station's bounding rectangle): below
   // the first the hull is dry, above the second it is under water.
@@ -28,6 +30,7 @@ class HullModel {
   };
   hull::HullGeometry geometry_;
   std::vector<hull::SurfaceMesh> meshes_;
+  hull::GeometrySums sums_;
   std::vector<StationBox> boxes_;
 };
 

@@ -35,11 +35,11 @@ double Lsm(const hull::Immersion& canoe, double coefficient, double section_expo
 double Lsm0(const HullModel& model, const hull::Waterplane& plane,
             const orc::v1::LengthRules& rules) {
   const auto& p = rules.lsm0();
-  const hull::Immersion plain = hull::ImmerseBody(model.geometry(), 0, plane, {});
+  const hull::Immersion plain = hull::ImmerseBody(model.geometry(), 0, plane, {}, model.sums());
   double lsm0 = plain.x_aft - plain.x_forward;  // LWL as the first guess
   for (int it = 0; it < kLsm0Iterations; ++it) {
-    const hull::Immersion im =
-        hull::ImmerseBody(model.geometry(), 0, plane, Attenuation(p.attenuation(), lsm0));
+    const hull::Immersion im = hull::ImmerseBody(model.geometry(), 0, plane,
+                                                 Attenuation(p.attenuation(), lsm0), model.sums());
     const double next = Lsm(im, rules.lsm_coefficient(), p.section_exponent(), p.attenuation() != 0,
                             rules.length_exponent());
     if (std::fabs(next - lsm0) < kLsm0Tolerance) return next;
@@ -73,7 +73,7 @@ orc::v1::Lengths ComputeLengths(const HullModel& model, const Flotation& flotati
     const hull::ImmersionOptions o = Attenuation(a, lsm0);
     const hull::Immersion& own = flotation.canoe;
     if (&p == &plane && own.options.attenuated == o.attenuated && own.options.k == o.k) return own;
-    return hull::ImmerseBody(model.geometry(), 0, p, o);
+    return hull::ImmerseBody(model.geometry(), 0, p, o, model.sums());
   };
   auto lsm = [&](const hull::Immersion& im, const orc::v1::LsmPlane& spec, double a,
                  double exponent) { return Lsm(im, k, spec.section_exponent(), a != 0, exponent); };

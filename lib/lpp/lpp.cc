@@ -40,7 +40,7 @@ void CheckFloats(const HullModel& model, const Waterplane& plane, const LppInput
                                      " forward and " + Metres(*inputs.freeboard_aft_m) + " aft (" +
                                      inputs.source + ")"
                                : "the offsets' Z = 0 plane";
-  const hull::Immersion canoe = hull::ImmerseBody(model.geometry(), 0, plane, {});
+  const hull::Immersion canoe = hull::ImmerseBody(model.geometry(), 0, plane, {}, model.sums());
   if (!(canoe.volume > 0)) {
     throw InputError(hull_file, 0,
                      what +

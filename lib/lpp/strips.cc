@@ -32,6 +32,7 @@ Slab CutSlab(const hull::HullGeometry& g, int body, const hull::Waterplane& plan
   std::vector<double> xs, area, ym, zm, height;
   std::vector<char> starts;
   int last = -2;
+  std::vector<Point2> band, cut;
   for (size_t i = 0; i < g.stations.size(); ++i) {
     const hull::SectionStation& st = g.stations[i];
     double a = 0, y = 0, z = 0, h = 0;
@@ -39,10 +40,18 @@ Slab CutSlab(const hull::HullGeometry& g, int body, const hull::Waterplane& plan
     for (const hull::Piece& piece : st.pieces) {
       if (piece.body != body) continue;
       present = true;
-      std::vector<Point2> cut = hull::ClipContour(piece.contour, 0, 1, z_high);
-      cut = hull::ClipContour(cut, 0, -1, -z_low);
+      // A piece wholly inside the band or outside it clips to itself or to
+      // nothing.
+      std::span<const Point2> in = piece.contour;
+      if (piece.bottom_z > z_high || piece.top_z < z_low) {
+        in = {};
+      } else if (piece.top_z > z_high || piece.bottom_z < z_low) {
+        hull::ClipContour(piece.contour, 0, 1, z_high, &cut);
+        hull::ClipContour(cut, 0, -1, -z_low, &band);
+        in = band;
+      }
       // Below the waterline (upright: z below its offset at this x).
-      cut = hull::ClipContour(cut, -plane.Sin(), plane.Cos(), plane.Offset(st.x));
+      hull::ClipContour(in, -plane.Sin(), plane.Cos(), plane.Offset(st.x), &cut);
       const double ca = hull::ContourArea(cut);
       a += ca;
       if (ca > 0) {
@@ -135,7 +144,7 @@ std::vector<orc::v1::Appendage> DescribeAppendages(const HullModel& model,
     a.set_z_tip_m(tip);
     a.set_span_m(root - tip);
     a.set_depth_tip_m(tip_offset - tip);
-    const hull::Immersion im = hull::ImmerseBody(g, b, sailing, {});
+    const hull::Immersion im = hull::ImmerseBody(g, b, sailing, {}, model.sums());
     a.set_volume_m3(im.volume);
     a.set_lcb_m(im.Centroid().x);
     a.set_vcb_m(im.Centroid().z);

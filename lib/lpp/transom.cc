@@ -51,7 +51,7 @@ orc::v1::Transom DescribeTransom(const HullModel& model, const hull::Waterplane&
   auto sunk = [&](double dh) {
     const auto& p1 = rules.lengths().lsm1();
     const hull::Immersion im = hull::ImmerseBody(
-        g, 0, sailing.Raised(dh), {p1.attenuation() != 0, p1.attenuation() / lsm0_m});
+        g, 0, sailing.Raised(dh), {p1.attenuation() != 0, p1.attenuation() / lsm0_m}, model.sums());
     return Lsm(im, rules.lengths().lsm_coefficient(), p1.section_exponent(), p1.attenuation() != 0,
                rules.lengths().length_exponent());
   };
@@ -62,7 +62,7 @@ orc::v1::Transom DescribeTransom(const HullModel& model, const hull::Waterplane&
   t.set_overhang_per_rise((sunk(rise + kRise) - t.lsm5_m()) / kRise);
 
   // H_Tprof: the afterbody's profile regressed to the transom.
-  const hull::Immersion wl = hull::ImmerseBody(g, 0, sailing, {});
+  const hull::Immersion wl = hull::ImmerseBody(g, 0, sailing, {}, model.sums());
   const double from = wl.x_aft - rules.transom().afterbody_fraction() * (wl.x_aft - wl.x_forward);
   double n = 0, sx = 0, sz = 0, sxx = 0, sxz = 0;
   for (int i : canoe) {

@@ -72,6 +72,55 @@ TEST(ImmersedMoments, NonConvexSectionTwoWaterlines) {
   EXPECT_NEAR(m.area, 4.0 * 0.5 + 2.0 * 0.5, 1e-12);
 }
 
+// A keeled section of 61 points (several of ContourSums' blocks of 16),
+// non-convex at the keel roots: half-breadth 1.5, canoe depth 0.5, a fin
+// 0.1 wide to 2 m.
+std::vector<Point2> KeeledSection() {
+  std::vector<Point2> half;
+  for (int i = 0; i <= 20; ++i) {
+    const double t = units::kPi / 2 * i / 20;  // deck edge to the keel root
+    half.push_back({0.05 + 1.45 * std::cos(t), 0.6 - 0.5 * std::sin(t) - 0.6});
+  }
+  for (int i = 1; i <= 9; ++i) half.push_back({0.05, -0.5 - 1.5 * i / 9});
+  std::vector<Point2> c;
+  for (const Point2& p : half) c.push_back({-p.y, p.z});                    // port, deck to fin tip
+  for (auto it = half.rbegin(); it != half.rend(); ++it) c.push_back(*it);  // starboard back up
+  c.push_back({0, 0.6});                                                    // the deck
+  return c;
+}
+
+TEST(ImmersedMoments, PrefixSumsAgreeWithAClippedPolygon) {
+  // The reference clips the contour to the wet side in the station plane
+  // and takes its area and centroid (independent code); the deepest point
+  // is searched over every point. 1e-12: both are sums of a few hundred
+  // products of order-one numbers.
+  const std::vector<Point2> c = KeeledSection();
+  ASSERT_GT(c.size(), 3 * ContourSums::kBlock);
+  const ContourSums sums = SumContour(c);
+  for (double heel_deg : {0.0, 7.0, 30.0, 65.0, 100.0, -45.0}) {
+    for (double height : {-2.5, -1.0, -0.3, 0.0, 0.2, 0.55, 3.0}) {
+      SCOPED_TRACE("heel " + std::to_string(heel_deg) + " deg, height " + std::to_string(height));
+      const Waterplane plane{units::Radians(heel_deg), 0, height};
+      const SectionFrame frame(plane, 0);
+      const SectionMoments m = ImmersedMoments(c, sums, frame, false, 0);
+      // zeta >= 0 is -s y + c z <= offset.
+      const std::vector<Point2> wet = ClipContour(c, -plane.Sin(), plane.Cos(), height);
+      const double area = std::abs(ContourArea(wet));
+      EXPECT_NEAR(m.area, area, 1e-12);
+      if (area > 1e-9) {
+        const Point2 g = ContourCentroid(wet);
+        EXPECT_NEAR(m.eta / m.area, frame.Eta(g), 1e-12);
+        EXPECT_NEAR(m.zeta / m.area, frame.Zeta(g), 1e-12);
+      }
+      double deepest = -1e300;  // negative where the section is dry
+      for (const Point2& p : c) deepest = std::max(deepest, frame.Zeta(p));
+      EXPECT_DOUBLE_EQ(m.max_depth, deepest);
+      // The same without the sums given.
+      EXPECT_NEAR(ImmersedMoments(c, frame, false, 0).area, m.area, 1e-15);
+    }
+  }
+}
+
 TEST(Contour, AreaCentroidClipInside) {
   const auto r = Rectangle();
   EXPECT_NEAR(ContourArea(r), 4.0, 1e-12);
