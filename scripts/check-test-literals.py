@@ -188,9 +188,6 @@ def literals(path, everywhere):
     source = open(path, encoding="utf-8").read()
     code = blank_comments_and_strings(source)
     lines = source.splitlines()
-    spans = []
-    for m in ASSERTION.finditer(code):
-        spans.append(statement_span(code, m.start()))
     if everywhere:
         # Every statement-like stretch: from after the last ; { or } to the next ;.
         spans = []
@@ -199,15 +196,20 @@ def literals(path, everywhere):
             if c in ";{}":
                 spans.append((start, i + 1))
                 start = i + 1
+    else:
+        spans = [statement_span(code, m.start()) for m in ASSERTION.finditer(code)]
     seen = set()
     for start, end in spans:
-        first, last = line_of(source, start), line_of(source, end)
+        # Tags count from the statement's first line of code, not from the
+        # blank lines before it.
+        body = code[start:end]
+        first = line_of(source, start + len(body) - len(body.lstrip()))
+        last = line_of(source, end)
         for m in NUMBER.finditer(code, start, end):
             if significant_digits(m.group(1)) < MIN_DIGITS or m.start() in seen:
                 continue
             seen.add(m.start())
-            body_first = line_of(source, start + len(code[start:end]) - len(code[start:end].lstrip()))
-            yield line_of(source, m.start()), m.group(1), tags_for(lines, body_first, last)
+            yield line_of(source, m.start()), m.group(1), tags_for(lines, first, last)
 
 
 def main(argv):
@@ -225,20 +227,21 @@ def main(argv):
     for path in files:
         shown = os.path.relpath(path, ROOT)
         for line, literal, tags in literals(path, everywhere):
-            problem = "no // source: or // regression: comment"
+            problem, by = "no // source: or // regression: comment", None
             for kind, text, _ in tags:
                 if not text:
                     problem = f"an empty // {kind}: comment"
                     continue
                 problem = check_worksheet(text, literal, sheets) if kind == "source" else ""
                 if not problem:
+                    by = kind
                     break
             if problem:
                 untraced.append(f"{shown}:{line}: {literal}: {problem}")
             else:
                 traced += 1
                 if listing:
-                    print(f"{shown}:{line}: {literal}: traced ({tags[0][0]})")
+                    print(f"{shown}:{line}: {literal}: traced ({by})")
     for row in untraced:
         print(row)
     print(f"check-test-literals: {len(untraced)} untraced, {traced} traced many-digit literals"

@@ -3,13 +3,13 @@
 
 For a fleet run of boats made from published certificates (orcfeed boats),
 reads OUT/<boat>/cert.pb and FLEET/<boat>/published.pb and prints, per
-wind speed of the certificate, the median and the 90th percentile of the
-signed speed error (computed speed / published speed - 1, in %) for the
-beat VMG, the fixed angles 52..150 and the run VMG, and the median error of
-the beat and gybe angles in degrees. Positive: computed faster.
+wind speed of the certificate, the median of the signed speed error
+(computed speed / published speed - 1, in %) and the 90th percentile of its
+magnitude, for the beat VMG, the published fixed angles and the run VMG, and
+the median error of the beat and gybe angles in degrees. Positive: computed
+faster, or a wider angle.
 
   scripts/fidelity-table.py --orcdump build/bin/orcdump FLEET OUT [--csv]
-  [--by division|size]
 """
 import argparse
 import json
@@ -80,7 +80,8 @@ def main():
             print(f"{boat},{col},{tws},{pct:.2f}")
         return
 
-    cols = ["beat", "52", "60", "75", "90", "110", "120", "135", "150", "run"]
+    fixed = sorted({c for (c, _) in errors if c not in ("beat", "run")}, key=float)
+    cols = ["beat"] + fixed + ["run"]
     winds = sorted({tws for (_, tws) in errors})
     print(f"{boats} boats; speed error in % (computed / published - 1): median [90th percentile of |error|]")
     print("TWS  " + "".join(f"{c:>13}" for c in cols) + "   beat-angle  gybe-angle")
