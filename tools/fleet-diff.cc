@@ -9,10 +9,9 @@
 int main(int argc, char** argv) {
   orc::tools::Tool tool({"fleet-diff",
                          "Compare two runs of the same fleet (a rules edit, a swapped stage): per "
-                         "boat the change of GPH, "
-                         "ILCWA, APHD, OSN and CDL and the largest boat-speed change with where it "
-                         "is, the boats whose rank "
-                         "in their division changed, and histograms of the changes.",
+                         "boat the change of GPH, ILCWA, APHD, OSN and CDL and the largest "
+                         "boat-speed change with where it is, the boats whose rank in their "
+                         "division changed, and histograms of the changes.",
                          "fleet-diff out/before out/after -o diff.html --csv",
                          "Makefile.fleet (makes the runs), fleet-report"});
   std::string a_dir, b_dir, html = "diff.html", csv;

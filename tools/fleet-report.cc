@@ -12,10 +12,9 @@ int main(int argc, char** argv) {
   orc::tools::Tool tool(
       {"fleet-report",
        "Report a fleet run: every boat's GPH, CDL, ILCWA, APHD, OSN and triple numbers and, for "
-       "boats "
-       "made from published certificates (orcfeed boats), computed against published per boat and "
-       "as "
-       "distributions (median, 90th percentile, worst) with histograms and scatter plots.",
+       "boats made from published certificates (orcfeed boats), computed against published per "
+       "boat and as distributions (median, 90th percentile, worst) with histograms and scatter "
+       "plots.",
        "fleet-report out/fleet -o report.html --csv",
        "Makefile.fleet (makes the run), orcfeed boats (boats from certificates), fleet-diff"});
   std::string out_dir, fleet_dir, html, csv;

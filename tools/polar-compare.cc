@@ -2,7 +2,6 @@
 #include <string>
 #include <vector>
 
-#include "lib/core/error.h"
 #include "lib/export/polar_compare.h"
 #include "lib/export/sailing_polar.h"
 #include "lib/io/atomic_file.h"
@@ -36,8 +35,6 @@ int main(int argc, char** argv) {
     std::vector<std::string> all_inputs = inputs;
     all_inputs.push_back(rules_path);
     orc::io::CheckOutputs({{"-o", output, orc::io::OutputKind::kHtml}}, all_inputs);
-    if (inputs.size() < 2)
-      throw orc::InputError("polar-compare: one polar — expected two or more to compare");
     const orc::rules::LoadedRules rules = orc::rules::RulesFromOption(rules_path);
     std::vector<orc::polars::SailingPolar> polars;
     for (const std::string& path : inputs) {

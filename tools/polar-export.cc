@@ -5,6 +5,7 @@
 #include "lib/core/error.h"
 #include "lib/core/text.h"
 #include "lib/export/polar_export.h"
+#include "lib/export/polar_grid.h"
 #include "lib/export/sailing_polar.h"
 #include "lib/io/atomic_file.h"
 #include "lib/io/output_paths.h"
@@ -51,16 +52,7 @@ int main(int argc, char** argv) {
         (!rules_path.empty() && orc::io::PathKey(output) == orc::io::PathKey(rules_path))) {
       throw orc::InputError("-o " + output + ": is an input — expected a new file name");
     }
-    if (app.count("--step")) {
-      if (!(step_deg >= 0.5 && step_deg <= 90)) {
-        throw orc::InputError("--step " + orc::FormatNumber(step_deg) +
-                              ": expected 0.5 to 90 degrees");
-      }
-      options.angles_deg.clear();
-      for (double a = step_deg; a < 180 + 1e-9; a += step_deg) {
-        options.angles_deg.push_back(std::min(a, 180.0));
-      }
-    }
+    if (app.count("--step")) options.angles_deg = orc::polars::AnglesEvery(step_deg);
     std::string why;
     if (!options.IsValid(&why)) throw orc::InputError("polar-export: " + why);
     const orc::rules::LoadedRules rules = orc::rules::RulesFromOption(rules_path);

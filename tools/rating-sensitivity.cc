@@ -1,12 +1,11 @@
 // rating-sensitivity: what a small change of each measurement does to a
 // boat's ratings, by rerunning the pipeline on variants of the boat.
-#include <unistd.h>
-
+#include <cctype>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include "lib/core/error.h"
 #include "lib/fleet/sensitivity.h"
 #include "lib/io/atomic_file.h"
 #include "lib/io/output_paths.h"
@@ -24,8 +23,11 @@ fs::path OwnFolder() {
   return error ? fs::path(".") : self.parent_path();
 }
 
-bool EndsWith(const std::string& s, const std::string& end) {
-  return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
+// Whether -o names a CSV file, in either case as io::CheckOutputs accepts it.
+bool IsCsv(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".csv";
 }
 
 }  // namespace
@@ -34,10 +36,9 @@ int main(int argc, char** argv) {
   orc::tools::Tool tool(
       {"rating-sensitivity",
        "What each measurement costs in rating: the boat of BOAT_DIR (boat.off, boat.txtpb) and "
-       "variants of it, "
-       "each with one measurement changed, through the fleet pipeline; the change of GPH, ILCWA, "
-       "APHD and OSN "
-       "in s/NM per unit and per percent of each measurement, sorted by effect, as a page or CSV.",
+       "variants of it, each with one measurement changed, through the fleet pipeline; the "
+       "change of GPH, ILCWA, APHD and OSN in s/NM per unit and per percent of each measurement, "
+       "sorted by effect, as a page or CSV.",
        "rating-sensitivity pipelines/sample-fleet/sb8 --vary P=0.1 --vary crew=+20 -o sb8.html",
        "vpp-solve, certify, make -f Makefile.fleet"});
   orc::fleet::SensitivityOptions options;
@@ -48,20 +49,20 @@ int main(int argc, char** argv) {
   CLI::App& app = tool.app();
   app.add_option("boat_dir", options.boat_dir, "Folder with the boat's boat.off and boat.txtpb")
       ->required();
-  app.add_option(
-      "--vary", varies,
-      "FIELD=DELTA, a change in the measurement's unit or in percent (P=0.1, crew=+20, E=-2%); "
-      "repeatable; default P, E, J, IG, main-girths, headsail-girths by 2 %, crew 5 %, "
-      "displacement and draft 2 %. Fields:\n" +
-          orc::fleet::MeasurementsHelp());
+  std::string defaults;
+  for (const orc::fleet::VariationSpec& v : orc::fleet::DefaultVariations())
+    defaults += (defaults.empty() ? "" : " ") + v.text;
+  app.add_option("--vary", varies,
+                 "FIELD=DELTA, a change in the measurement's unit or in percent (P=0.1, "
+                 "crew=+20, E=-2%); repeatable; default " +
+                     defaults + ". Fields:\n" + orc::fleet::MeasurementsHelp());
   app.add_option("-o,--output", output, "Report to write: .html (a page) or .csv")->required();
   app.add_option("--csv", csv, "Also the table as CSV");
   app.add_option("-j,--jobs", options.jobs, "Variants run at once (make -j)")
       ->capture_default_str();
   app.add_option("--work", options.work_dir,
                  "Keep the temporary fleet in this folder; a rerun there redoes only the variants "
-                 "that changed "
-                 "(default: a temporary folder, removed)");
+                 "that changed (default: a temporary folder, removed)");
   app.add_option("--makefile", options.makefile, "The pipeline's Makefile.fleet")
       ->capture_default_str();
   app.add_option("--bin", options.bin_dir, "Folder of the stage binaries")->capture_default_str();
@@ -69,7 +70,7 @@ int main(int argc, char** argv) {
                  "Rules data file for every stage (default: the pipeline's)");
 
   return tool.Run(argc, argv, [&]() {
-    const bool output_csv = EndsWith(output, ".csv");
+    const bool output_csv = IsCsv(output);
     orc::io::CheckOutputs(
         {{"-o", output, output_csv ? orc::io::OutputKind::kCsv : orc::io::OutputKind::kHtml},
          {"--csv", csv, orc::io::OutputKind::kCsv}},

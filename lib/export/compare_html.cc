@@ -1,9 +1,6 @@
 // The comparison page of polar-compare: one self-contained HTML file that
 // reads on a phone (one column, tables scrolling sideways within their
 // box) as on a desktop (cards side by side).
-#include <algorithm>
-#include <cmath>
-
 #include "lib/certificate/certificate_view.h"
 #include "lib/certificate/html_escape.h"
 #include "lib/core/units.h"
@@ -54,9 +51,8 @@ nav a { display: inline-block; padding: 4px 7px; margin: 2px 1px; background: #f
 // A short line in a boat's colour and dash, for legends.
 std::string Swatch(size_t i) {
   const std::string dash = BoatDash(i);
-  return "<svg width=\"30\" height=\"10\" viewBox=\"0 0 30 10\" aria-hidden=\"true\"><line "
-         "x1=\"1\" y1=\"5\" "
-         "x2=\"29\" y2=\"5\" stroke=\"" +
+  return "<svg width=\"30\" height=\"10\" viewBox=\"0 0 30 10\" aria-hidden=\"true\">"
+         "<line x1=\"1\" y1=\"5\" x2=\"29\" y2=\"5\" stroke=\"" +
          BoatColour(i) + "\" stroke-width=\"3\"" +
          (dash.empty() ? "" : " stroke-dasharray=\"" + dash + "\"") + "/></svg>";
 }
@@ -73,17 +69,18 @@ std::string Header(const Comparison& c, const char* first) {
   return s + "</tr></thead>";
 }
 
-// A row: the first boat's value, the others' with their difference from it.
-std::string Row(const SideBySide& r, int decimals) {
+// A row: the first boat's value, the others' with their difference from it
+// (a difference that rounds to zero is +0, never -0).
+std::string TableRow(const SideBySide& r) {
   std::string s = "<tr><td>" + HtmlEscape(r.label) + "</td>";
   const std::optional<double> first = r.values.empty() ? std::nullopt : r.values[0];
   for (size_t i = 0; i < r.values.size(); ++i) {
     s += "<td>";
     if (r.values[i]) {
-      s += Decimals(*r.values[i], decimals);
+      s += Decimals(*r.values[i], r.decimals);
       if (i > 0 && first) {
-        std::string text = Decimals(*r.values[i] - *first, decimals);
-        if (text.find_first_not_of("-0.") == std::string::npos) text = Decimals(0, decimals);
+        std::string text = Decimals(*r.values[i] - *first, r.decimals);
+        if (text.find_first_not_of("-0.") == std::string::npos) text = Decimals(0, r.decimals);
         s += "<small>" + std::string(text[0] == '-' ? "" : "+") + text + "</small>";
       }
     } else {
@@ -94,11 +91,9 @@ std::string Row(const SideBySide& r, int decimals) {
   return s + "</tr>\n";
 }
 
-std::string Table(const Comparison& c, const char* first, const std::vector<SideBySide>& rows,
-                  const std::vector<int>& decimals) {
+std::string Table(const Comparison& c, const char* first, const std::vector<SideBySide>& rows) {
   std::string s = "<div class=\"scroll\"><table>" + Header(c, first) + "<tbody>\n";
-  for (size_t r = 0; r < rows.size(); ++r)
-    s += Row(rows[r], decimals[std::min(r, decimals.size() - 1)]);
+  for (const SideBySide& r : rows) s += TableRow(r);
   return s + "</tbody></table></div>\n";
 }
 
@@ -118,19 +113,18 @@ std::string ComparisonHtml(const Comparison& c) {
          "</b><span>" + HtmlEscape(c.descriptions[i]) + "</span></div></li>\n";
   }
   s += "</ul><p class=\"note\">The tables name the boats by letter. Differences (small figures) "
-       "are each "
-       "boat's value less A's: a positive speed is faster, a positive time slower.</p></section>\n";
+       "are each boat's value less A's: a positive speed is faster, a positive time "
+       "slower.</p></section>\n";
 
-  s += "<section><h2>Single numbers, s/NM</h2>" +
-       Table(c, "Time on Distance", c.single_numbers, {1}) + "</section>\n";
+  s += "<section><h2>Single numbers, s/NM</h2>" + Table(c, "Time on Distance", c.single_numbers) +
+       "</section>\n";
   if (!c.course_winds_kt.empty()) {
     s += "<section><h2>Selected courses, s/NM</h2><div class=\"courses\">\n";
     for (const auto& [name, rows] : c.courses) {
-      s += "<div><h3>" + HtmlEscape(name) + "</h3>" + Table(c, "TWS", rows, {1}) + "</div>\n";
+      s += "<div><h3>" + HtmlEscape(name) + "</h3>" + Table(c, "TWS", rows) + "</div>\n";
     }
     s += "</div><p class=\"note\">Time allowances: seconds per nautical mile of the course at each "
-         "true wind "
-         "speed (TA = 3600 / v in knots); lower is faster.</p></section>\n";
+         "true wind speed (TA = 3600 / v in knots, 8.1.2); lower is faster.</p></section>\n";
   }
 
   s += "<nav>Polars at";
@@ -140,18 +134,12 @@ std::string ComparisonHtml(const Comparison& c) {
   }
   s += " kt</nav>\n<div class=\"winds\">\n";
   for (const WindComparison& w : c.winds) {
-    // Beat VMG, angle, the fixed angles, run VMG, angle: knots to 0.01, angles to 0.1.
-    std::vector<int> decimals = {2, 1};
-    decimals.resize(w.speeds.size() - 2, 2);
-    decimals.push_back(2);
-    decimals.push_back(1);
     const std::string kt = Decimals(units::MsToKnots(w.tws_ms), 0);
     s += "<div class=\"card\" id=\"tws-" + kt + "\"><h2>True wind " + kt + " kt</h2>" +
-         OverlaySvg(w) + Table(c, "Boat speed, kt", w.speeds, decimals) + "</div>\n";
+         OverlaySvg(w) + Table(c, "Boat speed, kt", w.speeds) + "</div>\n";
   }
   s += "</div>\n<p class=\"note\">Boat speed in knots at each true wind angle where the boat's "
-       "source has one; "
-       "dots on the curves mark the optimum beat and run angles.</p>\n";
+       "source has one; dots on the curves mark the optimum beat and run angles.</p>\n";
   return s + "</main></body></html>\n";
 }
 

@@ -2,8 +2,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 
-#include "lib/certificate/html_escape.h"
 #include "lib/core/units.h"
 #include "lib/export/polar_compare.h"
 
@@ -12,6 +12,13 @@ namespace {
 
 using units::MsToKnots;
 using units::Radians;
+
+// Eight colours; the dash moves on by one more with each round of them, so
+// that no two of the first 32 boats share both.
+constexpr const char* kBoatColours[] = {"#1c5fb8", "#d9480f", "#2b8a3e", "#862e9c",
+                                        "#c2255c", "#0b7285", "#5c940d", "#e67700"};
+constexpr const char* kBoatDashes[] = {"", "7 4", "2 3", "10 3 2 3"};
+constexpr size_t kColourCount = std::size(kBoatColours);
 
 // Coordinates to 0.1 px: compact and the same bytes every run.
 std::string Px(double v) {
@@ -40,15 +47,10 @@ std::vector<std::pair<double, double>> Samples(const WindCurve& w) {
 
 }  // namespace
 
-std::string BoatColour(size_t i) {
-  static const char* kColours[] = {"#1c5fb8", "#d9480f", "#2b8a3e", "#862e9c",
-                                   "#c2255c", "#0b7285", "#5c940d", "#e67700"};
-  return kColours[i % 8];
-}
+std::string BoatColour(size_t i) { return kBoatColours[i % kColourCount]; }
 
 std::string BoatDash(size_t i) {
-  static const char* kDashes[] = {"", "7 4", "2 3", "10 3 2 3"};
-  return kDashes[(i / 8 + i) % 4];
+  return kBoatDashes[(i / kColourCount + i) % std::size(kBoatDashes)];
 }
 
 std::string OverlaySvg(const WindComparison& wind) {
@@ -63,8 +65,7 @@ std::string OverlaySvg(const WindComparison& wind) {
   top = std::ceil(top);
   auto x = [&](double a, double kt) { return cx + radius * kt / top * std::sin(a); };
   auto y = [&](double a, double kt) { return cy - radius * kt / top * std::cos(a); };
-  const std::string tws = certificate::HtmlEscape(
-      std::to_string(static_cast<int>(std::lround(MsToKnots(wind.tws_ms)))) + " kt");
+  const std::string tws = std::to_string(std::lround(MsToKnots(wind.tws_ms))) + " kt";
   std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " +
                   std::to_string(width) + " " + std::to_string(height) +
                   "\" role=\"img\" aria-label=\"Polars at " + tws +

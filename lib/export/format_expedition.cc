@@ -19,12 +19,11 @@ std::string ExpeditionPolar(const SailingPolar& polar, const std::vector<double>
     for (double a : angles_deg) {
       const double twa = units::Radians(a);
       const SpeedSample s = w.Speed(twa);
-      // A fixed angle printing like an optimum's gives way to it.
+      // A fixed angle printing like an optimum's gives way to it: a reader
+      // would see two speeds at one angle.
       const std::string printed = Trimmed(a, kAngleDecimals);
-      bool same = false;
-      for (const auto& o : {w.beat(), w.run()}) {
-        same = same || Trimmed(units::Degrees(o.twa_rad), kAngleDecimals) == printed;
-      }
+      const bool same = printed == Trimmed(units::Degrees(w.beat().twa_rad), kAngleDecimals) ||
+                        printed == Trimmed(units::Degrees(w.run().twa_rad), kAngleDecimals);
       if (s.basis == Basis::kData && !same) pairs.push_back({twa, s.speed_ms});
     }
     std::sort(pairs.begin(), pairs.end());

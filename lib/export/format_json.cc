@@ -3,6 +3,7 @@
 // curve (with the sails set there when the source says).
 #include <cstdio>
 
+#include "lib/core/text.h"
 #include "lib/core/units.h"
 #include "lib/export/polar_formats.h"
 #include "lib/export/polar_grid.h"
@@ -34,17 +35,17 @@ std::string JsonString(const std::string& s) {
   return out + "\"";
 }
 
-std::string Speed(double ms) { return Trimmed(MsToKnots(ms), kJsonSpeedDecimals); }
-std::string Angle(double rad) { return Trimmed(Degrees(rad), kJsonAngleDecimals); }
+std::string JsonSpeed(double ms) { return Trimmed(MsToKnots(ms), kJsonSpeedDecimals); }
+std::string JsonAngle(double rad) { return Trimmed(Degrees(rad), kJsonAngleDecimals); }
 
 // Appends {"twa": .., "speed": .., "vmg": ..}.
 void AppendOptimum(std::string* out, const VmgPoint& o) {
   *out += "{\"twa\": ";
-  *out += Angle(o.twa_rad);
+  *out += JsonAngle(o.twa_rad);
   *out += ", \"speed\": ";
-  *out += Speed(o.speed_ms);
+  *out += JsonSpeed(o.speed_ms);
   *out += ", \"vmg\": ";
-  *out += Speed(o.vmg_ms());
+  *out += JsonSpeed(o.vmg_ms());
   *out += '}';
 }
 
@@ -80,20 +81,20 @@ std::string JsonPolar(const SailingPolar& polar, const std::vector<double>& angl
   out += "\",\n  \"description\": ";
   out += JsonString(polar.description);
   out += ",\n  \"efficiency\": ";
-  out += Trimmed(efficiency, 6);
+  out += FormatNumber(efficiency);  // as given: it is no measurement
   out +=
       ",\n  \"units\": {\"tws\": \"kt\", \"twa\": \"deg\", \"speed\": \"kt\", \"vmg\": \"kt\"},\n";
   out += "  \"tws\": [";
-  AppendList(&out, grid.tws_ms, Speed, ", ");
+  AppendList(&out, grid.tws_ms, JsonSpeed, ", ");
   out += "],\n  \"twa\": [";
-  AppendList(&out, grid.twa_rad, Angle, ", ");
+  AppendList(&out, grid.twa_rad, JsonAngle, ", ");
   out += "],\n  \"speed\": [\n";
   for (size_t r = 0; r < grid.cells.size(); ++r) {
     out += "    [";
     AppendList(
         &out, grid.cells[r],
         [](const GridCell& c) {
-          return c.basis == Basis::kData ? Speed(c.speed_ms) : std::string("null");
+          return c.basis == Basis::kData ? JsonSpeed(c.speed_ms) : std::string("null");
         },
         ", ");
     out += r + 1 < grid.cells.size() ? "],\n" : "]\n";
@@ -102,7 +103,7 @@ std::string JsonPolar(const SailingPolar& polar, const std::vector<double>& angl
   for (size_t i = 0; i < polar.winds.size(); ++i) {
     const WindCurve& w = polar.winds[i];
     out += "    {\"tws\": ";
-    out += Speed(w.tws_ms());
+    out += JsonSpeed(w.tws_ms());
     out += ",\n     \"beat\": ";
     AppendOptimum(&out, w.beat());
     out += ",\n     \"run\": ";
@@ -111,9 +112,9 @@ std::string JsonPolar(const SailingPolar& polar, const std::vector<double>& angl
     for (size_t k = 0; k < w.points().size(); ++k) {
       const SpeedPoint& p = w.points()[k];
       out += "       {\"twa\": ";
-      out += Angle(p.twa_rad);
+      out += JsonAngle(p.twa_rad);
       out += ", \"speed\": ";
-      out += Speed(p.speed_ms);
+      out += JsonSpeed(p.speed_ms);
       if (!p.sails.empty()) {
         out += ", \"sails\": ";
         out += JsonString(p.sails);

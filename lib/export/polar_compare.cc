@@ -12,8 +12,6 @@ namespace {
 using units::MsToKnots;
 using units::Radians;
 
-constexpr double kSameWindKt = 1e-6;
-
 std::optional<double> Positive(double v) {
   return v > 0 && std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
 }
@@ -21,41 +19,43 @@ std::optional<double> Positive(double v) {
 // Index of a wind speed in a table, or -1.
 int WindIndex(const orc::v1::TimeAllowances& t, double tws_kt) {
   for (int i = 0; i < t.wind_speed_kt_size(); ++i) {
-    if (std::abs(t.wind_speed_kt(i) - tws_kt) < kSameWindKt) return i;
+    if (SameWindKt(t.wind_speed_kt(i), tws_kt)) return i;
   }
   return -1;
 }
 
 const WindCurve* WindOf(const SailingPolar& p, double tws_ms) {
   for (const WindCurve& w : p.winds) {
-    if (std::abs(MsToKnots(w.tws_ms() - tws_ms)) < kSameWindKt) return &w;
+    if (SameWindKt(MsToKnots(w.tws_ms()), MsToKnots(tws_ms))) return &w;
   }
   return nullptr;
 }
 
 std::vector<SideBySide> Speeds(const std::vector<const WindCurve*>& curves,
                                const CompareOptions& options) {
-  auto row = [&](const std::string& label, auto value) {
-    SideBySide r{label, {}};
+  constexpr int kKnots = 2, kDegrees = 1;
+  auto row = [&](const std::string& label, int decimals, auto value) {
+    SideBySide r{label, {}, decimals};
     for (const WindCurve* w : curves) r.values.push_back(value(*w));
     return r;
   };
   std::vector<SideBySide> rows;
-  rows.push_back(
-      row("Beat VMG", [](const WindCurve& w) { return Positive(MsToKnots(w.beat().vmg_ms())); }));
-  rows.push_back(row(
-      "Beat angle", [](const WindCurve& w) { return Positive(units::Degrees(w.beat().twa_rad)); }));
+  rows.push_back(row("Beat VMG", kKnots,
+                     [](const WindCurve& w) { return Positive(MsToKnots(w.beat().vmg_ms())); }));
+  rows.push_back(row("Beat angle", kDegrees, [](const WindCurve& w) {
+    return Positive(units::Degrees(w.beat().twa_rad));
+  }));
   for (double a : options.angles_deg) {
     rows.push_back(
-        row(FormatNumber(a) + "\u00b0", [&](const WindCurve& w) -> std::optional<double> {
+        row(FormatNumber(a) + "\u00b0", kKnots, [&](const WindCurve& w) -> std::optional<double> {
           const SpeedSample s = w.Speed(Radians(a));
           if (s.basis != Basis::kData) return std::nullopt;
           return MsToKnots(s.speed_ms);
         }));
   }
-  rows.push_back(
-      row("Run VMG", [](const WindCurve& w) { return Positive(MsToKnots(w.run().vmg_ms())); }));
-  rows.push_back(row("Gybe angle",
+  rows.push_back(row("Run VMG", kKnots,
+                     [](const WindCurve& w) { return Positive(MsToKnots(w.run().vmg_ms())); }));
+  rows.push_back(row("Gybe angle", kDegrees,
                      [](const WindCurve& w) { return Positive(units::Degrees(w.run().twa_rad)); }));
   return rows;
 }
@@ -65,7 +65,10 @@ std::vector<SideBySide> Speeds(const std::vector<const WindCurve*>& curves,
 bool CompareOptions::IsValid(std::string* why) const {
   std::string problem;
   for (double a : angles_deg) {
-    if (!(a > 0 && a <= 180)) problem = "angle " + FormatNumber(a) + " deg — expected (0, 180]";
+    if (!(a > 0 && a <= 180)) {
+      problem = "angle " + FormatNumber(a) + " deg — expected (0, 180]";
+      break;
+    }
   }
   if (why) *why = problem;
   return problem.empty();
@@ -74,8 +77,10 @@ bool CompareOptions::IsValid(std::string* why) const {
 Comparison CompareOf(const std::vector<SailingPolar>& polars, const CompareOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("polar-compare options: " + why);
-  if (polars.size() < 2)
-    throw InputError("polar-compare: one polar — expected two or more to compare");
+  if (polars.size() < 2) {
+    throw InputError("polar-compare: " + std::to_string(polars.size()) +
+                     " polar — expected two or more to compare");
+  }
   Comparison c;
   for (const SailingPolar& p : polars) {
     c.labels.push_back(p.label);

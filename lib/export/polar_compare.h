@@ -13,6 +13,7 @@ namespace orc::polars {
 struct SideBySide {
   std::string label;
   std::vector<std::optional<double>> values;
+  int decimals = 1;  // printed with: 2 for speeds (0.01 kt), 1 for angles and s/NM
 };
 
 // One wind speed of every boat.
@@ -38,7 +39,8 @@ struct Comparison {
 };
 
 struct CompareOptions {
-  // The fixed angles of the speed tables, degrees in (0, 180].
+  // The fixed angles of the speed tables, degrees in (0, 180]; by default
+  // the certificate's (8.1.1).
   std::vector<double> angles_deg = {52, 60, 75, 90, 110, 120, 135, 150};
   bool IsValid(std::string* why) const;
 };

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -59,10 +58,8 @@ bool ExportOptions::IsValid(std::string* why) const {
   if (!(efficiency > 0 && efficiency <= 1.5)) {
     problem =
         "efficiency " + FormatNumber(efficiency) + " — expected a factor in (0, 1.5], e.g. 0.9";
-  } else if (angles_deg.empty()) {
-    problem = "no angles — expected at least one true wind angle";
   } else {
-    GridOptions{angles_deg, false}.IsValid(&problem);
+    GridOptions{angles_deg, false}.IsValid(&problem);  // also refuses no angles
   }
   if (why) *why = problem;
   return problem.empty();

@@ -20,7 +20,8 @@ enum class PolarFormat {
 struct ExportOptions {
   PolarFormat format = PolarFormat::kCsv;
   // Every speed is multiplied by this: navigators sail to a share of the
-  // polar (0.9 for a cruising crew, a foul bottom). In (0, 1.5].
+  // polar (0.9 for a cruising crew, a foul bottom). In (0, 1.5]: the upper
+  // bound is ours, a guard against a typo (15 for 0.15), not a rule.
   double efficiency = 1;
   // The fixed angles of the rows, degrees, increasing within (0, 180]. The
   // beat and run optima are added to them in every format.

@@ -13,7 +13,7 @@ namespace {
 
 // Rows are put at whole tenths of a degree, the finest angle the formats
 // print, so that no two rows print alike.
-long Tenths(double twa_rad) { return std::lround(units::Degrees(twa_rad) * 10); }
+long Tenths(double twa_deg) { return std::lround(twa_deg * 10); }
 
 }  // namespace
 
@@ -39,19 +39,29 @@ std::vector<double> DefaultAngles() {
   return a;
 }
 
+std::vector<double> AnglesEvery(double step_deg) {
+  if (!(step_deg >= 0.5 && step_deg <= 90)) {
+    throw InputError("--step " + FormatNumber(step_deg) + ": expected 0.5 to 90 degrees");
+  }
+  std::vector<double> a;
+  // 1e-9: the last step lands on 180 but for round-off.
+  for (double d = step_deg; d < 180 + 1e-9; d += step_deg) a.push_back(std::min(d, 180.0));
+  return a;
+}
+
 PolarGrid GridOf(const SailingPolar& polar, const GridOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("polar grid: " + why);
   PolarGrid grid;
   std::set<long> rows;
-  for (double a : options.angles_deg) rows.insert(Tenths(units::Radians(a)));
+  for (double a : options.angles_deg) rows.insert(Tenths(a));
   for (const WindCurve& w : polar.winds) {
     grid.tws_ms.push_back(w.tws_ms());
     grid.beat.push_back(w.beat());
     grid.run.push_back(w.run());
     if (options.optimum_rows) {
-      rows.insert(Tenths(w.beat().twa_rad));
-      rows.insert(Tenths(w.run().twa_rad));
+      rows.insert(Tenths(units::Degrees(w.beat().twa_rad)));
+      rows.insert(Tenths(units::Degrees(w.run().twa_rad)));
     }
   }
   for (long tenths : rows) {

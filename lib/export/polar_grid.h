@@ -33,8 +33,13 @@ struct GridOptions {
   bool IsValid(std::string* why) const;
 };
 
-// Every 5 deg from 30 to 180 deg.
+// Every 5 deg from 30 to 180 deg: our choice, not ORC's (a certificate
+// prints the eight angles of 8.1.1).
 std::vector<double> DefaultAngles();
+// Every step_deg from step_deg to 180 deg (polar-export --step); InputError
+// unless step_deg is in [0.5, 90] (our bounds: finer is no more information
+// than the source has, coarser is no curve).
+std::vector<double> AnglesEvery(double step_deg);
 
 // Samples every wind of the polar on the rows (WindCurve::Speed), put at
 // whole tenths of a degree (the finest angle the formats print). Rows where

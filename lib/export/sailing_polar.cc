@@ -22,9 +22,14 @@ using units::Degrees;
 using units::Radians;
 
 // A point this close to an optimum is the optimum (certificates round their
-// angles to 0.1 deg, their curves to 0.01 deg).
+// angles to 0.1 deg, their curves to 0.01 deg); lib/rating's rated polar
+// yields the same way.
 constexpr double kYieldRad = Radians(0.1);
+// Solved angles this close are one angle: the VPP's grid is 2 deg or finer,
+// so this only absorbs round-off.
 constexpr double kSameAngleRad = 1e-6;
+// 180 deg, with room for the round-off of a conversion from degrees.
+constexpr double kMaxTwaRad = units::kPi + 1e-9;
 
 std::string WindName(double tws_ms) {
   return FormatNumber(std::round(units::MsToKnots(tws_ms) * 100) / 100) + " kt";
@@ -35,28 +40,15 @@ void Require(bool ok, const std::string& path, double tws_ms, const std::string&
   if (!ok) throw InputError(path + ": " + WindName(tws_ms) + ": " + what);
 }
 
-void CheckPoints(const std::vector<SpeedPoint>& points, const std::string& path, double tws_ms) {
-  Require(points.size() >= 2, path, tws_ms, "fewer than two polar points — expected a curve");
-  for (size_t i = 0; i < points.size(); ++i) {
-    const SpeedPoint& p = points[i];
-    Require(std::isfinite(p.twa_rad) && p.twa_rad > 0 && p.twa_rad <= units::kPi + 1e-9, path,
-            tws_ms,
-            "true wind angle " + FormatNumber(Degrees(p.twa_rad)) + " deg — expected (0, 180]");
-    Require(std::isfinite(p.speed_ms) && p.speed_ms > 0, path, tws_ms,
-            "boat speed " + FormatNumber(units::MsToKnots(p.speed_ms)) + " kt at " +
-                FormatNumber(Degrees(p.twa_rad)) + " deg — expected a positive speed");
-    Require(i == 0 || p.twa_rad > points[i - 1].twa_rad, path, tws_ms,
-            "angles not increasing at " + FormatNumber(Degrees(p.twa_rad)) + " deg");
-  }
-}
-
-void CheckOptimum(const VmgPoint& o, const char* which, const std::string& path, double tws_ms) {
-  Require(std::isfinite(o.twa_rad) && o.twa_rad > 0 && o.twa_rad <= units::kPi + 1e-9 &&
-              std::isfinite(o.speed_ms) && o.speed_ms > 0,
-          path, tws_ms,
-          std::string(which) + " optimum " + FormatNumber(Degrees(o.twa_rad)) + " deg, " +
-              FormatNumber(units::MsToKnots(o.speed_ms)) +
-              " kt — expected an angle in (0, 180] and a positive speed");
+// angle, speed: what the message calls them ("beat angle", "beat speed").
+void CheckSpeedAt(double twa_rad, double speed_ms, const std::string& angle,
+                  const std::string& speed, const std::string& path, double tws_ms) {
+  const std::string deg = FormatNumber(Degrees(twa_rad));
+  Require(std::isfinite(twa_rad) && twa_rad > 0 && twa_rad <= kMaxTwaRad, path, tws_ms,
+          angle + " " + deg + " deg — expected (0, 180]");
+  Require(std::isfinite(speed_ms) && speed_ms > 0, path, tws_ms,
+          speed + " " + FormatNumber(units::MsToKnots(speed_ms)) + " kt at " + deg +
+              " deg — expected a positive speed");
 }
 
 // The points with the optima put in, points near an optimum giving way.
@@ -78,10 +70,17 @@ std::vector<SpeedPoint> WithOptima(std::vector<SpeedPoint> points, const VmgPoin
 void AddWind(SailingPolar* out, const std::string& path, double tws_ms,
              std::vector<SpeedPoint> points, const VmgPoint& beat, const VmgPoint& run,
              const std::string& beat_sails = "", const std::string& run_sails = "") {
-  CheckOptimum(beat, "beat", path, tws_ms);
-  CheckOptimum(run, "run", path, tws_ms);
+  CheckSpeedAt(beat.twa_rad, beat.speed_ms, "beat angle", "beat speed", path, tws_ms);
+  CheckSpeedAt(run.twa_rad, run.speed_ms, "run angle", "run speed", path, tws_ms);
+  for (const SpeedPoint& p : points) {
+    CheckSpeedAt(p.twa_rad, p.speed_ms, "true wind angle", "boat speed", path, tws_ms);
+  }
   points = WithOptima(std::move(points), beat, run, beat_sails, run_sails);
-  CheckPoints(points, path, tws_ms);
+  for (size_t i = 1; i < points.size(); ++i) {
+    Require(points[i].twa_rad > points[i - 1].twa_rad, path, tws_ms,
+            "two speeds at " + FormatNumber(Degrees(points[i].twa_rad)) +
+                " deg — expected one speed per angle");
+  }
   out->winds.emplace_back(tws_ms, std::move(points), beat, run);
 }
 
@@ -123,14 +122,15 @@ rating::ContinuousPolar ContinuousOf(const WindCurve& wind, double step_rad) {
   return rating::ContinuousPolar(knots, step_rad);
 }
 
-// Table 8.2 and its single numbers computed from the curves at the
-// certificate's wind speeds; none when the polar lacks one of them.
+// Table 8.2 and its single numbers (8.2) computed from the curves at the
+// certificate's wind speeds, each curve splined into the continuous polar of
+// 7.2.1; none when the polar lacks one of those wind speeds.
 void CoursesOf(const orc::v1::RatingRules& rules, SailingPolar* polar) {
   const double step = Radians(rules.continuous_polar_step_deg());
   std::vector<rating::WindCurve> curves;
   for (double tws_kt : rules.certificate_wind_speeds_kt()) {
     auto it = std::find_if(polar->winds.begin(), polar->winds.end(), [&](const WindCurve& w) {
-      return std::abs(units::MsToKnots(w.tws_ms()) - tws_kt) < 1e-6;
+      return SameWindKt(units::MsToKnots(w.tws_ms()), tws_kt);
     });
     if (it == polar->winds.end()) return;
     curves.push_back({tws_kt, ContinuousOf(*it, step)});
@@ -146,18 +146,15 @@ std::string FolderName(const std::string& path) {
   return folder.empty() ? p.filename().string() : folder;
 }
 
-double SpeedOfAllowanceKt(double s_per_nm) { return 3600 / s_per_nm; }
-
-// One wind of a certificate's table as points: the beat and gybe optima, the
-// fixed angles strictly between them (wider or narrower the table holds best
-// VMC, not a speed sailed), the straight-line angles beyond the gybe angle.
+// One wind of a certificate's table as points: the fixed angles strictly
+// between the beat and gybe angles (outside them the table holds the best VMC
+// of 7.2.1, tacking or gybing, not a speed sailed) and the straight-line
+// angles beyond the gybe angle. A cell of no time (0) is one the table lacks.
 std::vector<SpeedPoint> PublishedPoints(const orc::v1::TimeAllowances& t, int i) {
   std::vector<SpeedPoint> points;
   const double beat = t.beat_angle_deg(i), gybe = t.gybe_angle_deg(i);
   auto add = [&](double twa_deg, double s_per_nm) {
-    if (s_per_nm > 0) {
-      points.push_back({Radians(twa_deg), units::KnotsToMs(SpeedOfAllowanceKt(s_per_nm)), ""});
-    }
+    if (s_per_nm > 0) points.push_back({Radians(twa_deg), rating::SpeedOfAllowance(s_per_nm), ""});
   };
   for (const auto& row : t.fixed_angles()) {
     const double a = row.twa_deg();
@@ -169,11 +166,14 @@ std::vector<SpeedPoint> PublishedPoints(const orc::v1::TimeAllowances& t, int i)
   return points;
 }
 
-// The optimum of a table's VMG (s/NM) at its angle.
-VmgPoint TableOptimum(double twa_deg, double s_per_nm) {
-  const double c = std::abs(std::cos(Radians(twa_deg)));
-  if (!(s_per_nm > 0) || !(c > 0)) return {Radians(twa_deg), 0};
-  return {Radians(twa_deg), units::KnotsToMs(SpeedOfAllowanceKt(s_per_nm) / c)};
+// The optimum of a table's Beat or Run VMG row (name, s/NM) at its angle: the
+// VMG of the allowance (8.1.2), the boat speed VMG / |cos TWA|.
+VmgPoint TableOptimum(const std::string& name, double twa_deg, double s_per_nm,
+                      const std::string& path, double tws_ms) {
+  Require(std::isfinite(s_per_nm) && s_per_nm > 0, path, tws_ms,
+          name + " " + FormatNumber(s_per_nm) + " s/NM — expected a positive time allowance");
+  const double twa = Radians(twa_deg);
+  return {twa, rating::SpeedOfAllowance(s_per_nm) / std::abs(std::cos(twa))};
 }
 
 }  // namespace
@@ -284,7 +284,7 @@ SailingPolar SailingPolarOf(const orc::v1::Certificate& c, const std::string& pa
     std::vector<SpeedPoint> points;
     const orc::v1::PolarCurve* curve = nullptr;
     for (const auto& p : c.polar()) {
-      if (std::abs(p.wind_speed_kt() - t.wind_speed_kt(i)) < 1e-6) curve = &p;
+      if (SameWindKt(p.wind_speed_kt(), t.wind_speed_kt(i))) curve = &p;
     }
     if (curve) {
       for (int k = 0; k < curve->twa_deg_size() && k < curve->speed_kt_size(); ++k) {
@@ -304,8 +304,8 @@ SailingPolar SailingPolarOf(const orc::v1::Certificate& c, const std::string& pa
       points = PublishedPoints(t, i);
     }
     AddWind(&out, path, tws_ms, std::move(points),
-            TableOptimum(t.beat_angle_deg(i), t.beat_s_per_nm(i)),
-            TableOptimum(t.gybe_angle_deg(i), t.run_s_per_nm(i)));
+            TableOptimum("Beat VMG", t.beat_angle_deg(i), t.beat_s_per_nm(i), path, tws_ms),
+            TableOptimum("Run VMG", t.gybe_angle_deg(i), t.run_s_per_nm(i), path, tws_ms));
   }
   if (out.winds.empty())
     throw InputError(path + ": no wind speeds — expected a table of time allowances");

@@ -1,6 +1,6 @@
 #pragma once
 
-#include <optional>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -23,6 +23,10 @@ struct SpeedPoint {
   double speed_ms = 0;
   std::string sails;
 };
+
+// Whether two wind speeds in knots are one: tables hold whole or half knots,
+// so a difference of 1e-6 kt is only the round-off of a conversion.
+inline bool SameWindKt(double a_kt, double b_kt) { return std::abs(a_kt - b_kt) < 1e-6; }
 
 // A velocity-made-good optimum: the angle and the boat speed there.
 struct VmgPoint {
@@ -61,10 +65,10 @@ class WindCurve {
   // natural cubic spline through the points, held to no better VMG than the
   // optimum on its side of the beam (the published optima are maxima, a
   // spline between sparse points may bulge past them). Outside them an
-  // estimate that never beats the optimum either: upwind of the first point
-  // its VMG falls from the first point's with zero slope there to nothing at
-  // 0 deg (a quadratic in angle); downwind of the last it keeps the last
-  // point's VMG.
+  // estimate of ours (no source gives one) that never beats the optimum
+  // either: upwind of the first point its VMG falls from the first point's
+  // with zero slope there to nothing at 0 deg (a quadratic in angle);
+  // downwind of the last it keeps the last point's VMG.
   SpeedSample Speed(double twa_rad) const;
 
   // The same curve with every speed multiplied by factor.

@@ -372,8 +372,8 @@ std::string FitTable(const std::vector<MadeBoat>& boats) {
       "ref_no,feed,line,iterations,"
       "loa_m,loa_fit_m,imsl_m,imsl_fit_m,mb_m,mb_fit_m,draft_m,draft_fit_m,"
       "displacement_kg,displacement_fit_kg,wss_m2,wss_fit_m2,"
-      "main_m2,main_fit_m2,jib_m2,jib_fit_m2,sym_m2,sym_fit_m2,asym_m2,asym_fit_m2,lps_deg,lps_fit_"
-      "deg\n";
+      "main_m2,main_fit_m2,jib_m2,jib_fit_m2,sym_m2,sym_fit_m2,asym_m2,asym_fit_m2,"
+      "lps_deg,lps_fit_deg\n";
   for (const MadeBoat& b : boats) {
     const BoatTargets &t = b.target, &a = b.achieved;
     out += b.ref_no + "," + BaseName(b.source) + "," + std::to_string(b.line) + "," +

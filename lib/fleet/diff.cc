@@ -109,9 +109,8 @@ std::string DiffHtml(const FleetDiff& d) {
        std::to_string(only_b) + " only in B.</p>\n";
   h += "<h2>How much the fleet moved</h2>\n<p>Change B against A in percent of A; of the absolute "
        "values the median, the 90th percentile and the largest with its boat.</p>\n<table>\n"
-       "<tr><th class=\"l\">quantity</th><th>boats</th><th>median |&Delta;| %</th><th>90th "
-       "percentile %</th>"
-       "<th class=\"l\">largest % (boat)</th></tr>\n";
+       "<tr><th class=\"l\">quantity</th><th>boats</th><th>median |&Delta;| %</th>"
+       "<th>90th percentile %</th><th class=\"l\">largest % (boat)</th></tr>\n";
   for (size_t q = 0; q < quantities.size(); ++q) {
     h += "<tr><td class=\"l\">" + std::string(quantities[q].name) + "</td>" +
          DistributionCells(d.quantity[q]) + "</tr>\n";
@@ -127,9 +126,8 @@ std::string DiffHtml(const FleetDiff& d) {
   if (d.rank_changes == 0) {
     h += "<p>No boat changed rank (by GPH) in its division.</p>\n";
   } else {
-    h += "<table>\n<tr><th class=\"l\">boat</th><th "
-         "class=\"l\">yacht</th><th>division</th><th>rank A</th>"
-         "<th>rank B</th><th>GPH A</th><th>GPH B</th></tr>\n";
+    h += "<table>\n<tr><th class=\"l\">boat</th><th class=\"l\">yacht</th><th>division</th>"
+         "<th>rank A</th><th>rank B</th><th>GPH A</th><th>GPH B</th></tr>\n";
     // By division, then by the new rank.
     std::vector<const BoatChange*> moved;
     for (const auto& c : d.boats) {
@@ -148,8 +146,8 @@ std::string DiffHtml(const FleetDiff& d) {
     h += "</table>\n";
   }
 
-  h += "<h2 id=\"boats\">Boats that changed</h2>\n<div class=\"wide\"><table>\n<tr><th "
-       "class=\"l\">boat</th><th class=\"l\">yacht</th><th>div</th>";
+  h += "<h2 id=\"boats\">Boats that changed</h2>\n<div class=\"wide\"><table>\n"
+       "<tr><th class=\"l\">boat</th><th class=\"l\">yacht</th><th>div</th>";
   for (const auto& q : quantities)
     h += "<th>" + std::string(q.name) + " A</th><th>B</th><th>&Delta; %</th>";
   h += "<th class=\"l\">largest speed &Delta; %</th></tr>\n";

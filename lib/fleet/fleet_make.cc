@@ -68,7 +68,8 @@ int MakeTargets(const FleetMake& run, const std::vector<std::string>& targets,
   }
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw InputError("make: lost (" + std::string(std::strerror(errno)) + ")");
+    // Not the input's fault: waitpid fails only on a child that is not ours.
+    if (errno != EINTR) throw InternalError("make: waitpid: " + std::string(std::strerror(errno)));
   }
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);

@@ -17,7 +17,7 @@ struct FleetMake {
 
 // Makes the given targets (paths under out) with make -k, its output to
 // log_path; returns make's exit code. InputError when make cannot be
-// started.
+// started, InternalError when it cannot be waited for.
 int MakeTargets(const FleetMake& run, const std::vector<std::string>& targets,
                 const std::string& log_path);
 

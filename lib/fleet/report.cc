@@ -100,12 +100,10 @@ std::string ReportHtml(const FleetReport& r) {
   if (r.compared > 0) {
     h += "<h2>Computed against published</h2>\n<p>Differences in percent, computed minus published "
          "(for the speeds, computed boat speed against published over every course and wind speed "
-         "of "
-         "the time-allowance table); of their absolute values the median, the 90th percentile, and "
-         "the "
-         "worst with its boat.</p>\n<table>\n<tr><th class=\"l\">quantity</th><th>boats</th>"
-         "<th>median |&Delta;| %</th><th>90th percentile %</th><th class=\"l\">worst % "
-         "(boat)</th></tr>\n";
+         "of the time-allowance table); of their absolute values the median, the 90th percentile, "
+         "and the worst with its boat.</p>\n<table>\n"
+         "<tr><th class=\"l\">quantity</th><th>boats</th><th>median |&Delta;| %</th>"
+         "<th>90th percentile %</th><th class=\"l\">worst % (boat)</th></tr>\n";
     for (size_t q = 0; q < quantities.size(); ++q) {
       h += "<tr><td class=\"l\">" + std::string(quantities[q].name) + "</td>" +
            DistributionCells(r.quantity[q]) + "</tr>\n";
@@ -129,9 +127,8 @@ std::string ReportHtml(const FleetReport& r) {
     h += "</div>\n";
 
     h += "<h2>Boat speeds by course and wind speed</h2>\n<p>Median |&Delta;| of boat speed, "
-         "percent, "
-         "over the compared boats (90th percentile on hover).</p>\n<table>\n<tr><th "
-         "class=\"l\">course</th>";
+         "percent, over the compared boats (90th percentile on hover).</p>\n<table>\n"
+         "<tr><th class=\"l\">course</th>";
     for (double w : r.wind_speed_kt) h += "<th>" + FormatNumber(w) + " kt</th>";
     h += "</tr>\n";
     for (size_t c = 0; c < r.courses.size(); ++c) {
@@ -159,8 +156,8 @@ std::string ReportHtml(const FleetReport& r) {
          HistogramSvg(gph, {"GPH of the fleet", "GPH, s/NM", 30, 0.0}) + "</div>\n";
   }
 
-  h += "<h2 id=\"boats\">Every boat</h2>\n<div class=\"wide\"><table>\n<tr><th "
-       "class=\"l\">boat</th><th class=\"l\">yacht</th><th>div</th>";
+  h += "<h2 id=\"boats\">Every boat</h2>\n<div class=\"wide\"><table>\n"
+       "<tr><th class=\"l\">boat</th><th class=\"l\">yacht</th><th>div</th>";
   for (const auto& q : quantities) {
     h += "<th>" + std::string(q.name) + "</th><th>published</th><th>&Delta; %</th>";
   }

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <optional>
 
@@ -32,6 +34,7 @@ namespace fs = std::filesystem;
 std::array<double, kRatings> RatingsOf(const fs::path& rated_path,
                                        const orc::v1::RatingRules& rules) {
   const auto rated = io::ReadStage<orc::v1::Rated>(rated_path.string());
+  // IMS L enters only CDL (eq 8.5), which is not reported: 0 for it.
   const orc::v1::Scoring s = certificate::UnroundedCourses(rated, rules, 0).scoring;
   return {s.gph_s_per_nm(), s.windward_leeward().tod_s_per_nm(), s.all_purpose().tod_s_per_nm(),
           s.coastal().tod_s_per_nm()};
@@ -56,7 +59,10 @@ class WorkDir {
       return;
     }
     std::string pattern = (fs::temp_directory_path() / "rating-sensitivity.XXXXXX").string();
-    if (!mkdtemp(pattern.data())) throw InputError(pattern + ": cannot create a temporary folder");
+    if (!mkdtemp(pattern.data())) {
+      throw InputError(pattern + ": cannot create a temporary folder (" + std::strerror(errno) +
+                       ") — expected a writable temporary directory, or --work FOLDER");
+    }
     path_ = pattern;
     temporary_ = true;
   }

@@ -30,8 +30,8 @@ std::string Signed(double v, int decimals) {
   return (v > 0 ? "+" : "") + s;
 }
 
-// The value of a measurement in its unit: lengths to the centimetre's
-// tenth, weights to the kilogram.
+// The value of a measurement in its unit: lengths to the millimetre,
+// weights to the kilogram.
 std::string ValueText(double v, const std::string& unit) {
   return Decimals(v, unit == "kg" ? 0 : 3);
 }
@@ -75,14 +75,14 @@ td.r { border-left: 2px solid #edf0f3; }
 std::string SensitivityHtml(const SensitivityResult& r) {
   std::string s =
       "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
-      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>Rating "
-      "sensitivity: " +
+      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+      "<title>Rating sensitivity: " +
       HtmlEscape(r.boat) + "</title>\n<style>" + kStyle +
-      "</style></head>\n<body><main>\n<h1>Rating sensitivity</h1>\n" + "<p class=\"sub\">" +
+      "</style></head>\n<body><main>\n<h1>Rating sensitivity</h1>\n<p class=\"sub\">" +
       HtmlEscape(r.boat) + " \u00b7 " + HtmlEscape(r.boat_dir) + "</p>\n";
 
-  s += "<section><h2>The boat as measured, s/NM</h2><div "
-       "class=\"scroll\"><table><thead><tr><th></th>";
+  s += "<section><h2>The boat as measured, s/NM</h2>"
+       "<div class=\"scroll\"><table><thead><tr><th></th>";
   for (const char* name : kRatingNames) s += std::string("<th>") + name + "</th>";
   s += "</tr></thead><tbody><tr><td>Base</td>";
   for (double v : r.base) s += "<td>" + Decimals(v, 1) + "</td>";
@@ -93,8 +93,8 @@ std::string SensitivityHtml(const SensitivityResult& r) {
     s += std::string("<section><h2>") +
          (per_percent ? "Change of rating per 1 % of the measurement, s/NM"
                       : "Change of rating per metre or kilogram, s/NM") +
-         "</h2><div class=\"scroll\"><table><thead><tr><th>Measurement</th><th "
-         "class=\"v\">Value</th><th>Change</th>";
+         "</h2><div class=\"scroll\"><table><thead><tr><th>Measurement</th>"
+         "<th class=\"v\">Value</th><th>Change</th>";
     for (const char* name : kRatingNames) s += std::string("<th class=\"r\">") + name + "</th>";
     s += "</tr></thead><tbody>\n";
     for (const SensitivityRow& row : r.rows) {
@@ -117,17 +117,14 @@ std::string SensitivityHtml(const SensitivityResult& r) {
     }
     s += "</tbody></table></div>\n";
     if (per_percent) {
-      s += "<p class=\"note\">Each row is the boat rerun through the pipeline with one measurement "
-           "changed by "
-           "the amount shown; the effect is the change of the rating divided by it. Negative "
-           "(green): the boat "
-           "rates faster, fewer seconds per mile; positive: slower. Sorted by the effect on GPH. "
-           "Ratings "
-           "unrounded (the certificate rounds to 0.1 s/NM). Displacement is changed through the "
-           "freeboards and "
-           "the inclining readings, draft through the keel in the offsets; their change is the one "
-           "lpp finds. "
-           "Effects of a few hundredths are within the velocity prediction's convergence.</p>";
+      s += "<p class=\"note\">Each row is the boat rerun through the pipeline with one "
+           "measurement changed by the amount shown; the effect is the change of the rating "
+           "divided by it. Negative (green): the boat rates faster, fewer seconds per mile; "
+           "positive: slower. Sorted by the effect on GPH. Ratings unrounded (the certificate "
+           "rounds to 0.1 s/NM). Displacement is changed through the freeboards and the "
+           "inclining readings, draft through the keel in the offsets; their change is the one "
+           "lpp finds. Effects of a few hundredths are within the velocity prediction's "
+           "convergence.</p>";
     }
     s += "</section>\n";
   }

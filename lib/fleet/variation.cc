@@ -7,6 +7,7 @@
 
 #include "lib/core/error.h"
 #include "lib/core/text.h"
+#include "lib/core/units.h"
 #include "lib/offsets/off_parser.h"
 #include "lib/offsets/off_writer.h"
 
@@ -109,8 +110,9 @@ void AddDisplacement(const BaseBoat& b, double base, double target, Variant* v) 
   const double k = base / target;  // heel per inclining moment
   orc::v1::IncliningTest* test = afloat->mutable_inclining();
   for (orc::v1::InclineReading& r : *test->mutable_readings()) {
-    if (r.has_heel_deg())
-      r.set_heel_deg(std::atan(std::tan(r.heel_deg() * M_PI / 180) * k) * 180 / M_PI);
+    if (r.has_heel_deg()) {
+      r.set_heel_deg(units::Degrees(std::atan(std::tan(units::Radians(r.heel_deg())) * k)));
+    }
     if (r.has_deflection_m()) r.set_deflection_m(r.deflection_m() * k);
   }
   if (test->has_measured_rm1_nm()) test->set_measured_rm1_nm(test->measured_rm1_nm() / k);
@@ -122,11 +124,16 @@ void AddDisplacement(const BaseBoat& b, double base, double target, Variant* v) 
 // so that the maximum draft grows by the change and the canoe body, the
 // keel root and a bulb's shape stay as they are.
 void Deepen(const BaseBoat& b, double base, double target, Variant* v) {
+  // Our choice, not ORC's: a keel shallower than this is too few offset
+  // points to stretch.
+  constexpr double kShallowestKeelM = 0.05;
   const orc::v1::Hydrostatics& h = b.lpp.measurement_trim();
   const double span = h.tmax_m() - h.tc_m();
-  if (!(span > 0.05)) {
+  if (!(span > kShallowestKeelM)) {
     throw InputError("draft: " + b.off_name + " has no keel below the canoe body to deepen (Tmax " +
-                     FormatNumber(h.tmax_m()) + " m, Tc " + FormatNumber(h.tc_m()) + " m)");
+                     FormatNumber(h.tmax_m()) + " m, Tc " + FormatNumber(h.tc_m()) +
+                     " m) — expected appendages more than " + FormatNumber(kShallowestKeelM) +
+                     " m deep");
   }
   const double d1 = h.tc_m() + span / 4, d2 = h.tc_m() + 3 * span / 4;
   const double delta = target - base;
@@ -284,7 +291,10 @@ std::vector<VariationSpec> DefaultVariations() {
 
 Variant MakeVariant(const VariationSpec& spec, const BaseBoat& base) {
   const Measurement* m = Find(spec.field);
-  if (!m) throw InputError("--vary " + Quote(spec.text) + ": no measurement " + Quote(spec.field));
+  if (!m) {
+    throw InputError("--vary " + Quote(spec.text) + ": no measurement " + Quote(spec.field) +
+                     " — expected one of " + Names());
+  }
   const std::optional<double> value = m->value(base);
   if (!value || !(*value > 0)) {
     throw InputError("--vary " + Quote(spec.text) + ": the boat has no " + m->name + " (" +

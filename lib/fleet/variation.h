@@ -24,8 +24,9 @@ VariationSpec ParseVariation(const std::string& text);
 
 // The variations rating-sensitivity makes when none are asked for: the rig
 // (P, E, J, IG), the girths of the mainsails and headsails, the crew, the
-// displacement and the draft, each by 2 % (crew 5 %): big enough to stand
-// above the solver's convergence, small enough to stay linear.
+// displacement and the draft, each by 2 % (crew 5 %). The sizes are our
+// choice, not ORC's: big enough to stand above the solver's convergence,
+// small enough to stay linear.
 std::vector<VariationSpec> DefaultVariations();
 
 // The base boat a variant is made from.

@@ -18,14 +18,15 @@
 #include "lib/rating/da_nmp.h"
 #include "lib/rating/rated_polar.h"
 #include "lib/rules/rules.h"
-#include "tests/certificate/test_rules.h"
 #include "tests/rating/synthetic_boat.h"
 #include "tests/rating/synthetic_polar.h"
+#include "tests/rating/test_rules.h"
 #include "tests/support/test_data.h"
 
 namespace orc::certificate {
 namespace {
 
+using rating::Rules;  // the compiled-in rating rules
 using units::Radians;
 
 orc::v1::Rated Rated() {

@@ -18,13 +18,15 @@
 #include "lib/rating/da_nmp_input.h"
 #include "lib/rating/rating_hull.h"
 #include "lib/rules/rules.h"
-#include "tests/certificate/test_rules.h"
 #include "tests/rating/synthetic_polar.h"
+#include "tests/rating/test_rules.h"
 #include "tests/support/sample_stages.h"
 #include "tests/support/test_data.h"
 
 namespace orc::certificate {
 namespace {
+
+using rating::Rules;  // the compiled-in rating rules
 
 class CertificateFleet : public ::testing::TestWithParam<const char*> {};
 

@@ -14,19 +14,14 @@ namespace {
 
 using units::MsToKnots;
 
-size_t Count(const std::string& text, const std::string& what) {
+size_t Occurrences(const std::string& text, const std::string& what) {
   size_t n = 0;
   for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
   return n;
 }
 
-std::vector<SailingPolar> Boats() {
-  return {testing::SyntheticVpp(), SailingPolarOf(testing::SyntheticCertificate(), "cert.pb"),
-          SailingPolarOf(testing::PublishedCertificate(), "feed.pb")};
-}
-
 TEST(PolarCompare, SideBySideAtTheSharedWinds) {
-  const std::vector<SailingPolar> boats = Boats();
+  const std::vector<SailingPolar> boats = testing::EverySource();
   const Comparison c = CompareOf(boats, {});
   ASSERT_EQ(c.labels.size(), 3u);
   EXPECT_EQ(c.labels[1], "Synthetic \"Test\" GER 4711");
@@ -38,10 +33,12 @@ TEST(PolarCompare, SideBySideAtTheSharedWinds) {
     ASSERT_EQ(w.speeds.size(), 12u);  // beat VMG and angle, 8 fixed angles, run VMG and angle
     EXPECT_EQ(w.speeds[0].label, "Beat VMG");
     EXPECT_EQ(w.speeds[3].label, "60\u00b0");
+    EXPECT_EQ(w.speeds[0].decimals, 2);  // knots to 0.01
+    EXPECT_EQ(w.speeds[1].decimals, 1);  // degrees to 0.1
+    // The same arithmetic on the same curves: exact.
     for (size_t b = 0; b < 3; ++b) {
-      EXPECT_NEAR(*w.speeds[0].values[b], MsToKnots(w.curves[b]->beat().vmg_ms()), 1e-12);
-      EXPECT_NEAR(*w.speeds[3].values[b],
-                  MsToKnots(w.curves[b]->Speed(units::Radians(60)).speed_ms), 1e-12);
+      EXPECT_EQ(*w.speeds[0].values[b], MsToKnots(w.curves[b]->beat().vmg_ms()));
+      EXPECT_EQ(*w.speeds[3].values[b], MsToKnots(w.curves[b]->Speed(units::Radians(60)).speed_ms));
     }
   }
   // 40 deg in 4 kt is upwind of the published certificate's beat angle: no
@@ -66,8 +63,13 @@ TEST(PolarCompare, SideBySideAtTheSharedWinds) {
 }
 
 TEST(PolarCompare, RefusesWhatCannotBeCompared) {
-  const std::vector<SailingPolar> boats = Boats();
-  EXPECT_THROW(CompareOf({boats[0]}, {}), InputError);
+  const std::vector<SailingPolar> boats = testing::EverySource();
+  try {
+    CompareOf({boats[0]}, {});
+    FAIL() << "compared one polar";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "polar-compare: 1 polar — expected two or more to compare");
+  }
   orc::v1::Certificate odd = testing::PublishedCertificate();
   for (double& w : *odd.mutable_allowances()->mutable_wind_speed_kt()) w += 0.5;
   try {
@@ -86,34 +88,39 @@ TEST(PolarCompare, RefusesWhatCannotBeCompared) {
   EXPECT_EQ(c.winds.size(), 8u);
   EXPECT_TRUE(c.course_winds_kt.empty());
   CompareOptions bad;
-  bad.angles_deg = {200};
+  bad.angles_deg = {60, 200, 300};
+  std::string why;
+  EXPECT_FALSE(bad.IsValid(&why));
+  EXPECT_EQ(why, "angle 200 deg — expected (0, 180]");  // the first bad one
   EXPECT_THROW(CompareOf(boats, bad), InputError);
 }
 
 TEST(PolarCompare, PageForPhoneAndDesktop) {
-  const std::vector<SailingPolar> boats = Boats();
+  const std::vector<SailingPolar> boats = testing::EverySource();
   const Comparison c = CompareOf(boats, {});
   const std::string html = ComparisonHtml(c);
   EXPECT_NE(html.find("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"),
             std::string::npos);
-  EXPECT_EQ(Count(html, "<polyline"), 3 * c.winds.size());  // a curve per boat per wind
-  EXPECT_EQ(Count(html, "id=\"tws-"), c.winds.size());
+  EXPECT_EQ(Occurrences(html, "<polyline"), 3 * c.winds.size());  // a curve per boat per wind
+  EXPECT_EQ(Occurrences(html, "id=\"tws-"), c.winds.size());
   EXPECT_NE(html.find("Synthetic &quot;Test&quot; GER 4711"), std::string::npos);  // escaped
   EXPECT_EQ(html.find("Synthetic \"Test\""), std::string::npos);
   EXPECT_EQ(html.find("<script"), std::string::npos);
-  EXPECT_EQ(html.find("nan<"), std::string::npos);  // ("Predominantly" has one)
+  // No NaN printed as a cell or an attribute ("Predominantly" holds "nan" as text).
+  EXPECT_EQ(html.find("nan<"), std::string::npos);
   EXPECT_EQ(html.find("nan\""), std::string::npos);
-  EXPECT_EQ(html, ComparisonHtml(CompareOf(Boats(), {})));  // same input, same bytes
+  EXPECT_EQ(html, ComparisonHtml(CompareOf(testing::EverySource(), {})));  // same bytes
 }
 
-// The difference printed is B less A, with its sign; a rounded zero has none.
+// The difference printed is B less A, with its sign; one that rounds to zero
+// is printed +0.0, never -0.0.
 TEST(PolarCompare, DifferencesCarryTheirSign) {
   orc::v1::Polar faster = testing::SyntheticPolar(1.05);
   const std::vector<SailingPolar> boats = {
       testing::SyntheticVpp(), SailingPolarOf(faster, testing::Rules(), "fast/polar.pb")};
   const Comparison c = CompareOf(boats, {});
   const std::string svg = OverlaySvg(c.winds[4]);
-  EXPECT_EQ(Count(svg, "<circle"), 4u);
+  EXPECT_EQ(Occurrences(svg, "<circle"), 4u);                  // beat and run of each boat
   EXPECT_NE(svg.find("stroke-dasharray"), std::string::npos);  // B dashed
   const std::string html = ComparisonHtml(c);
   const double beat = *c.winds[4].speeds[0].values[1] - *c.winds[4].speeds[0].values[0];

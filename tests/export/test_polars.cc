@@ -35,4 +35,9 @@ orc::v1::Certificate PublishedCertificate() {
   return feed.certificates.at(0).certificate;
 }
 
+std::vector<polars::SailingPolar> EverySource() {
+  return {SyntheticVpp(), polars::SailingPolarOf(SyntheticCertificate(), "cert.pb"),
+          polars::SailingPolarOf(PublishedCertificate(), "feed.pb")};
+}
+
 }  // namespace orc::testing

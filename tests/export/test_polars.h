@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 #include "lib/export/sailing_polar.h"
 #include "proto/certificate.pb.h"
 #include "proto/rules_rating.pb.h"
@@ -15,5 +17,8 @@ orc::v1::Certificate SyntheticCertificate();
 // The first certificate of tests/data/feed/fin-excerpt.json, as orcfeed
 // import reads it (ORC's published allowances, no curves).
 orc::v1::Certificate PublishedCertificate();
+// One polar of each kind the formats tell apart, in this order: SyntheticVpp,
+// SyntheticCertificate ("cert.pb"), PublishedCertificate ("feed.pb").
+std::vector<polars::SailingPolar> EverySource();
 
 }  // namespace orc::testing

@@ -108,7 +108,9 @@ TEST(Svg, HistogramCountsEveryValueAndMarksTheClipped) {
 
 TEST(Svg, ScatterHasEveryPointAndTheIdentityLine) {
   const std::string svg = ScatterSvg({{1, 1, "a"}, {2, 3, "b & c"}}, {"t", "x", "y"});
-  EXPECT_EQ(std::count(svg.begin(), svg.end(), '\n') > 4, true);
+  // A whole SVG element, to embed in the report page as it is.
+  EXPECT_EQ(svg.rfind("<svg xmlns=", 0), 0u);
+  EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
   EXPECT_NE(svg.find("<title>b &amp; c</title>"), std::string::npos);
   EXPECT_NE(svg.find("stroke-dasharray"), std::string::npos);
   size_t circles = 0;
@@ -153,7 +155,7 @@ TEST(Report, ComputedAgainstPublished) {
 
   const std::string html = ReportHtml(r);
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
-  EXPECT_GE(std::count(html.begin(), html.end(), 'g') > 0, true);
+  EXPECT_NE(html.find("<h2>Computed against published</h2>"), std::string::npos);
   size_t svgs = 0;
   for (size_t at = html.find("<svg"); at != std::string::npos; at = html.find("<svg", at + 1))
     ++svgs;

@@ -58,6 +58,7 @@ TEST(RatingSensitivity, TheSignsADesignerExpects) {
   EXPECT_EQ(r.rows.back().failure.rfind("lpp.pb: ", 0), 0u) << r.rows.back().failure;
   EXPECT_NE(r.rows.back().failure.find("crew.crew_weight_kg"), std::string::npos)
       << r.rows.back().failure;
+  // Above 400 s/NM (9 kt on average): no 8 m sportboat rates faster.
   for (double base : r.base) EXPECT_GT(base, 400);
   const SensitivityRow& p = RowOf(r, "P");
   const SensitivityRow& crew = RowOf(r, "crew");
@@ -67,6 +68,7 @@ TEST(RatingSensitivity, TheSignsADesignerExpects) {
     EXPECT_LT(p.change[k], -0.1);
     EXPECT_LT(crew.change[k], -0.1);
     EXPECT_GT(dspl.change[k], 0.1);
+    // The columns' definitions; 1e-9 s/NM is rounding alone.
     for (const SensitivityRow* row : {&p, &crew, &dspl}) {
       EXPECT_NEAR(row->change[k], row->rating[k] - r.base[k], 1e-9);
       EXPECT_NEAR(row->per_percent[k], row->per_unit[k] * row->base_value / 100, 1e-9);
@@ -74,7 +76,8 @@ TEST(RatingSensitivity, TheSignsADesignerExpects) {
   }
   // As asked: 2 % of P, 5 % of the default crew; displacement as lpp found
   // it, within 1 % of the 2 % asked (the waterplane grows as the boat sinks).
-  EXPECT_NEAR(p.delta, 0.186, 1e-12);
+  // The written changes are exact but for rounding (1e-12 m, 1e-9 kg).
+  EXPECT_NEAR(p.delta, 0.186, 1e-12);  // 2 % of sb8's P of 9.30 m
   EXPECT_NEAR(crew.delta, 0.05 * crew.base_value, 1e-9);
   EXPECT_NEAR(dspl.delta, 0.02 * dspl.base_value, 0.0002 * dspl.base_value);
   for (size_t i = 1; i + 1 < r.rows.size(); ++i) {

@@ -20,7 +20,11 @@ expect_in "$work/stderr" "no measurement \"Q\" — expected one of P, E, J, IG"
 expect_rc 1 "$tool" "$boat" -o "$work/c.pdf"
 expect_rc 1 "$tool" "$work/nowhere" -o "$work/d.csv"
 expect_in "$work/stderr" "not a folder"
+# An upper-case .CSV is a CSV report, as io::CheckOutputs takes it: the
+# folder is what is wrong, not the name.
+expect_rc 1 "$tool" "$work/nowhere" -o "$work/f.CSV"
+expect_in "$work/stderr" "not a folder"
 expect_rc 1 "$tool" "$boat" -o "$work/e.html" --makefile "$work/Makefile.fleet"
 expect_in "$work/stderr" "no Makefile.fleet there"
-for f in a.html b.html c.pdf d.csv e.html; do [ ! -e "$work/$f" ] || fail "rating-sensitivity wrote $f on bad input"; done
+for f in a.html b.html c.pdf d.csv e.html f.CSV; do [ ! -e "$work/$f" ] || fail "rating-sensitivity wrote $f on bad input"; done
 echo "rating-sensitivity usage: ok"

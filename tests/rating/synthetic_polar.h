@@ -13,9 +13,10 @@ namespace orc::testing {
 // hull-speed limit), g rising from zero near 22-32 deg (wider in light
 // air, which widens the beat angle) to 1 on a reach, a little more on a
 // broad reach in strong wind, and falling downwind (less so in strong
-// wind, which deepens the gybe angle). Winds 2, 4, ..., 24 kt; the best-of-configurations grid
-// every 2 deg from 30 to 180 deg (configuration 0 upwind of 100 deg, 1 beyond); beat and run optima
-// by golden-section search on the exact function.
+// wind, which deepens the gybe angle). Winds 2, 4, ..., 24 kt; the
+// best-of-configurations grid every 2 deg from 30 to 180 deg (configuration
+// 0 upwind of 100 deg, 1 beyond); beat and run optima by golden-section
+// search on the exact function.
 inline double SyntheticSpeedKt(double tws_kt, double twa_deg) {
   const double v = 8 * std::tanh(tws_kt / 9);
   const double light = std::exp(-tws_kt / 6);
