@@ -134,6 +134,16 @@ class Problem {
 };
 
 // The optimum an SQP run reached, re-evaluated and classified.
+// A balanced state the model says no boat sails in (BoatModel::Unsailable,
+// a stalled keel) is no equilibrium: failed, with the reason.
+void RejectUnsailable(const BoatModel& model, const Wind& wind, Optimum* o) {
+  if (!o->ok()) return;
+  o->unsailable = model.Unsailable(wind, o->equilibrium.motion, o->controls);
+  if (o->unsailable.empty()) return;
+  o->equilibrium.status = EquilibriumStatus::kFailed;
+  o->optimal = false;
+}
+
 Optimum Finish(const BoatModel& model, const Request& request, const Layout& layout,
                const SqpResult& r, const OptimizerOptions& options) {
   Optimum o;
@@ -167,13 +177,7 @@ Optimum Finish(const BoatModel& model, const Request& request, const Layout& lay
     e.status = EquilibriumStatus::kFailed;
     o.optimal = false;
   }
-  if (e.ok()) {
-    o.unsailable = model.Unsailable(wind, e.motion, o.controls);
-    if (!o.unsailable.empty()) {
-      e.status = EquilibriumStatus::kFailed;
-      o.optimal = false;
-    }
-  }
+  RejectUnsailable(model, wind, &o);
   o.warm = {r.x, r.hessian, r.multipliers};
   return o;
 }
@@ -390,7 +394,10 @@ Optimum OptimizeOnce(const BoatModel& model, const Request& request,
     }
     // Nowhere balanced: the full-power state says why (no drive ends the
     // configuration's range).
-    if (!best || !best->ok()) best = first;
+    if (!best || !best->ok()) {
+      best = first;
+      RejectUnsailable(model, {request.wind.tws_ms, twa0}, &*best);
+    }
   }
   // Stopped short at a control's breakpoint, where the forces kink: the
   // optimum of each side, each a smooth problem, and the better of them.

@@ -82,9 +82,10 @@ class WindSolver {
     }
     orc::v1::WindPolar wind;
     wind.set_tws_ms(tws_);
-    for (size_t c = 0; c < configs_.size(); ++c) Write(c, wind.add_configurations());
     const bool has_beat = Vmg(Objective::kBeatVmg, wind.mutable_beat());
+    if (has_beat) FillTowardsBeat();
     const bool has_run = Vmg(Objective::kRunVmg, wind.mutable_run());
+    for (size_t c = 0; c < configs_.size(); ++c) Write(c, wind.add_configurations());
     BestPolar(has_beat, has_run, &wind);
     // The next wind speed starts from this one's survey.
     previous_.assign(solved_.begin(), solved_.end());
@@ -377,6 +378,33 @@ class WindSolver {
     }
   }
 
+  // The beat optimum may lie further below the first grid angle sailed than
+  // the grid's step (found on a real boat in 24 kt: optimum 54.7 deg, grid
+  // from 60 deg, the march down from the survey having stopped at a cold
+  // start that found no balance): the grid angles between are solved from
+  // the optimum up, so that the best polar keeps its step (da-nmp needs it).
+  void FillTowardsBeat() {
+    const auto& [c, r, beat] = *beat_;
+    const double step = options_.twa_step_rad;
+    std::optional<long> next;  // the first angle sailed above the optimum
+    for (const auto& runs : solved_) {
+      for (const RunPolar& p : runs) {
+        for (auto it = p.upper_bound(Key(beat.twa_rad)); it != p.end(); ++it) {
+          if (!it->second.ok()) continue;
+          if (!next || it->first < *next) next = it->first;
+          break;
+        }
+      }
+    }
+    if (!next || Angle(*next) - beat.twa_rad <= step + 1e-9) return;
+    const Optimum* start = &beat;
+    for (long k = long(std::floor(beat.twa_rad / step + 1e-9)) + 1; Key(k * step) < *next; ++k) {
+      if (solved_[c][r].count(Key(k * step))) continue;
+      const Optimum o = SolvePoint(c, r, k * step, start);
+      if (o.ok()) start = &solved_[c][r][Key(k * step)];
+    }
+  }
+
   // The VMG optimum over every configuration that sails in the range: from
   // the best grid point of each run by VMG, with the angle free.
   bool Vmg(Objective objective, orc::v1::VmgOptimum* out) {
@@ -386,6 +414,7 @@ class WindSolver {
     const double sign = beat ? 1.0 : -1.0;
     std::optional<Optimum> winner;
     int winner_config = -1;
+    size_t winner_run = 0;
     for (size_t c = 0; c < configs_.size(); ++c) {
       const Configuration& cfg = configs_[c];
       const double a = std::max(lo, cfg.twa_min_rad), b = std::min(hi, cfg.twa_max_rad);
@@ -424,6 +453,7 @@ class WindSolver {
         if (!winner || VmgOf(o, sign) > VmgOf(*winner, sign)) {
           winner = o;
           winner_config = int(c);
+          winner_run = r;
         }
       }
     }
@@ -434,6 +464,7 @@ class WindSolver {
       summary_.warnings.push_back(buf);
       return false;
     }
+    if (beat) beat_.emplace(size_t(winner_config), winner_run, *winner);
     out->set_twa_rad(winner->twa_rad);
     out->set_speed_ms(winner->equilibrium.motion.speed_ms);
     out->set_vmg_ms(VmgOf(*winner, sign));
@@ -484,6 +515,7 @@ class WindSolver {
   PolarSummary& summary_;
   std::vector<std::vector<RunPolar>> solved_;  // [configuration][run]
   std::map<std::tuple<size_t, size_t, long>, std::string> failure_;
+  std::optional<std::tuple<size_t, size_t, Optimum>> beat_;  // configuration, run, optimum
 };
 
 }  // namespace

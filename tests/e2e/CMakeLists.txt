@@ -28,6 +28,9 @@ set_tests_properties(e2e.fleet_robustness PROPERTIES RUN_SERIAL ON TIMEOUT 300)
 add_test(NAME e2e.feed_fleet
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/feed_fleet_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(e2e.feed_fleet PROPERTIES RUN_SERIAL ON TIMEOUT 300)
+add_test(NAME e2e.feed_regressions
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/feed_regressions_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(e2e.feed_regressions PROPERTIES RUN_SERIAL ON SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME e2e.slurm
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(e2e.slurm PROPERTIES RUN_SERIAL ON SKIP_RETURN_CODE 77 TIMEOUT 1800)

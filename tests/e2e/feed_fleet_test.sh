@@ -29,16 +29,9 @@ fleet() { make -f "$src/Makefile.fleet" FLEET="$work/fleet" OUT="$1" BUILD="$bui
 expect_rc 0 fleet "$work/out"
 expect_in "$work/out/summary.txt" "2 boats, 0 failed stages"
 
-# Certificates for the boats.
-expect_rc 0 "$build/test-bin/write_synthetic_polar" "$work/polar.pb"
-certify_all() {  # certify_all OUT FLEET
-  for ref in 04140004VE8 04140004WH2; do
-    local o=$1/$ref f=$2/$ref/boat.txtpb
-    expect_rc 0 "$bin/da-nmp" "$work/polar.pb" "$o/lpp.pb" "$o/rig.pb" "$f" -o "$o/rated.pb"
-    expect_rc 0 "$bin/certify" "$o/rated.pb" "$o/lpp.pb" "$o/rig.pb" "$f" -o "$o/cert.pb" --issue-date 2026-09-01
-  done
-}
-certify_all "$work/out" "$work/fleet"
+for ref in 04140004VE8 04140004WH2; do
+  [ -f "$work/out/$ref/cert.pb" ] || fail "the fleet made no certificate for $ref"
+done
 
 # The report finds the fleet from the run, and compares both boats.
 expect_rc 0 "$bin/fleet-report" "$work/out" --csv
@@ -53,7 +46,6 @@ cp -r "$work/fleet" "$work/fleet2"
 sed -i 's/year: 2012/year: 1980/' "$work/fleet2/04140004VE8/boat.txtpb"
 make -f "$src/Makefile.fleet" FLEET="$work/fleet2" OUT="$work/out2" BUILD="$build" -j2 >/dev/null 2>&1 ||
   fail "the second run failed"
-certify_all "$work/out2" "$work/fleet2"
 expect_rc 0 "$bin/fleet-diff" "$work/out" "$work/out2" -o "$work/diff.html" --csv
 expect_in "$work/stderr" "2 boats rated in both runs, 1 changed"
 expect_in "$work/diff.html" "04140004VE8"

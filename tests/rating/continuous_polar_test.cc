@@ -6,6 +6,7 @@
 
 #include "lib/core/error.h"
 #include "lib/core/units.h"
+#include "lib/rating/rated_polar.h"
 
 namespace orc::rating {
 namespace {
@@ -93,6 +94,32 @@ TEST(ContinuousPolar, BridgesADentBetweenTheOptima) {
 TEST(ContinuousPolar, RejectsKnotsOutOfOrder) {
   std::vector<PolarKnot> knots = {{Radians(90), 2}, {Radians(60), 2}};
   EXPECT_THROW(ContinuousPolar(knots, Radians(0.1)), InternalError);
+}
+
+// A run optimum a hair short of 180 deg (found on a real boat of the shared
+// feed: 179.964 deg) once took the 180 deg knot with it, so that the
+// DW180 allowance asked the polar outside its range (an internal error).
+TEST(PolarOfRatedWind, ARunOptimumJustShortOf180KeepsThePolarTo180) {
+  orc::v1::RatedWind w;
+  w.set_tws_ms(6);
+  for (double a = 40; a <= 178; a += 2) {
+    w.add_twa_rad(Radians(a));
+    w.add_speed_ms(3 + 0.01 * a);
+  }
+  for (double a : {179.964, 180.0}) {
+    w.add_twa_rad(Radians(a));
+    w.add_speed_ms(4.8);
+  }
+  w.set_beat_twa_rad(Radians(40));
+  w.set_beat_speed_ms(3.4);
+  w.set_run_twa_rad(Radians(179.964));
+  w.set_run_speed_ms(4.8);
+  const ContinuousPolar polar = PolarOfRatedWind(w, Radians(0.1));
+  EXPECT_NEAR(polar.Speed(units::kPi), 4.8, 1e-9);  // the knot itself
+  // A run optimum 0.1 deg or more short of 180 keeps its own knot.
+  w.set_twa_rad(70, Radians(179.8));
+  w.set_run_twa_rad(Radians(179.8));
+  EXPECT_NEAR(PolarOfRatedWind(w, Radians(0.1)).Speed(Radians(179.8)), 4.8, 1e-9);
 }
 
 }  // namespace

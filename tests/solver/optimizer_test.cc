@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <string>
 
 #include "lib/core/solve1d.h"
 #include "tests/solver/toy_boat.h"
@@ -62,6 +63,29 @@ TEST(Optimizer, DepowersAnOverpoweredBoatUntilItBalances) {
   Optimum o = MaximizeSpeed(boat, {6, 0.8});
   ASSERT_TRUE(o.ok()) << StatusName(o.equilibrium.status);
   EXPECT_LT(o.controls[0], 1.0);
+}
+
+// A boat that stalls past a heel (as a keel past max_leeway_deg): every
+// balanced state here heels more, so there is no optimum. The cold start's
+// full-power equilibrium, the answer of last resort, was once reported as
+// one (a real boat's beat at 33 deg of leeway).
+class StallingBoat : public ToyBoat {
+ public:
+  std::string Unsailable(const Wind&, const Motion& m, std::span<const double>) const override {
+    return m.heel_rad > 0.1 ? "stalled" : "";
+  }
+};
+
+TEST(Optimizer, AStateTheModelCallsUnsailableIsNeverAnOptimum) {
+  StallingBoat boat;
+  std::vector<double> full{1.0, 1.0};
+  const Equilibrium e = SolveEquilibrium(boat, {8, 0.8}, full, {2, 0.5});
+  ASSERT_TRUE(e.ok()) << StatusName(e.status);  // balanced, but stalled
+  ASSERT_GT(e.motion.heel_rad, 0.1);
+  const Optimum o = MaximizeSpeed(boat, {8, 0.8});
+  EXPECT_FALSE(o.ok()) << o.equilibrium.motion.heel_rad;
+  EXPECT_FALSE(o.optimal);
+  EXPECT_EQ(o.unsailable, "stalled");
 }
 
 TEST(Optimizer, WarmStartIsCheaperAndAgrees) {
