@@ -11,15 +11,17 @@
 # Usage: bench/fleet_stages.sh [PER_FEED=3] [JOBS=2] [KEEP_DIR]
 # (run it niced on a shared machine: nice -n 10 bench/fleet_stages.sh)
 #
-# Measured 2026-12-17 (PER_FEED=2: 12 boats from 7 feed files, -j2, the
-# machine shared with other builds, so wall times are high): CPU per boat run
-# off2hull 0.016 s, lpp 0.19, riganal 0.036, vpp-solve 0.89 (worst 1.10),
-# da-nmp 0.064, certify 0.051: 1.25 s CPU per boat, 16.6 boats per minute
-# wall; no-op rerun 0.70 s; orcfeed boats 1.6 s wall per boat. Computed
-# against published (|delta|, median / 90th percentile / worst): GPH 8.1 /
-# 18.1 / 40.3 % (computed slower: signed median +8.1 %), ILCWA 11.2 / 21.6 /
-# 47.5 %, OSN 8.4 / 19.4 / 42.7 %, CDL 12.3 / 23.4 / 31.9 %, each boat's
-# largest speed difference 25.4 / 46.2 / 60.2 %.
+# Measured 2026-12-24 over the whole shared feed (PER_FEED=100000: 1,459
+# boats from 7 feed files, -j2, the machine shared with builds and tests,
+# so the wall time is high): orcfeed boats 891 s wall (0.61 s per boat);
+# CPU per boat run off2hull 0.004 s, lpp 0.081 (worst 0.32), riganal 0.018,
+# vpp-solve 0.29 (90th percentile 0.38, worst 0.60), da-nmp 0.039, certify
+# 0.033: 0.47 s CPU per boat, 1,266 s wall (69 boats per minute); no-op
+# rerun 0.55 s. Computed against published (|delta|: median / 90th
+# percentile): GPH 1.29 / 4.7 % (signed median +0.73 %, computed slower),
+# ILCWA 1.54 / 5.6 %, APHD 1.19 / 4.6 %, OSN 1.23 / 4.7 %, CDL 2.29 / 7.3 %.
+# Three boats failed a stage: two are fixed since (tests/e2e/feed_regressions);
+# 04140004V06's synthesized keel (0.28 m2 for 3.3 t) cannot beat in 20 kt.
 set -eu
 src=$(cd "$(dirname "$0")/.." && pwd)
 per_feed=${1:-3}
