@@ -20,8 +20,7 @@
 # rerun 0.55 s. Computed against published (|delta|: median / 90th
 # percentile): GPH 1.29 / 4.7 % (signed median +0.73 %, computed slower),
 # ILCWA 1.54 / 5.6 %, APHD 1.19 / 4.6 %, OSN 1.23 / 4.7 %, CDL 2.29 / 7.3 %.
-# Three boats failed a stage: two are fixed since (tests/e2e/feed_regressions);
-# 04140004V06's synthesized keel (0.28 m2 for 3.3 t) cannot beat in 20 kt.
+# Three boats failed a stage, each fixed since (tests/e2e/feed_regressions).
 set -eu
 src=$(cd "$(dirname "$0")/.." && pwd)
 per_feed=${1:-3}

@@ -608,8 +608,18 @@ HullgenOptions HullgenOptions::Resolve() const {
                                                    : 3.0;
     const double taper = bulb ? 0.8 : o.keel == KeelType::kStub ? 0.9 : 0.6;
     if (!o.keel_root_chord_m) {
+      // A shallow draft is a long keel, not a small one: the fin's lateral
+      // area at least kMinKeelArea of the displacement volume to the 2/3.
+      // Our choice, not ORC's: the smallest keels the type's aspect ratio
+      // gave on the shared feed's boats were an eighth of that measure (a
+      // 3.3 t boat of 1.0 m draft, whose keel stalled on the beat), against
+      // a median of 0.53.
+      constexpr double kMinKeelArea = 0.25;
+      const double volume = o.displacement_kg / units::kSeaWaterDensity;
+      const double mean_chord =
+          std::max(span / aspect, kMinKeelArea * std::pow(volume, 2.0 / 3.0) / span);
       o.keel_root_chord_m =
-          std::clamp(2 * span / aspect / (1 + taper), 0.06 * o.lwl_m, 0.30 * o.lwl_m);
+          std::clamp(2 * mean_chord / (1 + taper), 0.06 * o.lwl_m, 0.30 * o.lwl_m);
     }
     if (!o.keel_tip_chord_m) o.keel_tip_chord_m = taper * *o.keel_root_chord_m;
     const double rudder_depth = o.draft_m - o.canoe_draft_m;

@@ -147,7 +147,8 @@ std::string YachtModel::Unsailable(const solver::Wind& wind, const solver::Motio
   if (std::fabs(s.hydro.induced.leeway_rad) > max_leeway_rad_) {
     return "leeway " +
            FormatNumber(std::round(units::Degrees(s.hydro.induced.leeway_rad) * 10) / 10) +
-           " deg, beyond the stall at " + FormatNumber(units::Degrees(max_leeway_rad_)) + " deg";
+           " deg, beyond the bound of " + FormatNumber(units::Degrees(max_leeway_rad_)) +
+           " deg (vpp.max_leeway_deg)";
   }
   return "";
 }

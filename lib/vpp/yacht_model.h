@@ -58,7 +58,8 @@ class YachtModel : public solver::BoatModel {
   double MaxSpeed() const override { return max_speed_ms_; }
   void Describe(const solver::Wind& wind, const solver::Motion& motion,
                 std::span<const double> controls, orc::v1::PolarPoint* point) const override;
-  // A state past the stall of the keel (leeway beyond max_leeway_deg).
+  // A state beyond the leeway bound (vpp.max_leeway_deg), where only the
+  // false low-speed equilibria of the induced drag lie.
   // The crew position enters only the crew's righting moment (eq 4.30),
   // linearly, on a boat that cannot fly.
   bool ControlDerivative(const solver::Wind& wind, const solver::Motion& motion,

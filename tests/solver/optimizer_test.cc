@@ -65,10 +65,10 @@ TEST(Optimizer, DepowersAnOverpoweredBoatUntilItBalances) {
   EXPECT_LT(o.controls[0], 1.0);
 }
 
-// A boat that stalls past a heel (as a keel past max_leeway_deg): every
-// balanced state here heels more, so there is no optimum. The cold start's
-// full-power equilibrium, the answer of last resort, was once reported as
-// one (a real boat's beat at 33 deg of leeway).
+// A boat the model calls unsailable past a heel (as vpp-solve's beyond
+// vpp.max_leeway_deg): every balanced state here heels more, so there is
+// no optimum. The cold start's full-power equilibrium, the answer of last
+// resort, was once reported as one (a real boat's beat at 33 deg of leeway).
 class StallingBoat : public ToyBoat {
  public:
   std::string Unsailable(const Wind&, const Motion& m, std::span<const double>) const override {
