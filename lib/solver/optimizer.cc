@@ -226,6 +226,11 @@ bool LooksUpright(const SqpResult& r) {
          r.c.size() == 2 && r.c(1) < 0;
 }
 
+// How near a breakpoint (a fraction of the control's range) a solution of
+// the whole range counts as ended at it, the kink perhaps having stopped
+// the SQP: a stall a few thousandths of the range short of it is common.
+constexpr double kBreakpointWindow = 0.02;
+
 // The control of `o` that sits on a breakpoint of `bounds` (within a
 // thousandth of its range), or -1; its breakpoint in *at.
 long AtBreakpoint(const Optimum& o, std::span<const ControlSpec> bounds, double* at) {
@@ -258,9 +263,12 @@ bool IsSideOf(std::span<const ControlSpec> side, std::span<const ControlSpec> bo
   return narrowed == 1;
 }
 
+// cold: from the controls' starts where the start does not converge (else
+// the start's answer, whatever it is).
 Optimum OptimizeOnce(const BoatModel& model, const Request& request,
                      std::span<const ControlSpec> bounds, const Optimum* start,
-                     const OptimizerOptions& options, Mode mode, bool* upright_hint);
+                     const OptimizerOptions& options, Mode mode, bool* upright_hint,
+                     bool cold = true);
 
 // The neighbour was solved on one side of a breakpoint: that side first, a
 // smooth problem. Its optimum inside the side is the answer; on the
@@ -294,7 +302,7 @@ std::optional<Optimum> OptimizeSideFirst(const BoatModel& model, const Request& 
 
 Optimum OptimizeOnce(const BoatModel& model, const Request& request,
                      std::span<const ControlSpec> bounds, const Optimum* start,
-                     const OptimizerOptions& options, Mode mode, bool* upright_hint) {
+                     const OptimizerOptions& options, Mode mode, bool* upright_hint, bool cold) {
   if (start && start->ok() && (start->upright == (mode == Mode::kUpright)) &&
       IsSideOf(start->side, bounds)) {
     if (std::optional<Optimum> o =
@@ -344,7 +352,7 @@ Optimum OptimizeOnce(const BoatModel& model, const Request& request,
     }
     consider(Finish(model, request, layout, r, options));
   }
-  if (!best || !best->optimal) {
+  if (!best || (!best->optimal && cold)) {
     // Cold start: the equilibrium at the controls' starts (full power), on
     // the stable branch; overpowered there, at trims towards full
     // de-powering.
@@ -392,14 +400,22 @@ Optimum OptimizeOnce(const BoatModel& model, const Request& request,
     // configuration's range).
     if (!best || !best->ok()) best = first;
   }
-  // Stopped short at a control's breakpoint, where the forces kink: the
-  // optimum of each side, each a smooth problem, and the better of them.
-  if (best->ok() && !best->optimal) {
+  // Ended at a control's breakpoint, where the forces kink: the optimum of
+  // each side, each a smooth problem, and the better of them. Also where
+  // the SQP claims convergence there: a step across the kink teaches the
+  // quasi-Newton Hessian a curvature the forces do not have, its steps
+  // shrink and the predicted gain falls below the tolerance a few
+  // thousandths of RED past the breakpoint, short of an optimum inside
+  // the side by up to 3e-4 of the speed (cb11 at 24 kt, 36 degrees). The
+  // breakpoint of a side solved alone is on its bound and is not tried
+  // again.
+  if (best->ok()) {
     for (size_t i = 0; i < layout.controls; ++i) {
       const ControlSpec& c = bounds[i];
       for (double bp : c.breakpoints) {
         const double range = c.upper - c.lower;
-        if (!(bp > c.lower && bp < c.upper) || std::fabs(best->controls[i] - bp) > 1e-3 * range)
+        if (!(bp > c.lower && bp < c.upper) ||
+            std::fabs(best->controls[i] - bp) > kBreakpointWindow * range)
           continue;
         const Optimum here = *best;
         for (int side = 0; side < 2; ++side) {
@@ -424,9 +440,13 @@ Optimum OptimizeOnce(const BoatModel& model, const Request& request,
 
 }  // namespace
 
-Optimum Optimize(const BoatModel& model, const Request& request,
-                 std::span<const ControlSpec> bounds, const Optimum* start,
-                 const OptimizerOptions& options) {
+namespace {
+
+// Optimize in the mode of the neighbour, then the other where that one
+// did not settle it.
+Optimum OptimizeModes(const BoatModel& model, const Request& request,
+                      std::span<const ControlSpec> bounds, const Optimum* start,
+                      const OptimizerOptions& options) {
   // A neighbour sailed upright starts upright; an upright answer whose slack
   // vanished, or a heeled one that met no moment balance at zero heel, is
   // tried the other way too.
@@ -447,10 +467,79 @@ Optimum Optimize(const BoatModel& model, const Request& request,
   bool unused = false;
   const Optimum p = OptimizeOnce(model, request, bounds, start, options, other, &unused);
   // Met no moment balance heeled: the upright problem's answer is the one.
-  Optimum out = hint && other == Mode::kUpright && p.ok() ? p : Better(request, o, p);
+  // A heeled answer that did balance is a sailing state too, and the hint
+  // (an upright equilibrium at the controls' starts, the crew to windward)
+  // says nothing against it: the crew to leeward may balance the boat
+  // heeled, faster than upright (a spinnaker run heeled by a few degrees).
+  // The better of the two is taken then, so that the answer does not depend
+  // on whether the heeled run happened to fall back on a cold start.
+  Optimum out = hint && other == Mode::kUpright && p.ok() && !o.ok() ? p : Better(request, o, p);
   out.evaluations = o.evaluations + p.evaluations;
   out.sqp_runs = o.sqp_runs + p.sqp_runs;
   return out;
+}
+
+// Of a neighbour whose other side was this much slower (a fraction of its
+// objective), the other side is not solved again: the optima of both sides
+// change smoothly with the angle and the wind, as the runs' speeds do
+// (PolarOptions::run_margin). The point after is checked again, so a side
+// closing in is seen within two points.
+constexpr double kOtherSideMargin = 0.02;
+
+// OptimizerOptions::every_side: the optimum of the side of each breakpoint
+// that `o` does not lie on (nor near), from `o` with the control moved
+// onto the breakpoint, and the better of the two.
+Optimum OtherSides(const BoatModel& model, const Request& request,
+                   std::span<const ControlSpec> bounds, const Optimum* start, Optimum o,
+                   const OptimizerOptions& options) {
+  if (start && start->other_side_deficit > kOtherSideMargin) {
+    o.other_side_deficit = 0;
+    return o;
+  }
+  for (size_t i = 0; i < bounds.size() && i < o.controls.size(); ++i) {
+    const ControlSpec& c = bounds[i];
+    for (double bp : c.breakpoints) {
+      const double range = c.upper - c.lower;
+      if (!(bp > c.lower && bp < c.upper) ||
+          std::fabs(o.controls[i] - bp) <= kBreakpointWindow * range) {
+        continue;
+      }
+      std::vector<ControlSpec> other(bounds.begin(), bounds.end());
+      (o.controls[i] > bp ? other[i].upper : other[i].lower) = bp;
+      Optimum from = o;
+      from.side.clear();
+      from.warm.hessian.resize(0, 0);  // the variable's scale changes
+      from.controls[i] = bp;
+      // From o only, in its mode, no cold start where that does not
+      // converge (it costs ten times as much; on the sample fleet it moved
+      // no point by 1e-5).
+      bool hint = false;
+      Optimum p = OptimizeOnce(model, request, other, &from, options,
+                               o.upright ? Mode::kUpright : Mode::kHeeled, &hint, false);
+      p.side = other;
+      const int evaluations = o.evaluations + p.evaluations;
+      const int runs = o.sqp_runs + p.sqp_runs;
+      const double deficit = p.ok() ? 1 - ObjectiveOf(request, p) / ObjectiveOf(request, o) : 1.0;
+      o = Better(request, o, p);
+      o.other_side_deficit = std::max(o.other_side_deficit, deficit);
+      o.evaluations = evaluations;
+      o.sqp_runs = runs;
+    }
+  }
+  return o;
+}
+
+}  // namespace
+
+Optimum Optimize(const BoatModel& model, const Request& request,
+                 std::span<const ControlSpec> bounds, const Optimum* start,
+                 const OptimizerOptions& options) {
+  Optimum o = OptimizeModes(model, request, bounds, start, options);
+  if (options.every_side && o.ok()) {
+    o.other_side_deficit = 0;
+    o = OtherSides(model, request, bounds, start, std::move(o), options);
+  }
+  return o;
 }
 
 Optimum MaximizeSpeed(const BoatModel& model, const Wind& wind, std::span<const ControlSpec> bounds,

@@ -13,6 +13,14 @@ namespace orc::solver {
 struct OptimizerOptions {
   SqpOptions sqp;
   EquilibriumOptions equilibrium;
+  // Solve the other side of each breakpoint of a control too (from the
+  // optimum, the control moved onto the breakpoint) and take the better:
+  // the forces kink there, and each side may hold a local optimum of its
+  // own (full jib or a reefed main in a breeze), which a search from one
+  // start never compares. One SQP solve more per breakpoint; the polar
+  // solver sets it on its survey, whose points are where the fine grid
+  // starts.
+  bool every_side = false;
 
   bool IsValid(std::string* why) const;
 };
@@ -44,6 +52,10 @@ struct Optimum {
   // side of a breakpoint (ControlSpec::breakpoints); empty: the request's.
   // A neighbour starting from it solves that side first.
   std::vector<ControlSpec> side;
+  // OptimizerOptions::every_side: how much slower the other side of a
+  // breakpoint was (a fraction of the objective; 0 not solved or faster),
+  // which tells a neighbour starting from it whether to solve it again.
+  double other_side_deficit = 0;
   bool ok() const { return equilibrium.ok(); }
 };
 

@@ -118,12 +118,14 @@ class WindSolver {
   }
 
   // One optimum, never throwing: a model that fails is a point not converged.
-  Optimum SolvePoint(size_t c, size_t r, double twa, const Optimum* start) {
+  Optimum SolvePoint(size_t c, size_t r, double twa, const Optimum* start, bool every_side) {
     const Run& run = configs_[c].runs[r];
     Optimum o;
     try {
+      OptimizerOptions optimizer = options_.optimizer;
+      optimizer.every_side |= every_side;
       o = Optimize(*run.model, {{tws_, twa}, Objective::kSpeed, 0, 0}, BoundsOf(run), start,
-                   options_.optimizer);
+                   optimizer);
       // Out of its regime (a full-foiling run that does not fly) the run
       // does not sail here: no drive of its own.
       if (o.ok() && !run.model->InRegime({tws_, twa}, o.equilibrium.motion, o.controls)) {
@@ -172,13 +174,15 @@ class WindSolver {
   // March along angles from home outward in both directions, each point
   // starting from its neighbour (angles already solved are kept); towards
   // the wind the march stops where the configuration no longer drives.
+  // every_side: each point solved on both sides of a control's breakpoint
+  // (the survey, so that the fine grid starts from the better side).
   void March(size_t c, size_t r, const std::vector<double>& angles, size_t home,
-             const Optimum* first_start) {
+             const Optimum* first_start, bool every_side) {
     if (angles.empty()) return;
     auto at = [&](size_t i, const Optimum* start) {
       auto it = solved_[c][r].find(Key(angles[i]));
       if (it != solved_[c][r].end()) return it->second;
-      return SolvePoint(c, r, angles[i], start ? start : Nearest(c, r, angles[i]));
+      return SolvePoint(c, r, angles[i], start ? start : Nearest(c, r, angles[i]), every_side);
     };
     const Optimum at_home = at(home, first_start);
     // The start of each step: the last optimum, moved along the line
@@ -242,12 +246,16 @@ class WindSolver {
     for (size_t i = 0; i < angles.size(); ++i) {
       if (std::fabs(angles[i] - middle) < std::fabs(angles[home] - middle)) home = i;
     }
-    const Optimum* start = nullptr;
+    std::optional<Optimum> start;
     if (c < previous_.size() && r < previous_[c].size()) {
       auto it = previous_[c][r].find(Key(angles[home]));
-      if (it != previous_[c][r].end() && it->second.ok()) start = &it->second;
+      if (it != previous_[c][r].end() && it->second.ok()) start = it->second;
     }
-    March(c, r, angles, home, start);
+    // At another wind the sides of a breakpoint are compared afresh: a side
+    // far slower in a lighter wind may be the faster one now (the main
+    // reefed in a breeze).
+    if (start) start->other_side_deficit = 0;
+    March(c, r, angles, home, start ? &*start : nullptr, true);
   }
 
   // The configuration's best speed over its runs at an angle (0 if none).
@@ -334,7 +342,7 @@ class WindSolver {
       }
     }
     if (!found) return;  // the run does not sail here
-    March(c, r, angles, home, nullptr);
+    March(c, r, angles, home, nullptr, false);
   }
 
   // The best of the runs at each solved angle, as the configuration's polar.

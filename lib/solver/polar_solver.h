@@ -75,7 +75,9 @@ struct PolarSummary {
 
 // Solves every configuration at every wind speed: a survey on the coarse
 // grid, marching each run outward from the middle of its range with the
-// neighbour's optimum as the start, until it no longer drives; then the fine
+// neighbour's optimum as the start, until it no longer drives (each survey
+// point solved on both sides of a control's breakpoint, the better kept:
+// OptimizerOptions::every_side); then the fine
 // grid and the certificate angles wherever a configuration is within the
 // competitive margin of the fastest one (of its set) on the survey; then the
 // beat and run VMG optima with the angle as a variable, from the best

@@ -216,6 +216,123 @@ TEST(Optimizer, ANeighboursSideOfABreakpointIsSolvedFirst) {
       << "the winds must put the optimum on each side and on the breakpoint";
 }
 
+// The optimum of each side of the breakpoint solved alone, the better of
+// the two: the truth the optimiser must find on the whole range.
+double BestOfBothSides(const KinkedBoat& boat, double at, const Wind& wind) {
+  double best = 0;
+  for (bool above : {false, true}) {
+    std::vector<ControlSpec> side = boat.Controls();
+    (above ? side[0].lower : side[0].upper) = at;
+    side[0].breakpoints.clear();
+    const Optimum o = MaximizeSpeed(boat, wind, side);
+    if (o.ok()) best = std::max(best, o.equilibrium.motion.speed_ms);
+  }
+  return best;
+}
+
+// A neighbour solved on the whole range (no side recorded) on the other
+// side of the kink: the SQP crosses it, the step across teaches its
+// Hessian a curvature the forces do not have, and it used to claim
+// convergence a hair past the breakpoint (flat within 1e-5 of it) short of
+// the optimum by up to 1.5e-3 of the speed. Ended at the breakpoint, each
+// side is solved: the same speed as the better side's optimum, to 1e-6
+// relative (the optimiser's tolerance on speed).
+TEST(Optimizer, AnOptimumEndedAtABreakpointIsCheckedOnBothSides) {
+  struct Case {
+    double penalty, at, slope, tws, from_tws;
+  };
+  for (const Case& k : {Case{1.5, 0.7, 0.1, 6.5, 6.0}, Case{3.0, 0.8, 0.2, 5.25, 4.75},
+                        Case{1.5, 0.6, 0.2, 7.75, 6.75}, Case{0.5, 0.7, 0.1, 8.25, 9.25}}) {
+    KinkedBoat boat;
+    boat.penalty = k.penalty;
+    boat.SetKink(k.at, k.slope);
+    const Wind wind{k.tws, 0.8};
+    const double best = BestOfBothSides(boat, k.at, wind);
+    Optimum from = MaximizeSpeed(boat, {k.from_tws, 0.8});
+    ASSERT_TRUE(from.ok()) << k.tws;
+    from.side.clear();
+    const Optimum warm = MaximizeSpeed(boat, wind, &from);
+    const Optimum cold = MaximizeSpeed(boat, wind);
+    ASSERT_TRUE(warm.ok() && cold.ok()) << k.tws;
+    EXPECT_NEAR(warm.equilibrium.motion.speed_ms, best, 1e-6 * best) << k.tws;
+    EXPECT_NEAR(cold.equilibrium.motion.speed_ms, best, 1e-6 * best) << k.tws;
+  }
+}
+
+// Genuinely bimodal: with the drive falling steeply below the kink, the
+// speed has a local optimum inside the range below it (a low flat) and one
+// on the kink itself, 6e-4 faster. The SQP from full power crosses the
+// kink and settles on the low flat; a neighbour's start may settle on
+// either. OptimizerOptions::every_side solves the other side of the
+// breakpoint too and takes the better: the same speed from any start, to
+// 1e-6 relative (the optimiser's tolerance on speed).
+TEST(Optimizer, EverySideTakesTheBetterOfTwoLocalOptima) {
+  KinkedBoat boat;
+  boat.SetKink(0.7, 0.3);
+  const Wind wind{9.25, 0.8};
+  std::vector<ControlSpec> inner = boat.Controls(), above = boat.Controls();
+  inner[0].upper = 0.6;
+  inner[0].start = 0.45;
+  inner[0].breakpoints.clear();
+  above[0].lower = 0.7;
+  above[0].breakpoints.clear();
+  const Optimum low = MaximizeSpeed(boat, wind, inner), high = MaximizeSpeed(boat, wind, above);
+  ASSERT_TRUE(low.optimal && high.optimal);
+  ASSERT_LT(low.controls[0], 0.59) << "a local optimum inside the range below the kink";
+  const double best = std::max(low.equilibrium.motion.speed_ms, high.equilibrium.motion.speed_ms);
+  ASSERT_GT(high.equilibrium.motion.speed_ms - low.equilibrium.motion.speed_ms, 1e-4 * best);
+  OptimizerOptions options;
+  options.every_side = true;
+  std::vector<Optimum> starts{Optimum(), low, high};
+  for (double tws : {8.25, 8.75, 9.75, 10.25}) starts.push_back(MaximizeSpeed(boat, {tws, 0.8}));
+  for (Optimum& s : starts) {
+    s.side.clear();
+    const Optimum o = MaximizeSpeed(boat, wind, s.ok() ? &s : nullptr, options);
+    ASSERT_TRUE(o.ok());
+    EXPECT_NEAR(o.equilibrium.motion.speed_ms, best, 1e-6 * best) << s.controls.size();
+  }
+}
+
+// HeelingBoat running, its drive with a corner at an angle (as the sail
+// coefficients' tables interpolated linearly in the apparent wind angle
+// have at their rows): the run VMG optimum lies on the corner, where the
+// SQP may stall. A stalled heeled answer, the crew to leeward, used to
+// lose to the upright problem's answer whenever the cold start's
+// equilibrium (the crew to windward) was upright: 2.4 % slower, from some
+// seeds only. From every seed the same VMG to 1e-5 relative (the SQP ends
+// at the corner within its step tolerance), heeled.
+class CorneredRunBoat : public HeelingBoat {
+ public:
+  double corner_twa = 2.7, corner = 0.3;
+  Residuals Evaluate(const Wind& wind, const Motion& m, std::span<const double> u) const override {
+    Residuals out = HeelingBoat::Evaluate(wind, m, u);
+    const double q = wind.tws_ms * wind.tws_ms, cos2 = std::pow(std::cos(m.heel_rad), 2);
+    out.drive_n -=
+        a * q * cos2 * u[0] * Drive(wind.twa_rad) * corner * std::fabs(wind.twa_rad - corner_twa);
+    return out;
+  }
+};
+
+TEST(Optimizer, TheRunVmgHeeledByTheCrewDoesNotDependOnTheSeed) {
+  CorneredRunBoat boat;
+  const double tws = 1.5;
+  ASSERT_EQ(SolveEquilibrium(boat, {tws, 2.7}, std::vector<double>{1.0, 1.0}, {1, 0.1}).status,
+            EquilibriumStatus::kUpright);
+  std::vector<double> vmg;
+  for (double seed_twa = 2.2; seed_twa <= 3.05; seed_twa += 0.1) {
+    const Optimum seed = MaximizeSpeed(boat, {tws, seed_twa});
+    ASSERT_TRUE(seed.ok()) << seed_twa;
+    const Optimum o =
+        Optimize(boat, {{tws, seed_twa}, Objective::kRunVmg, 2.0, 3.14}, boat.Controls(), &seed);
+    ASSERT_TRUE(o.ok()) << seed_twa;
+    EXPECT_FALSE(o.upright) << seed_twa;
+    EXPECT_GT(o.equilibrium.motion.heel_rad, 0.05) << seed_twa;
+    vmg.push_back(-o.equilibrium.motion.speed_ms * std::cos(o.twa_rad));
+  }
+  const auto [lo, hi] = std::minmax_element(vmg.begin(), vmg.end());
+  EXPECT_LT(*hi - *lo, 1e-5 * *hi);
+}
+
 TEST(Optimizer, RespectsNarrowerBounds) {
   ToyBoat boat;
   std::vector<ControlSpec> bounds = boat.Controls();
