@@ -408,7 +408,7 @@ class WindSolver {
     const Optimum* start = &beat;
     for (long k = long(std::floor(beat.twa_rad / step + 1e-9)) + 1; Key(k * step) < *next; ++k) {
       if (solved_[c][r].count(Key(k * step))) continue;
-      const Optimum o = SolvePoint(c, r, k * step, start);
+      const Optimum o = SolvePoint(c, r, k * step, start, false);
       if (o.ok()) start = &solved_[c][r][Key(k * step)];
     }
   }
