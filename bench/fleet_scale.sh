@@ -8,6 +8,10 @@
 #   summary    pipelines/summary.sh alone over the fleet
 #   question   make -q stages
 # Usage: bench/fleet_scale.sh [N=10000] [REPEATS=3]
+# Measured 2026-12-24 (10,000 boats, best of 3, idle machine): no-op 0.75 s,
+# one boat touched 1.16 s (its six stand-in stages and the summary), the
+# summary alone 1.14 s, make -q 0.67 s. The stages' make is most of it: it
+# stats some 70,000 files.
 set -eu
 src=$(cd "$(dirname "$0")/.." && pwd)
 n=${1:-10000}

@@ -21,6 +21,9 @@
 # percentile): GPH 1.29 / 4.7 % (signed median +0.73 %, computed slower),
 # ILCWA 1.54 / 5.6 %, APHD 1.19 / 4.6 %, OSN 1.23 / 4.7 %, CDL 2.29 / 7.3 %.
 # Three boats failed a stage, each fixed since (tests/e2e/feed_regressions).
+# The first 1,000 of those boats on the idle machine (2026-12-24, after the
+# fixes): 516 s wall at -j2 (8.6 minutes), 1.0 s CPU per boat with make and
+# the shells, 0 failed stages; no-op rerun 0.22 s.
 set -eu
 src=$(cd "$(dirname "$0")/.." && pwd)
 per_feed=${1:-3}
