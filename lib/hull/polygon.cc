@@ -33,8 +33,8 @@ SectionMoments& SectionMoments::operator+=(const SectionMoments& o) {
 namespace {
 
 // The immersed moments by a walk over every edge of the immersed polygon,
-// in the section frame: ImmersedMoments takes the attenuated integrals from
-// it, which depend on the depth along every wet edge.
+// in the section frame: without contour sums, and for the attenuated
+// integrals, which depend on the depth along every wet edge.
 SectionMoments WalkMoments(std::span<const Point2> contour, const SectionFrame& frame,
                            bool attenuated, double k) {
   SectionMoments m;
@@ -152,18 +152,17 @@ ContourSums SumContour(std::span<const Point2> contour) {
 
 SectionMoments ImmersedMoments(std::span<const Point2> contour, const SectionFrame& frame,
                                bool attenuated, double k) {
-  return ImmersedMoments(contour, SumContour(contour), frame, attenuated, k);
+  return WalkMoments(contour, frame, attenuated, k);  // sums made for one call cost more
 }
 
 SectionMoments ImmersedMoments(std::span<const Point2> contour, const ContourSums& sums,
                                const SectionFrame& frame, bool attenuated, double k) {
-  SectionMoments m;
+  // The attenuated integrals depend on the depth along every wet edge: the
+  // walk computes them, with the rest, in one pass.
   const size_t n = contour.size();
-  if (n < 3 || sums.prefix.size() != n + 1) {
-    if (n >= 3) return ImmersedMoments(contour, frame, attenuated, k);
-    for (const Point2& p : contour) m.max_depth = std::max(m.max_depth, frame.Zeta(p));
-    return m;
-  }
+  if (attenuated || n < 3 || sums.prefix.size() != n + 1)
+    return WalkMoments(contour, frame, attenuated, k);
+  SectionMoments m;
   // One pass finds the depths, the crossings and the edges lying on the
   // waterline; the immersed polygon (the contour clipped to zeta >= 0, its
   // crossings on the waterline) is then its wet runs, summed by the prefix
@@ -292,12 +291,6 @@ SectionMoments ImmersedMoments(std::span<const Point2> contour, const ContourSum
   const double chord_sign = g.a2 <= 0 ? 1.0 : -1.0;
   m.chord = chord * chord_sign;
   m.chord_eta = chord_u * chord_sign;
-  if (attenuated) {
-    const SectionMoments w = WalkMoments(contour, frame, true, k);
-    m.area_w = w.area_w;
-    m.eta_w = w.eta_w;
-    m.eta2_w = w.eta2_w;
-  }
   return m;
 }
 

@@ -52,7 +52,8 @@ ContourSums SumContour(std::span<const Point2> contour);
 
 // The immersed moments of a closed contour (either orientation). With
 // attenuated false, the *_w fields stay zero and k is unused. sums are the
-// contour's (SumContour); without them they are made for this call.
+// contour's (SumContour), for the unattenuated moments; without them, or
+// attenuated, every edge of the contour is walked.
 SectionMoments ImmersedMoments(std::span<const Point2> contour, const ContourSums& sums,
                                const SectionFrame& frame, bool attenuated, double k);
 SectionMoments ImmersedMoments(std::span<const Point2> contour, const SectionFrame& frame,

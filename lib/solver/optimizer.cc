@@ -235,14 +235,23 @@ bool LooksUpright(const SqpResult& r) {
 // the SQP: a stall a few thousandths of the range short of it is common.
 constexpr double kBreakpointWindow = 0.02;
 
+// Whether breakpoint bp lies strictly inside c's bounds (a side narrowed to
+// it has it on a bound).
+bool Interior(const ControlSpec& c, double bp) { return bp > c.lower && bp < c.upper; }
+
+// Whether bp is interior and x within `window` (a fraction of the control's
+// range) of it.
+bool NearBreakpoint(const ControlSpec& c, double bp, double x, double window) {
+  return Interior(c, bp) && std::fabs(x - bp) <= window * (c.upper - c.lower);
+}
+
 // The control of `o` that sits on a breakpoint of `bounds` (within a
 // thousandth of its range), or -1; its breakpoint in *at.
 long AtBreakpoint(const Optimum& o, std::span<const ControlSpec> bounds, double* at) {
   for (size_t i = 0; i < bounds.size() && i < o.controls.size(); ++i) {
     const ControlSpec& c = bounds[i];
     for (double bp : c.breakpoints) {
-      if (bp > c.lower && bp < c.upper &&
-          std::fabs(o.controls[i] - bp) <= 1e-3 * (c.upper - c.lower)) {
+      if (NearBreakpoint(c, bp, o.controls[i], 1e-3)) {
         *at = bp;
         return long(i);
       }
@@ -420,10 +429,7 @@ Optimum OptimizeOnce(const BoatModel& model, const Request& request,
     for (size_t i = 0; i < layout.controls; ++i) {
       const ControlSpec& c = bounds[i];
       for (double bp : c.breakpoints) {
-        const double range = c.upper - c.lower;
-        if (!(bp > c.lower && bp < c.upper) ||
-            std::fabs(best->controls[i] - bp) > kBreakpointWindow * range)
-          continue;
+        if (!NearBreakpoint(c, bp, best->controls[i], kBreakpointWindow)) continue;
         const Optimum here = *best;
         for (int side = 0; side < 2; ++side) {
           std::vector<ControlSpec> narrow(bounds.begin(), bounds.end());
@@ -506,11 +512,9 @@ Optimum OtherSides(const BoatModel& model, const Request& request,
   for (size_t i = 0; i < bounds.size() && i < o.controls.size(); ++i) {
     const ControlSpec& c = bounds[i];
     for (double bp : c.breakpoints) {
-      const double range = c.upper - c.lower;
-      if (!(bp > c.lower && bp < c.upper) ||
-          std::fabs(o.controls[i] - bp) <= kBreakpointWindow * range) {
-        continue;
-      }
+      // Inside the bounds, and o not already at it (that case is solved on
+      // both sides by OptimizeOnce).
+      if (!Interior(c, bp) || NearBreakpoint(c, bp, o.controls[i], kBreakpointWindow)) continue;
       std::vector<ControlSpec> other(bounds.begin(), bounds.end());
       (o.controls[i] > bp ? other[i].upper : other[i].lower) = bp;
       Optimum from = o;

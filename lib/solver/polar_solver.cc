@@ -37,6 +37,8 @@ std::string PointName(const Configuration& c, const Run& r, double tws, double t
 
 // The optima of one run of one configuration at one wind speed, by angle.
 using RunPolar = std::map<long, Optimum>;
+// A VMG optimum with the configuration and run that sail it.
+using VmgWinner = std::tuple<size_t, size_t, Optimum>;
 
 class WindSolver {
  public:
@@ -82,9 +84,10 @@ class WindSolver {
     }
     orc::v1::WindPolar wind;
     wind.set_tws_ms(tws_);
-    const bool has_beat = Vmg(Objective::kBeatVmg, wind.mutable_beat());
-    if (has_beat) FillTowardsBeat();
-    const bool has_run = Vmg(Objective::kRunVmg, wind.mutable_run());
+    std::optional<VmgWinner> beat;
+    const bool has_beat = Vmg(Objective::kBeatVmg, wind.mutable_beat(), &beat);
+    if (has_beat) FillTowardsBeat(*beat);
+    const bool has_run = Vmg(Objective::kRunVmg, wind.mutable_run(), nullptr);
     for (size_t c = 0; c < configs_.size(); ++c) Write(c, wind.add_configurations());
     BestPolar(has_beat, has_run, &wind);
     // The next wind speed starts from this one's survey.
@@ -391,8 +394,8 @@ class WindSolver {
   // from 60 deg, the march down from the survey having stopped at a cold
   // start that found no balance): the grid angles between are solved from
   // the optimum up, so that the best polar keeps its step (da-nmp needs it).
-  void FillTowardsBeat() {
-    const auto& [c, r, beat] = *beat_;
+  void FillTowardsBeat(const VmgWinner& winner) {
+    const auto& [c, r, beat] = winner;
     const double step = options_.twa_step_rad;
     std::optional<long> next;  // the first angle sailed above the optimum
     for (const auto& runs : solved_) {
@@ -414,8 +417,9 @@ class WindSolver {
   }
 
   // The VMG optimum over every configuration that sails in the range: from
-  // the best grid point of each run by VMG, with the angle free.
-  bool Vmg(Objective objective, orc::v1::VmgOptimum* out) {
+  // the best grid point of each run by VMG, with the angle free; its
+  // configuration, run and optimum in *who where asked.
+  bool Vmg(Objective objective, orc::v1::VmgOptimum* out, std::optional<VmgWinner>* who) {
     const bool beat = objective == Objective::kBeatVmg;
     const double lo = beat ? options_.beat_min_rad : options_.run_min_rad;
     const double hi = beat ? options_.beat_max_rad : options_.run_max_rad;
@@ -472,7 +476,7 @@ class WindSolver {
       summary_.warnings.push_back(buf);
       return false;
     }
-    if (beat) beat_.emplace(size_t(winner_config), winner_run, *winner);
+    if (who) who->emplace(size_t(winner_config), winner_run, *winner);
     out->set_twa_rad(winner->twa_rad);
     out->set_speed_ms(winner->equilibrium.motion.speed_ms);
     out->set_vmg_ms(VmgOf(*winner, sign));
@@ -523,7 +527,6 @@ class WindSolver {
   PolarSummary& summary_;
   std::vector<std::vector<RunPolar>> solved_;  // [configuration][run]
   std::map<std::tuple<size_t, size_t, long>, std::string> failure_;
-  std::optional<std::tuple<size_t, size_t, Optimum>> beat_;  // configuration, run, optimum
 };
 
 }  // namespace

@@ -115,8 +115,8 @@ TEST(ImmersedMoments, PrefixSumsAgreeWithAClippedPolygon) {
       double deepest = -1e300;  // negative where the section is dry
       for (const Point2& p : c) deepest = std::max(deepest, frame.Zeta(p));
       EXPECT_DOUBLE_EQ(m.max_depth, deepest);
-      // The same without the sums given.
-      EXPECT_NEAR(ImmersedMoments(c, frame, false, 0).area, m.area, 1e-15);
+      // Without the sums (the walk over every edge): the same to round-off.
+      EXPECT_NEAR(ImmersedMoments(c, frame, false, 0).area, m.area, 1e-12);
     }
   }
 }
