@@ -280,40 +280,48 @@ class WindSolver {
                                                         : 0.0;
   }
 
-  // Angle intervals of the survey where the configuration is within the
-  // margin of the fastest (of all, or of the non-spinnaker set) and, of a
-  // configuration with several runs, the run within the margin of the
-  // configuration's fastest run; widened by one survey step on each side.
+  // Angle intervals of the fine grid for one run: each step of the survey
+  // with the configuration within the margin of the fastest (of all, or of
+  // the non-spinnaker set) at one of its two ends and, of a configuration
+  // with several runs, the run within the run margin of the configuration's
+  // fastest run at one of its ends. Not necessarily the same end: where the
+  // configuration becomes competitive as this run takes the lead, each
+  // holds at one end only (ck15's Code 0 at 20 kt between 120 and 130
+  // degrees, this run fastest from 126). Below the survey's first angle,
+  // where both hold at it.
   std::vector<std::pair<double, double>> CompetitiveIntervals(size_t c, size_t r) const {
     const Configuration& cfg = configs_[c];
     const std::vector<double> angles = CoarseAngles(cfg);
     const double keep = 1 - options_.competitive_margin;
-    std::vector<bool> competitive(angles.size(), false);
+    std::vector<bool> config_near(angles.size(), false), run_near(angles.size(), false);
     for (size_t i = 0; i < angles.size(); ++i) {
       const long key = Key(angles[i]);
       const double own = BestOfRuns(c, key);
       if (!(own > 0)) continue;
-      if (cfg.runs.size() > 1 && !(RunSpeed(c, r, key) >= (1 - options_.run_margin) * own))
-        continue;
+      run_near[i] = cfg.runs.size() == 1 || RunSpeed(c, r, key) >= (1 - options_.run_margin) * own;
       double best_all = 0, best_set = 0;
       for (size_t o = 0; o < configs_.size(); ++o) {
         const double v = BestOfRuns(o, key);
         best_all = std::max(best_all, v);
         if (configs_[o].non_spinnaker) best_set = std::max(best_set, v);
       }
-      competitive[i] = own >= keep * best_all || (cfg.non_spinnaker && own >= keep * best_set);
+      config_near[i] = own >= keep * best_all || (cfg.non_spinnaker && own >= keep * best_set);
     }
+    // Step k of the survey ends at angles[k]; step 0 is the one below angles[0].
+    auto solved = [&](size_t k) {
+      if (k == 0) return config_near[0] && run_near[0];
+      return (config_near[k - 1] || config_near[k]) && (run_near[k - 1] || run_near[k]);
+    };
     std::vector<std::pair<double, double>> out;
-    for (size_t i = 0; i < angles.size(); ++i) {
-      if (!competitive[i]) continue;
-      size_t j = i;
-      while (j + 1 < angles.size() && competitive[j + 1]) ++j;
-      const double from = i > 0 ? angles[i - 1] : cfg.twa_min_rad;
-      const double to = j + 1 < angles.size() ? angles[j + 1] : angles[j];
+    for (size_t k = 0; k < angles.size(); ++k) {
+      if (!solved(k)) continue;
+      size_t j = k;
+      while (j + 1 < angles.size() && solved(j + 1)) ++j;
       // Towards the wind the fine grid goes on below the survey's first
       // angle, as far as the configuration drives.
-      out.push_back({i == 0 ? std::max(cfg.twa_min_rad, options_.beat_min_rad) : from, to});
-      i = j;
+      out.push_back(
+          {k == 0 ? std::max(cfg.twa_min_rad, options_.beat_min_rad) : angles[k - 1], angles[j]});
+      k = j;
     }
     return out;
   }
@@ -424,9 +432,13 @@ class WindSolver {
     const double lo = beat ? options_.beat_min_rad : options_.run_min_rad;
     const double hi = beat ? options_.beat_max_rad : options_.run_max_rad;
     const double sign = beat ? 1.0 : -1.0;
-    std::optional<Optimum> winner;
-    int winner_config = -1;
-    size_t winner_run = 0;
+    // The best grid point by VMG of each run that sails in the range.
+    struct Seed {
+      size_t c, r;
+      const Optimum* seed;
+      double vmg;
+    };
+    std::vector<Seed> seeds;
     for (size_t c = 0; c < configs_.size(); ++c) {
       const Configuration& cfg = configs_[c];
       const double a = std::max(lo, cfg.twa_min_rad), b = std::min(hi, cfg.twa_max_rad);
@@ -440,33 +452,46 @@ class WindSolver {
           if (!seed || v > sign * seed->equilibrium.motion.speed_ms * std::cos(seed->twa_rad))
             seed = &o;
         }
-        if (!seed) continue;
-        // Only runs whose grid VMG comes near the best so far are refined.
-        const double seed_vmg = sign * seed->equilibrium.motion.speed_ms * std::cos(seed->twa_rad);
-        if (winner && seed_vmg < (1 - options_.competitive_margin) * VmgOf(*winner, sign)) continue;
-        const Run& run = cfg.runs[r];
-        Optimum o;
-        try {
-          Optimum from = *seed;
-          from.twa_rad = seed->twa_rad;
-          o = Optimize(*run.model, {{tws_, seed->twa_rad}, objective, a, b}, BoundsOf(run), &from,
-                       options_.optimizer);
-        } catch (const std::exception& e) {
-          summary_.warnings.push_back(PointName(cfg, run, tws_, seed->twa_rad) + ": " +
-                                      (beat ? "beat" : "run") + " VMG: " + e.what());
-          continue;
-        }
-        summary_.evaluations += o.evaluations;
-        ++summary_.points;
-        const bool in_regime =
-            o.ok() && run.model->InRegime({tws_, o.twa_rad}, o.equilibrium.motion, o.controls);
-        // The grid point is the better answer.
-        if (!in_regime || VmgOf(o, sign) < seed_vmg) o = *seed;
-        if (!winner || VmgOf(o, sign) > VmgOf(*winner, sign)) {
-          winner = o;
-          winner_config = int(c);
-          winner_run = r;
-        }
+        if (seed) seeds.push_back({c, r, seed, VmgOf(*seed, sign)});
+      }
+    }
+    // Refined from the best grid VMG down, so that the margin below prunes
+    // against the best there is from the first refinement on (in the order
+    // of the configurations, a slow first run let every later one through:
+    // ck15 refined eight runs per optimum, three in this order). The order
+    // of equal grid VMGs is the configurations'.
+    std::stable_sort(seeds.begin(), seeds.end(),
+                     [](const Seed& x, const Seed& y) { return x.vmg > y.vmg; });
+    std::optional<Optimum> winner;
+    int winner_config = -1;
+    size_t winner_run = 0;
+    for (const auto& [c, r, seed, seed_vmg] : seeds) {
+      const Configuration& cfg = configs_[c];
+      const double a = std::max(lo, cfg.twa_min_rad), b = std::min(hi, cfg.twa_max_rad);
+      // Only runs whose grid VMG comes near the best so far are refined.
+      if (winner && seed_vmg < (1 - options_.competitive_margin) * VmgOf(*winner, sign)) continue;
+      const Run& run = cfg.runs[r];
+      Optimum o;
+      try {
+        Optimum from = *seed;
+        from.twa_rad = seed->twa_rad;
+        o = Optimize(*run.model, {{tws_, seed->twa_rad}, objective, a, b}, BoundsOf(run), &from,
+                     options_.optimizer);
+      } catch (const std::exception& e) {
+        summary_.warnings.push_back(PointName(cfg, run, tws_, seed->twa_rad) + ": " +
+                                    (beat ? "beat" : "run") + " VMG: " + e.what());
+        continue;
+      }
+      summary_.evaluations += o.evaluations;
+      ++summary_.points;
+      const bool in_regime =
+          o.ok() && run.model->InRegime({tws_, o.twa_rad}, o.equilibrium.motion, o.controls);
+      // The grid point is the better answer.
+      if (!in_regime || VmgOf(o, sign) < seed_vmg) o = *seed;
+      if (!winner || VmgOf(o, sign) > VmgOf(*winner, sign)) {
+        winner = o;
+        winner_config = int(c);
+        winner_run = r;
       }
     }
     if (!winner) {
@@ -539,7 +564,7 @@ PolarOptions::PolarOptions()
       run_max_rad(Radians(180)),
       coarse_step_rad(Radians(10)),
       competitive_margin(0.05),
-      run_margin(0.02) {
+      run_margin(0.01) {
   for (int kt = 2; kt <= 24; kt += 2) tws_ms.push_back(units::KnotsToMs(kt));
   for (double deg : {52.0, 60.0, 75.0, 90.0, 110.0, 120.0, 135.0, 150.0, 165.0, 180.0}) {
     fixed_twa_rad.push_back(Radians(deg));

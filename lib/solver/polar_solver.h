@@ -54,8 +54,12 @@ struct PolarOptions {
   double coarse_step_rad = 0;
   double competitive_margin = 0;
   // Of a configuration with several runs (3.4), a run is solved finely only
-  // where on the survey it is within this margin of the configuration's
-  // fastest run (the runs' speeds differ smoothly with the angle).
+  // between survey angles where it is within this margin of the
+  // configuration's fastest run at one of the two (the runs' speeds differ
+  // smoothly with the angle). Default 1 %: of the sample fleet's runs (ck15,
+  // wb12, fw11, foil9), none more than 0.75 % behind at both ends of a
+  // 10-degree step was fastest at an angle inside it; at 0.5 % one was, by
+  // 5e-5 of the speed.
   double run_margin = 0;
   OptimizerOptions optimizer;
 
