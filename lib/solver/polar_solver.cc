@@ -355,6 +355,32 @@ class WindSolver {
     }
     if (!found) return;  // the run does not sail here
     March(c, r, angles, home, nullptr, false);
+    RetryInterior(c, r, angles);
+  }
+
+  // A run sails on both sides of an angle, so "no drive" or "overpowered"
+  // there is a false verdict of the start the march gave it (03620004VTT at
+  // 24 kt: 58 deg between 56 and 60 sailed, and a gap in the polar that
+  // da-nmp refuses): solved again from each sailed neighbour.
+  void RetryInterior(size_t c, size_t r, const std::vector<double>& angles) {
+    const RunPolar& p = solved_[c][r];
+    auto sailed = [&](size_t i) {
+      auto it = p.find(Key(angles[i]));
+      return it != p.end() && it->second.ok();
+    };
+    for (size_t i = 1; i + 1 < angles.size(); ++i) {
+      auto it = p.find(Key(angles[i]));
+      if (it == p.end() || !NotSailed(it->second)) continue;
+      size_t lo = i, hi = i;
+      while (lo > 0 && !sailed(lo)) --lo;
+      while (hi + 1 < angles.size() && !sailed(hi)) ++hi;
+      if (!sailed(lo) || !sailed(hi)) continue;
+      for (size_t n : {i - 1, i + 1}) {
+        if (!sailed(n)) continue;
+        const Optimum start = p.at(Key(angles[n]));
+        if (!NotSailed(SolvePoint(c, r, angles[i], &start, false))) break;
+      }
+    }
   }
 
   // The best of the runs at each solved angle, as the configuration's polar.
