@@ -16,7 +16,7 @@ bin=$build/bin
 mkdir "$work/fleet"
 for b in sb8 cr10; do cp -r "$src/pipelines/sample-fleet/$b" "$work/fleet/"; done
 cp "$src/lib/rules/orc-2026.txtpb" "$work/rules.txtpb"
-fleet() { make -f "$src/Makefile.fleet" FLEET="$work/fleet" OUT="$work/${OUTDIR:-out}" BUILD="$build" RULES="$work/rules.txtpb" -j2 "$@"; }
+fleet() { make -f "$src/Makefile.fleet" FLEET="$work/fleet" OUT="$work/${OUTDIR:-out}" BUILD="$build" RULES="${RULES_FILE:-$work/rules.txtpb}" -j2 "$@"; }
 # The stage files remade since $1, as "boat/file" lines.
 remade() { (cd "$work/out" && find . -name '*.pb' ! -path './.make/*' -newer "$1" | sed 's|^\./||' | sort); }
 # The stage files of both boats, for the given file names.
@@ -53,6 +53,16 @@ edit 's/crew_coefficient: 25.8 /crew_coefficient: 25.9 /'
 check lpp lpp.pb rig.pb polar.pb rated.pb cert.pb
 # Nothing left to do.
 check none
+# Another rules file reruns every stage that reads rules (the file is part
+# of each stage's identity), with that file's rules even where it is older
+# than the last run's copy of the rules (a variant kept from before); and
+# so does going back to the first one.
+sed 's/form_factor: 1.06$/form_factor: 1.07/' "$work/rules.txtpb" > "$work/variant.txtpb"
+touch -d 2020-01-01 "$work/variant.txtpb"
+RULES_FILE=$work/variant.txtpb check variant lpp.pb rig.pb polar.pb rated.pb cert.pb
+"$bin/orcdump" "$work/out/sb8/polar.pb" --provenance > "$work/prov.txt"
+expect_in "$work/prov.txt" "rules_read_sha256: \"$("$bin/vpp-solve" --rules-digest --rules "$work/variant.txtpb" | cut -d' ' -f1)\""
+check back lpp.pb rig.pb polar.pb rated.pb cert.pb
 
 # The incremental run made what a fresh run with these rules makes.
 OUTDIR=fresh expect_rc 0 fleet
