@@ -5,13 +5,22 @@
 #   no-op      make with nothing to do (stages and summary checked)
 #   one boat   make after touching one boat's boat.off: that boat's chain
 #              (stand-in stages, a few ms each) and the summary
-#   summary    pipelines/summary.sh alone over the fleet
+#   summary    pipelines/summary.sh alone over the fleet, every boat looked at
+#              (a first summary, or one after the stages changed)
+#   summary 1  make summary with one boat changed, what the one-boat run pays
+#              for it: the other rows come from the last summary's
 #   question   make -q stages
 # Usage: bench/fleet_scale.sh [N=10000] [REPEATS=3]
 # Measured 2026-12-24 (10,000 boats, best of 3, idle machine): no-op 0.75 s,
 # one boat touched 1.16 s (its six stand-in stages and the summary), the
-# summary alone 1.14 s, make -q 0.67 s. The stages' make is most of it: it
-# stats some 70,000 files.
+# summary alone 1.14 s, make -q 0.67 s. 2026-12-25, on the shared machine at
+# a load average of 5 to 7 (the CPU figures are the ones to compare), before
+# and after run-stage.sh and the stamps started fewer processes (two a stage
+# where there were about twelve): one boat 1.40 s CPU (2.67 s wall), then
+# 1.01 s (1.71 s wall); no-op 0.87 s, then 0.80 s; make -q 0.82 s, then
+# 0.73 s; the summary of every boat 1.54 s, then 1.64 s; the summary of one
+# changed boat, which the one-boat run pays, 0.12 s. The stages' make is
+# most of what is left: it stats some 80,000 files.
 set -eu
 src=$(cd "$(dirname "$0")/.." && pwd)
 n=${1:-10000}
@@ -57,4 +66,6 @@ done
 report "one boat"
 best summary "$src/pipelines/summary.sh" "$work/fleet" "$work/out" "$work/out/.make/boats" \
   "$(cd "$work/out/boat00001" && ls *.pb | tr '\n' ' ')" "$work/out/.make/unusable-names"
+summary_of_one() { echo boat00042 >> "$work/out/.make/changed" && fleet summary; }
+best "summary 1" summary_of_one
 best question fleet -q stages

@@ -6,7 +6,6 @@ STAGE_FILES += rated.pb
 $(call outputs,rated.pb): $(OUT)/%/rated.pb: $(OUT)/%/polar.pb $(OUT)/%/lpp.pb $(OUT)/%/rig.pb \
                                              $(FLEET)/%/boat.txtpb $(DA_NMP) $(call rules_read,da-nmp) \
                                              $(call stamp,da-nmp,$(DA_NMP) --rules $(RULES))
-	@mkdir -p $(@D)
 	@$(STAGE) $@ $(RUN) $(DA_NMP) $(OUT)/$*/polar.pb $(OUT)/$*/lpp.pb $(OUT)/$*/rig.pb $(FLEET)/$*/boat.txtpb --rules $(RULES_PB) -o $@
 $(call rules_read,da-nmp): $(RULES_PB) $(DA_NMP)
 	@$(call write_rules_read,$(DA_NMP))

@@ -4,7 +4,6 @@ STAGE_FILES += lpp.pb
 
 $(call outputs,lpp.pb): $(OUT)/%/lpp.pb: $(OUT)/%/hull.pb $(FLEET)/%/boat.txtpb $(LPP) $(call rules_read,lpp) \
                                          $(call stamp,lpp,$(LPP) --rules $(RULES))
-	@mkdir -p $(@D)
 	@$(STAGE) $@ $(RUN) $(LPP) $(OUT)/$*/hull.pb $(FLEET)/$*/boat.txtpb --rules $(RULES_PB) -o $@
 $(call rules_read,lpp): $(RULES_PB) $(LPP)
 	@$(call write_rules_read,$(LPP))

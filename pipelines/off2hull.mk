@@ -3,5 +3,4 @@ OFF2HULL ?= $(BIN)/off2hull
 STAGE_FILES += hull.pb
 
 $(call outputs,hull.pb): $(OUT)/%/hull.pb: $(FLEET)/%/boat.off $(OFF2HULL) $(call stamp,off2hull,$(OFF2HULL))
-	@mkdir -p $(@D)
 	@$(STAGE) $@ $(RUN) $(OFF2HULL) $< -o $@

@@ -4,7 +4,6 @@ STAGE_FILES += rig.pb
 
 $(call outputs,rig.pb): $(OUT)/%/rig.pb: $(FLEET)/%/boat.txtpb $(OUT)/%/lpp.pb $(RIGANAL) $(call rules_read,riganal) \
                                          $(call stamp,riganal,$(RIGANAL) --rules $(RULES))
-	@mkdir -p $(@D)
 	@$(STAGE) $@ $(RUN) $(RIGANAL) $(FLEET)/$*/boat.txtpb $(OUT)/$*/lpp.pb --rules $(RULES_PB) -o $@
 $(call rules_read,riganal): $(RULES_PB) $(RIGANAL)
 	@$(call write_rules_read,$(RIGANAL))

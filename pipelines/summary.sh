@@ -14,7 +14,10 @@
 # last summary), only the changed boats are looked at, so that one boat
 # changed in ten thousand costs milliseconds; the whole fleet is listed again
 # (two finds joined in awk) when there is no cache, or the boats, the stages
-# or this script changed. CHANGED_FILE is emptied.
+# or this script changed. CHANGED_FILE is taken (renamed to
+# CHANGED_FILE.taken) and left empty before anything is written, so that the
+# summary is newer than it and a boat added while this runs is looked at the
+# next time; if the summary fails, its boats are put back.
 set -u
 fleet=$1
 out=$2
@@ -25,11 +28,30 @@ changed=${6:-}
 cache=${7:-}
 orcdump=${8:-}
 
+taken=/dev/null
+again=()
+had_changed=0
+if [ -n "$changed" ]; then
+  taken=$changed.taken
+  if [ -f "$changed" ]; then
+    mv -f "$changed" "$taken" && had_changed=1
+  else
+    : > "$taken"
+  fi
+  : >> "$changed"
+  mapfile -t again < <(LC_ALL=C sort -u "$taken")
+fi
+put_back() { [ "$had_changed" -eq 0 ] || cat "$taken" >> "$changed"; }
+
+# The cache's first line, read without a process of its own (read, not head):
+# the one-boat summary of ten thousand is a few processes.
+first=
+[ -z "$cache" ] || [ ! -f "$cache" ] || IFS= read -r first < "$cache"
 full=1
-if [ -n "$cache" ] && [ -f "$cache" ] && [ -f "$changed" ] &&
-   [ "$(head -n 1 "$cache")" = "#stages $stages" ] &&
+if [ -n "$cache" ] && [ -f "$cache" ] && [ "$had_changed" -eq 1 ] &&
+   [ "$first" = "#stages $stages" ] &&
    [ "$cache" -nt "$boats" ] && [ "$cache" -nt "$unusable" ] && [ "$cache" -nt "$0" ] &&
-   [ "$(LC_ALL=C sort -u "$changed" | wc -l)" -le 2000 ]; then
+   [ "${#again[@]}" -le 2000 ]; then
   full=0
 fi
 
@@ -56,7 +78,7 @@ files() {  # the inputs and outputs present: "in BOAT/FILE" and "out BOAT/FILE",
     done
     return
   fi
-  LC_ALL=C sort -u "$changed" | while IFS= read -r b; do
+  for b in "${again[@]}"; do
     [ -n "$b" ] || continue
     for f in boat.off boat.txtpb; do [ -f "$fleet/$b/$f" ] && echo "in $b/$f"; done
     for f in "$out/$b"/*.pb "$out/$b"/*.pb.log; do [ -f "$f" ] && echo "out $b/${f##*/}"; done
@@ -67,7 +89,7 @@ files() {  # the inputs and outputs present: "in BOAT/FILE" and "out BOAT/FILE",
 new_cache=${cache:-/dev/null}
 [ -z "$cache" ] || new_cache=$cache.tmp.$$
 files | LC_ALL=C awk -v boats="$boats" -v stages="$stages" -v unusable="$unusable" -v out="$out" \
-  -v full="$full" -v changed="${changed:-/dev/null}" -v cache="${cache:-/dev/null}" -v new_cache="$new_cache" '
+  -v full="$full" -v changed="$taken" -v cache="${cache:-/dev/null}" -v new_cache="$new_cache" '
   # One boat looked at: its row, and its failures in fail[b, 1..nfail[b]].
   function look(b,   s, f, state, line) {
     nfail[b] = 0
@@ -140,8 +162,5 @@ files | LC_ALL=C awk -v boats="$boats" -v stages="$stages" -v unusable="$unusabl
     if (aside > 0) printf ", %d folders set aside", aside
     printf "\n"
     for (i = 1; i <= nl; i++) printf "  %s\n", listed[i]
-  }' || exit 1
-if [ -n "$cache" ]; then
-  mv -f "$new_cache" "$cache"
-  [ -z "$changed" ] || : > "$changed"
-fi
+  }' || { put_back; exit 1; }
+[ -z "$cache" ] || mv -f "$new_cache" "$cache" || { put_back; exit 1; }
