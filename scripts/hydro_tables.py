@@ -92,13 +92,21 @@ def network(path):
     print("    }")
 
 
+# How far the 2017 and 2020 editions deepened the dimple ("the bubble has
+# been further decreased", 6.8.1): the TWS inside the dimple term is divided
+# by this on top of the length scales below. Fitted on certificates (the
+# stand-in's source in the rules file says on which, and how it was judged).
+DIMPLE_FIT = 1.45
+
+
 def wave_energy():
     # Eq 6.47's linear law with its dimple, normalised to 1 at 10 kt on the
     # linear law (TWS / 10), the dimple moved to higher winds for shorter
-    # boats (TWS scaled by s inside the dimple term).
+    # boats (TWS scaled by s inside the dimple term) and by the fit above.
     for length, scale in ((25, 1.35), (45, 1.2), (75, 1.1)):
         tws = list(range(0, 32, 2))
-        energy = [t / 10 * (1 - 0.8375 * 1.174 ** (-0.00248 * (t / scale) ** 3.5)) for t in tws]
+        s = scale * DIMPLE_FIT
+        energy = [t / 10 * (1 - 0.8375 * 1.174 ** (-0.00248 * (t / s) ** 3.5)) for t in tws]
         print(f"    baselines {{ length_ft: {length}")
         print("      tws_kt: [" + ", ".join(str(t) for t in tws) + "]")
         print("      energy: [" + ", ".join(f"{e:.4f}" for e in energy) + "] }")
