@@ -192,4 +192,10 @@ mkdir "$work/big"
 expect_rc 0 make -f "$src/Makefile.fleet" FLEET="$work/big" OUT="$work/bigout" BIN="$work/bin" summary
 expect_in "$work/bigout/summary.txt" "10500 boats"
 [ "$(grep -c '^boat[0-9]' "$work/bigout/summary.txt")" -eq 10500 ] || fail "the summary misses boats"
+# 12. One OUT pointed at another FLEET lists that fleet's boats, even when
+# its folder is older than the last listing (a fleet made before).
+new_fleet "$work/other" theta iota
+touch -d 2020-01-01 "$work/other"
+expect_rc 0 make -f "$src/Makefile.fleet" FLEET="$work/other" OUT="$work/bigout" BIN="$work/bin" summary
+expect_in "$work/bigout/summary.txt" "2 boats"
 echo "fleet robustness: all checks passed"
