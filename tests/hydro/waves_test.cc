@@ -28,12 +28,14 @@ WavesInputs BaseBoat() {
 }
 
 TEST(Waves, BaseBoatByHand) {
-  // f(Vt) at 20 kt, 30 ft: 0.75 x 1.5685 (25 ft) + 0.25 x 1.7840 (45 ft) =
-  // 1.622375; RAW = 0.64 x 2 x 1025 x 9.81 x 9.144 x 1.622375 x 0.55 x 0.00146.
-  EXPECT_NEAR(Model().WaveEnergy(20, 30), 1.622375, 1e-12);
+  // f(Vt) at 20 kt, 30 ft: a quarter of the way from the 25 ft baseline of
+  // the rules (1.5685 at 20 kt) to the 45 ft one (1.7840); RAW = 0.64 x 2 x
+  // 1025 x 9.81 x 9.144 x f(Vt) x 0.55 x 0.00146.
+  const double energy = 0.75 * 1.5685 + 0.25 * 1.7840;
+  EXPECT_NEAR(Model().WaveEnergy(20, 30), energy, 1e-12);
   // 1e-12 relative: the same arithmetic (the base boat's other terms are
   // zero to rounding).
-  const double raw = 0.64 * 2 * 1025 * 9.81 * units::FeetToMetres(30) * 1.622375 * 0.55 * 0.00146;
+  const double raw = 0.64 * 2 * 1025 * 9.81 * units::FeetToMetres(30) * energy * 0.55 * 0.00146;
   EXPECT_NEAR(Model().AddedResistance(BaseBoat()), raw, 154 * 1e-12);
 }
 
