@@ -286,16 +286,21 @@ Optimum OptimizeOnce(const BoatModel& model, const Request& request,
 // The neighbour was solved on one side of a breakpoint: that side first, a
 // smooth problem. Its optimum inside the side is the answer; on the
 // breakpoint, the other side is solved from it too and the better taken.
-// Empty where the side did not converge (the whole problem is solved then).
+// Empty where the side did not converge (the whole problem is solved then),
+// what the attempt cost added to *spent and *runs.
 std::optional<Optimum> OptimizeSideFirst(const BoatModel& model, const Request& request,
                                          std::span<const ControlSpec> bounds, const Optimum& start,
                                          const OptimizerOptions& options, Mode mode,
-                                         bool* upright_hint) {
+                                         bool* upright_hint, int* spent, int* runs) {
   Optimum from = start;
   from.side.clear();
   Optimum o = OptimizeOnce(model, request, start.side, &from, options, mode, upright_hint);
   o.side = start.side;
-  if (!o.optimal) return std::nullopt;
+  if (!o.optimal) {
+    *spent += o.evaluations;
+    *runs += o.sqp_runs;
+    return std::nullopt;
+  }
   double bp = 0;
   const long i = AtBreakpoint(o, bounds, &bp);
   if (i < 0) return o;
@@ -316,10 +321,13 @@ std::optional<Optimum> OptimizeSideFirst(const BoatModel& model, const Request& 
 Optimum OptimizeOnce(const BoatModel& model, const Request& request,
                      std::span<const ControlSpec> bounds, const Optimum* start,
                      const OptimizerOptions& options, Mode mode, bool* upright_hint, bool cold) {
+  // What the answer cost in all (a side tried first included).
+  int spent = 0;
+  int runs = 0;
   if (start && start->ok() && (start->upright == (mode == Mode::kUpright)) &&
       IsSideOf(start->side, bounds)) {
-    if (std::optional<Optimum> o =
-            OptimizeSideFirst(model, request, bounds, *start, options, mode, upright_hint)) {
+    if (std::optional<Optimum> o = OptimizeSideFirst(model, request, bounds, *start, options, mode,
+                                                     upright_hint, &spent, &runs)) {
       return *o;
     }
   }
@@ -339,9 +347,7 @@ Optimum OptimizeOnce(const BoatModel& model, const Request& request,
   const double twa0 =
       layout.angle ? std::clamp(request.wind.twa_rad, request.twa_min_rad, request.twa_max_rad)
                    : request.wind.twa_rad;
-  int spent = 0;
   std::optional<Optimum> best;
-  int runs = 0;
   auto consider = [&](Optimum o) {
     spent += o.evaluations;
     runs += std::max(o.sqp_runs, 1);
@@ -360,7 +366,8 @@ Optimum OptimizeOnce(const BoatModel& model, const Request& request,
       // No cold start: the upright problem is the one to solve.
       *upright_hint = true;
       Optimum o = Finish(model, request, layout, r, options);
-      o.sqp_runs = 1;
+      o.evaluations += spent;
+      o.sqp_runs = runs + 1;
       return o;
     }
     consider(Finish(model, request, layout, r, options));

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <vector>
 
 #include "tests/solver/toy_boat.h"
 
@@ -158,6 +160,41 @@ TEST(Equilibrium, OverpoweredAndNoDriveAreReported) {
   Equilibrium e = SolveEquilibrium(stopped, {5, 0.8}, u, {3, 0.3}, options);
   EXPECT_EQ(e.status, EquilibriumStatus::kNoDrive);
   EXPECT_EQ(e.motion.speed_ms, options.min_speed_ms);
+}
+
+// Every kind of ending (balanced, upright, overpowered, no drive, the
+// false low-speed root, a dip of the drag): the evaluations reported are
+// the model's calls, states it evaluated before being looked up, not
+// counted again.
+TEST(Equilibrium, TheEvaluationsReportedAreTheModelsCalls) {
+  ToyBoat plain, dinghy, stopped, induced, dipped;
+  dinghy.k = 2000;
+  stopped.a = 0;
+  induced.induced = 2e-6;
+  const double v0 = plain.ExactSpeed(6, 0.8, 1.0, 1.0);
+  dipped.dip_depth = 0.08;
+  dipped.dip_speed = 1.04 * v0;
+  dipped.dip_width = 0.02 * v0;
+  struct Case {
+    const ToyBoat* boat;
+    double tws, crew;
+    Motion guess;
+  };
+  std::set<EquilibriumStatus> endings;
+  for (const Case& k : {Case{&plain, 6, 1, {1, 0.1}}, Case{&plain, 1, 1, {0.5, 0.2}},
+                        Case{&dinghy, 15, 0, {3, 0.3}}, Case{&stopped, 5, 0, {3, 0.3}},
+                        Case{&induced, 6, 1, {0.01, 0.3}}, Case{&dipped, 6, 1, {20, 0.5}}}) {
+    testing::CountedModel counted(*k.boat);
+    const std::vector<double> u{1.0, k.crew};
+    const Equilibrium e = SolveEquilibrium(counted, {k.tws, 0.8}, u, k.guess);
+    endings.insert(e.status);
+    EXPECT_EQ(e.evaluations, counted.calls) << StatusName(e.status) << " at TWS " << k.tws;
+    EXPECT_DOUBLE_EQ(k.boat->Evaluate({k.tws, 0.8}, e.motion, u).drive_n, e.residuals.drive_n)
+        << StatusName(e.status) << " at TWS " << k.tws;
+  }
+  EXPECT_EQ(endings, (std::set<EquilibriumStatus>{
+                         EquilibriumStatus::kBalanced, EquilibriumStatus::kUpright,
+                         EquilibriumStatus::kOverpowered, EquilibriumStatus::kNoDrive}));
 }
 
 TEST(EquilibriumOptions, ValidityNamesTheConstraint) {

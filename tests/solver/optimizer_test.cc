@@ -365,5 +365,41 @@ TEST(Optimizer, RespectsNarrowerBounds) {
   EXPECT_GE(o.controls[0], 0.95);
 }
 
+// The evaluations an optimum reports are the model's calls, where the
+// optimiser reuses what it has: the state each SQP ended at, and the cold
+// starts of a verdict reached in both modes (no drive closer than the toy's
+// twa0, from a neighbour sailed upright: upright first, then heeled), or
+// on a side and on the whole range, or on both sides of a breakpoint.
+TEST(Optimizer, TheEvaluationsReportedAreTheModelsCalls) {
+  KinkedBoat boat;
+  boat.SetKink(0.7, 0.3);
+  testing::CountedModel counted(boat);
+  OptimizerOptions every_side;
+  every_side.every_side = true;
+  // The crew kept to windward: in light air the toy then sails upright.
+  std::vector<ControlSpec> to_windward = boat.Controls();
+  to_windward[1].lower = 1.0;
+  auto expect_counted = [&](std::span<const ControlSpec> bounds, const Wind& wind,
+                            const Optimum* start, const OptimizerOptions& options) {
+    counted.calls = 0;
+    const Optimum o = MaximizeSpeed(counted, wind, bounds, start, options);
+    EXPECT_EQ(o.evaluations, counted.calls) << StatusName(o.equilibrium.status) << " at TWS "
+                                            << wind.tws_ms << ", TWA " << wind.twa_rad;
+    return o;
+  };
+  for (std::span<const ControlSpec> bounds :
+       {std::span<const ControlSpec>(boat.Controls()), std::span<const ControlSpec>(to_windward)}) {
+    for (double tws : {1.0, 5.0, 6.0, 9.25, 12.0}) {
+      const Optimum cold = expect_counted(bounds, {tws, 0.8}, nullptr, every_side);
+      ASSERT_TRUE(cold.ok()) << tws;
+      expect_counted(bounds, {tws, 0.9}, &cold, every_side);
+      const Optimum verdict = expect_counted(bounds, {tws, 0.2}, &cold, {});
+      EXPECT_EQ(verdict.equilibrium.status, EquilibriumStatus::kNoDrive) << tws;
+    }
+  }
+  EXPECT_TRUE(MaximizeSpeed(boat, {1.0, 0.8}, to_windward).upright)
+      << "a verdict's neighbour must be sailed upright";
+}
+
 }  // namespace
 }  // namespace orc::solver

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "lib/solver/boat_model.h"
 
@@ -87,6 +89,44 @@ class ToyBoat : public BoatModel {
 
  private:
   std::vector<ControlSpec> controls_;
+};
+
+// Any model, its calls of Evaluate counted: the solver reuses residuals it
+// already has (Brent's answer, the state an SQP ended at, a cold start
+// solved before), and its evaluation counts must still be the model's
+// calls, no more and no fewer.
+class CountedModel : public BoatModel {
+ public:
+  explicit CountedModel(const BoatModel& model) : model_(model) {}
+  mutable long calls = 0;
+
+  const std::vector<ControlSpec>& Controls() const override { return model_.Controls(); }
+  Residuals Evaluate(const Wind& wind, const Motion& m, std::span<const double> u) const override {
+    ++calls;
+    return model_.Evaluate(wind, m, u);
+  }
+  double ForceScale(const Wind& wind) const override { return model_.ForceScale(wind); }
+  double MomentScale(const Wind& wind) const override { return model_.MomentScale(wind); }
+  double MaxHeel() const override { return model_.MaxHeel(); }
+  double MaxSpeed() const override { return model_.MaxSpeed(); }
+  void Describe(const Wind& wind, const Motion& m, std::span<const double> u,
+                orc::v1::PolarPoint* point) const override {
+    model_.Describe(wind, m, u, point);
+  }
+  bool ControlDerivative(const Wind& wind, const Motion& m, std::span<const double> u, size_t i,
+                         Residuals* d) const override {
+    return model_.ControlDerivative(wind, m, u, i, d);
+  }
+  bool InRegime(const Wind& wind, const Motion& m, std::span<const double> u) const override {
+    return model_.InRegime(wind, m, u);
+  }
+  std::string Unsailable(const Wind& wind, const Motion& m,
+                         std::span<const double> u) const override {
+    return model_.Unsailable(wind, m, u);
+  }
+
+ private:
+  const BoatModel& model_;
 };
 
 }  // namespace orc::solver::testing
