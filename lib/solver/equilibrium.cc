@@ -1,7 +1,10 @@
 #include "lib/solver/equilibrium.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 #include "lib/core/solve1d.h"
 
@@ -21,10 +24,30 @@ struct EquilibriumProblem {
   const EquilibriumOptions& options;
   int evaluations = 0;
 
+  // The last states evaluated, newest last: Brent's method may answer with a
+  // point it evaluated a few steps before the last (HeelFor evaluates the
+  // root again), and the state a search ends at is evaluated again to
+  // classify it. The model is a function of its arguments, so those are
+  // looked up, bit for bit, instead.
+  static constexpr size_t kRecent = 16;
+  struct Evaluated {
+    double speed, heel;
+    Residuals residuals;
+  };
+  std::array<Evaluated, kRecent> recent{};
+  size_t stored = 0;  // evaluations stored in all; recent[i % kRecent]
+
   Residuals At(double speed, double heel) {
+    for (size_t k = stored; k-- > 0 && k + kRecent >= stored;) {
+      const Evaluated& e = recent[k % kRecent];
+      if (Same(e.speed, speed) && Same(e.heel, heel)) return e.residuals;
+    }
     ++evaluations;
-    return ExtendedResiduals(model, wind, {speed, heel}, controls);
+    const Residuals r = ExtendedResiduals(model, wind, {speed, heel}, controls);
+    recent[stored++ % kRecent] = {speed, heel, r};
+    return r;
   }
+  static bool Same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
   double Fs() const { return model.ForceScale(wind); }
   double Ms() const { return model.MomentScale(wind); }
 };
@@ -102,6 +125,34 @@ AtSpeed HeelFor(EquilibriumProblem& p, double speed, double tolerance = 1e-12) {
   return last;
 }
 
+// The drive at the balancing heel as a function of speed, for Brent's
+// method, keeping the balancing heels it found: Brent's answer is a speed it
+// tried, often not the last one, whose heel need not be found again.
+class SpeedRoot {
+ public:
+  explicit SpeedRoot(EquilibriumProblem& p) : p_(p) {}
+  double operator()(double speed) {
+    tried_.push_back({speed, HeelFor(p_, speed)});
+    return tried_.back().second.residuals.drive_n;
+  }
+  // The balancing heel at the root: the last speed tried where its drive is
+  // the root's (Brent's last evaluation usually is the root), else the
+  // root's speed where it was tried, else found afresh (an end of the
+  // bracket, known only to the scan's tolerance).
+  AtSpeed HeelAt(const Root1D& root) {
+    const AtSpeed last = tried_.empty() ? AtSpeed() : tried_.back().second;
+    if (last.residuals.drive_n == root.f) return last;
+    for (auto it = tried_.rbegin(); it != tried_.rend(); ++it) {
+      if (EquilibriumProblem::Same(it->first, root.x)) return it->second;
+    }
+    return HeelFor(p_, root.x);
+  }
+
+ private:
+  EquilibriumProblem& p_;
+  std::vector<std::pair<double, AtSpeed>> tried_;
+};
+
 // The largest speed at which the drive (at the balancing heel) vanishes,
 // bracketed by stepping down from MaxSpeed.
 Motion Bracketed(EquilibriumProblem& p) {
@@ -118,15 +169,10 @@ Motion Bracketed(EquilibriumProblem& p) {
     at_hi = at_lo;
   }
   if (!(at_lo.residuals.drive_n > 0)) return {lo, at_lo.heel};  // no drive at any speed
-  AtSpeed last;
-  auto drive = [&](double speed) {
-    last = HeelFor(p, speed);
-    return last.residuals.drive_n;
-  };
-  const Root1D root =
-      FindRoot(drive, lo, at_lo.residuals.drive_n, hi, at_hi.residuals.drive_n, 1e-12 * hi);
-  if (last.residuals.drive_n != root.f) last = HeelFor(p, root.x);
-  return {root.x, last.heel};
+  SpeedRoot drive(p);
+  const Root1D root = FindRoot([&](double v) { return drive(v); }, lo, at_lo.residuals.drive_n, hi,
+                               at_hi.residuals.drive_n, 1e-12 * hi);
+  return {root.x, drive.HeelAt(root).heel};
 }
 
 // Where drag dips with speed (the RR blending zone of 6.3.2 may), thrust
@@ -160,15 +206,11 @@ Motion LargestNearby(EquilibriumProblem& p, Motion m) {
       at_hi = HeelFor(p, hi, kScanHeelTolerance);
     }
     if (at_hi.residuals.drive_n > 0) return {hi, at_hi.heel};  // faster than MaxSpeed
-    AtSpeed last;
-    auto drive = [&](double speed) {
-      last = HeelFor(p, speed);
-      return last.residuals.drive_n;
-    };
-    const Root1D root = FindRoot(drive, driving, at_driving.residuals.drive_n, hi,
-                                 at_hi.residuals.drive_n, 1e-12 * hi);
-    if (last.residuals.drive_n != root.f) last = HeelFor(p, root.x);
-    m = {root.x, last.heel};
+    SpeedRoot drive(p);
+    const Root1D root =
+        FindRoot([&](double speed) { return drive(speed); }, driving, at_driving.residuals.drive_n,
+                 hi, at_hi.residuals.drive_n, 1e-12 * hi);
+    m = {root.x, drive.HeelAt(root).heel};
     v = root.x;
   }
   return m;
@@ -279,8 +321,7 @@ Equilibrium SolveEquilibrium(const BoatModel& model, const Wind& wind,
   if (m.heel_rad < 0)
     m = {UprightSpeed(model, wind, controls, m.speed_ms, options, &p.evaluations), 0.0};
   e.motion = {m.speed_ms, std::max(m.heel_rad, 0.0)};
-  ++p.evaluations;
-  e.residuals = model.Evaluate(wind, e.motion, controls);
+  e.residuals = p.At(e.motion.speed_ms, e.motion.heel_rad);  // the model's own at a heel >= 0
   e.status = Classify(model, wind, e.motion, e.residuals, options);
   e.evaluations = p.evaluations;
   return e;

@@ -1,7 +1,9 @@
 #include "lib/solver/optimizer.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <optional>
 
 namespace orc::solver {
@@ -86,13 +88,12 @@ class Problem {
     p.evaluate = [this](const Eigen::VectorXd& x, Eigen::VectorXd* c) {
       const Eigen::VectorXd phys = x.cwiseProduct(layout_.scale);
       const Wind wind = WindAt(phys);
-      Residuals r;
-      if (layout_.mode == Mode::kHeeled) {
-        r = model_.Evaluate(wind, {phys(0), phys(1)}, ControlsAt(phys));
-      } else {
-        r = model_.Evaluate(wind, {phys(0), 0.0}, ControlsAt(phys));
+      Residuals r = model_.Evaluate(wind, MotionAt(phys), ControlsAt(phys));
+      auto& [at, residuals] = recent_[stored_++ % kRecent];
+      at = x;  // no allocation once the slot has the size
+      residuals = r;
+      if (layout_.mode == Mode::kUpright)
         r.moment_nm += phys(1) / kUprightHeelScale * model_.MomentScale(wind);  // the slack
-      }
       (*c)(0) = r.drive_n / model_.ForceScale(wind);
       (*c)(1) = r.moment_nm / model_.MomentScale(wind);
       return std::isfinite((*c)(0)) && std::isfinite((*c)(1));
@@ -101,9 +102,8 @@ class Problem {
       if (i < 2 || i >= 2 + long(layout_.controls)) return false;
       const Eigen::VectorXd phys = x.cwiseProduct(layout_.scale);
       const Wind wind = WindAt(phys);
-      const Motion motion{phys(0), layout_.mode == Mode::kHeeled ? phys(1) : 0.0};
       Residuals d;
-      if (!model_.ControlDerivative(wind, motion, ControlsAt(phys), size_t(i - 2), &d))
+      if (!model_.ControlDerivative(wind, MotionAt(phys), ControlsAt(phys), size_t(i - 2), &d))
         return false;
       (*dc)(0) = d.drive_n / model_.ForceScale(wind) * layout_.scale(i);
       (*dc)(1) = d.moment_nm / model_.MomentScale(wind) * layout_.scale(i);
@@ -126,11 +126,36 @@ class Problem {
     return p;
   }
 
+  // The model's residuals (without the upright slack) at a point the SQP
+  // evaluated: it ends at one, and the model is a function of its
+  // arguments, so Finish need not evaluate it again.
+  std::optional<Residuals> EvaluatedAt(const Eigen::VectorXd& x) const {
+    for (size_t k = stored_; k-- > 0 && k + kRecent >= stored_;) {
+      const auto& [at, r] = recent_[k % kRecent];
+      // Bit for bit (0 and -0 are different arguments).
+      if (at.size() == x.size() &&
+          std::memcmp(at.data(), x.data(), sizeof(double) * size_t(x.size())) == 0)
+        return r;
+    }
+    return std::nullopt;
+  }
+
+  Motion MotionAt(const Eigen::VectorXd& phys) const {
+    return {phys(0), layout_.mode == Mode::kHeeled ? phys(1) : 0.0};
+  }
+
  private:
   const BoatModel& model_;
   const Request& request_;
   const Layout& layout_;
   std::vector<double> controls_;
+  // The last points evaluated (scaled) and their residuals, newest at
+  // stored_ - 1: enough for the SQP's last point to be among them (after
+  // it, the difference columns, a step, its backtracks and its second-order
+  // correction).
+  static constexpr size_t kRecent = 24;
+  std::array<std::pair<Eigen::VectorXd, Residuals>, kRecent> recent_;
+  size_t stored_ = 0;
 };
 
 // The optimum an SQP run reached, re-evaluated and classified.
@@ -145,7 +170,7 @@ void RejectUnsailable(const BoatModel& model, const Wind& wind, Optimum* o) {
 }
 
 Optimum Finish(const BoatModel& model, const Request& request, const Layout& layout,
-               const SqpResult& r, const OptimizerOptions& options) {
+               const Problem& problem, const SqpResult& r, const OptimizerOptions& options) {
   Optimum o;
   o.evaluations = r.evaluations;
   const Eigen::VectorXd phys = r.x.cwiseProduct(layout.scale);
@@ -158,8 +183,12 @@ Optimum Finish(const BoatModel& model, const Request& request, const Layout& lay
   o.upright = upright;
   Equilibrium& e = o.equilibrium;
   e.motion = motion;
-  ++o.evaluations;
-  e.residuals = model.Evaluate(wind, e.motion, o.controls);
+  if (const std::optional<Residuals> known = problem.EvaluatedAt(r.x)) {
+    e.residuals = *known;
+  } else {
+    ++o.evaluations;
+    e.residuals = model.Evaluate(wind, e.motion, o.controls);
+  }
   e.status = Classify(model, wind, e.motion, e.residuals, options.equilibrium);
   if (!e.ok() && r.status != SqpStatus::kInfeasible && !upright) {
     // Stopped short of the tolerance (stalled, or out of iterations), near
@@ -276,12 +305,50 @@ bool IsSideOf(std::span<const ControlSpec> side, std::span<const ControlSpec> bo
   return narrowed == 1;
 }
 
+bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// The equilibria of the cold starts of one Optimize call. The side of a
+// breakpoint solved first, the whole range after it, and the other mode
+// (OptimizeModes) start cold from the same controls and guess where the
+// side's bounds leave the controls' starts as they are (the mode does not
+// enter the equilibrium), and SolveEquilibrium is a function of its
+// arguments: each is solved once (on ck15, one no-drive verdict in eight
+// solved its cold starts twice).
+class ColdStarts {
+ public:
+  // The equilibrium at these controls from this guess; what it cost now
+  // added to *spent.
+  Equilibrium Solve(const BoatModel& model, const Wind& wind, const std::vector<double>& controls,
+                    const Motion& guess, const EquilibriumOptions& options, int* spent) {
+    for (const Entry& e : solved_) {
+      if (SameBits(e.twa_rad, wind.twa_rad) && SameBits(e.guess.speed_ms, guess.speed_ms) &&
+          SameBits(e.guess.heel_rad, guess.heel_rad) && e.controls.size() == controls.size() &&
+          std::equal(controls.begin(), controls.end(), e.controls.begin(), SameBits)) {
+        return e.equilibrium;
+      }
+    }
+    const Equilibrium e = SolveEquilibrium(model, wind, controls, guess, options);
+    *spent += e.evaluations;
+    solved_.push_back({wind.twa_rad, controls, guess, e});
+    return e;
+  }
+
+ private:
+  struct Entry {
+    double twa_rad;
+    std::vector<double> controls;
+    Motion guess;
+    Equilibrium equilibrium;
+  };
+  std::vector<Entry> solved_;
+};
+
 // cold: from the controls' starts where the start does not converge (else
-// the start's answer, whatever it is).
+// the start's answer, whatever it is); their equilibria from cold_starts.
 Optimum OptimizeOnce(const BoatModel& model, const Request& request,
                      std::span<const ControlSpec> bounds, const Optimum* start,
                      const OptimizerOptions& options, Mode mode, bool* upright_hint,
-                     bool cold = true);
+                     ColdStarts* cold_starts, bool cold = true);
 
 // The neighbour was solved on one side of a breakpoint: that side first, a
 // smooth problem. Its optimum inside the side is the answer; on the
@@ -291,10 +358,12 @@ Optimum OptimizeOnce(const BoatModel& model, const Request& request,
 std::optional<Optimum> OptimizeSideFirst(const BoatModel& model, const Request& request,
                                          std::span<const ControlSpec> bounds, const Optimum& start,
                                          const OptimizerOptions& options, Mode mode,
-                                         bool* upright_hint, int* spent, int* runs) {
+                                         bool* upright_hint, ColdStarts* cold_starts, int* spent,
+                                         int* runs) {
   Optimum from = start;
   from.side.clear();
-  Optimum o = OptimizeOnce(model, request, start.side, &from, options, mode, upright_hint);
+  Optimum o =
+      OptimizeOnce(model, request, start.side, &from, options, mode, upright_hint, cold_starts);
   o.side = start.side;
   if (!o.optimal) {
     *spent += o.evaluations;
@@ -310,7 +379,7 @@ std::optional<Optimum> OptimizeSideFirst(const BoatModel& model, const Request& 
   across.side.clear();
   across.warm.hessian.resize(0, 0);  // the variable's scale changes
   bool hint = false;
-  Optimum p = OptimizeOnce(model, request, other, &across, options, mode, &hint);
+  Optimum p = OptimizeOnce(model, request, other, &across, options, mode, &hint, cold_starts);
   p.side = other;
   Optimum out = Better(request, o, p);
   out.evaluations = o.evaluations + p.evaluations;
@@ -320,14 +389,15 @@ std::optional<Optimum> OptimizeSideFirst(const BoatModel& model, const Request& 
 
 Optimum OptimizeOnce(const BoatModel& model, const Request& request,
                      std::span<const ControlSpec> bounds, const Optimum* start,
-                     const OptimizerOptions& options, Mode mode, bool* upright_hint, bool cold) {
+                     const OptimizerOptions& options, Mode mode, bool* upright_hint,
+                     ColdStarts* cold_starts, bool cold) {
   // What the answer cost in all (a side tried first included).
   int spent = 0;
   int runs = 0;
   if (start && start->ok() && (start->upright == (mode == Mode::kUpright)) &&
       IsSideOf(start->side, bounds)) {
     if (std::optional<Optimum> o = OptimizeSideFirst(model, request, bounds, *start, options, mode,
-                                                     upright_hint, &spent, &runs)) {
+                                                     upright_hint, cold_starts, &spent, &runs)) {
       return *o;
     }
   }
@@ -365,12 +435,12 @@ Optimum OptimizeOnce(const BoatModel& model, const Request& request,
     if (mode == Mode::kHeeled && LooksUpright(r)) {
       // No cold start: the upright problem is the one to solve.
       *upright_hint = true;
-      Optimum o = Finish(model, request, layout, r, options);
+      Optimum o = Finish(model, request, layout, problem, r, options);
       o.evaluations += spent;
       o.sqp_runs = runs + 1;
       return o;
     }
-    consider(Finish(model, request, layout, r, options));
+    consider(Finish(model, request, layout, problem, r, options));
   }
   if (!best || (!best->optimal && cold)) {
     // Cold start: the equilibrium at the controls' starts (full power), on
@@ -389,9 +459,8 @@ Optimum OptimizeOnce(const BoatModel& model, const Request& request,
         const double target = std::isnan(c.depowered) ? c.start : c.depowered;
         controls[i] = std::clamp(c.start + t * (target - c.start), c.lower, c.upper);
       }
-      const Equilibrium e = SolveEquilibrium(model, {request.wind.tws_ms, twa0}, controls, guess,
-                                             options.equilibrium);
-      spent += e.evaluations;
+      const Equilibrium e = cold_starts->Solve(model, {request.wind.tws_ms, twa0}, controls, guess,
+                                               options.equilibrium, &spent);
       if (!first) {
         first = Optimum();
         first->equilibrium = e;
@@ -405,7 +474,7 @@ Optimum OptimizeOnce(const BoatModel& model, const Request& request,
         const double heel = mode == Mode::kUpright ? 0.0 : e.motion.heel_rad;
         const SqpStart cold{scaled(e.motion.speed_ms, heel, controls, twa0), {}, {}};
         const SqpResult r = SolveSqp(sqp, cold, options.sqp);
-        consider(Finish(model, request, layout, r, options));
+        consider(Finish(model, request, layout, problem, r, options));
         if (mode == Mode::kHeeled && LooksUpright(r)) {
           // Righting moment to spare at zero heel, whatever the crew does:
           // the upright problem is the one to solve, and de-powering would
@@ -445,7 +514,8 @@ Optimum OptimizeOnce(const BoatModel& model, const Request& request,
           from.warm.hessian.resize(0, 0);  // the variable's scale changes
           from.side.clear();
           bool hint = false;
-          Optimum o = OptimizeOnce(model, request, narrow, &from, options, mode, &hint);
+          Optimum o =
+              OptimizeOnce(model, request, narrow, &from, options, mode, &hint, cold_starts);
           o.side = narrow;
           consider(o);
         }
@@ -466,13 +536,13 @@ namespace {
 // did not settle it.
 Optimum OptimizeModes(const BoatModel& model, const Request& request,
                       std::span<const ControlSpec> bounds, const Optimum* start,
-                      const OptimizerOptions& options) {
+                      const OptimizerOptions& options, ColdStarts* cold_starts) {
   // A neighbour sailed upright starts upright; an upright answer whose slack
   // vanished, or a heeled one that met no moment balance at zero heel, is
   // tried the other way too.
   const Mode first = start && start->ok() && start->upright ? Mode::kUpright : Mode::kHeeled;
   bool hint = false;
-  Optimum o = OptimizeOnce(model, request, bounds, start, options, first, &hint);
+  Optimum o = OptimizeOnce(model, request, bounds, start, options, first, &hint, cold_starts);
   const bool slack_left = o.upright && o.warm.x.size() > 1 && o.warm.x(1) > 1e-9;
   if (o.optimal && (first == Mode::kHeeled || slack_left)) return o;
   if (first == Mode::kHeeled && !hint && o.ok()) return o;
@@ -485,7 +555,8 @@ Optimum OptimizeModes(const BoatModel& model, const Request& request,
   }
   const Mode other = first == Mode::kHeeled ? Mode::kUpright : Mode::kHeeled;
   bool unused = false;
-  const Optimum p = OptimizeOnce(model, request, bounds, start, options, other, &unused);
+  const Optimum p =
+      OptimizeOnce(model, request, bounds, start, options, other, &unused, cold_starts);
   // Met no moment balance heeled: the upright problem's answer is the one.
   // A heeled answer that did balance is a sailing state too, and the hint
   // (an upright equilibrium at the controls' starts, the crew to windward)
@@ -511,7 +582,7 @@ constexpr double kOtherSideMargin = 0.02;
 // onto the breakpoint, and the better of the two.
 Optimum OtherSides(const BoatModel& model, const Request& request,
                    std::span<const ControlSpec> bounds, const Optimum* start, Optimum o,
-                   const OptimizerOptions& options) {
+                   const OptimizerOptions& options, ColdStarts* cold_starts) {
   if (start && start->other_side_deficit > kOtherSideMargin) {
     o.other_side_deficit = 0;
     return o;
@@ -532,8 +603,9 @@ Optimum OtherSides(const BoatModel& model, const Request& request,
       // converge (it costs ten times as much; on the sample fleet it moved
       // no point by 1e-5).
       bool hint = false;
-      Optimum p = OptimizeOnce(model, request, other, &from, options,
-                               o.upright ? Mode::kUpright : Mode::kHeeled, &hint, false);
+      Optimum p =
+          OptimizeOnce(model, request, other, &from, options,
+                       o.upright ? Mode::kUpright : Mode::kHeeled, &hint, cold_starts, false);
       p.side = other;
       const int evaluations = o.evaluations + p.evaluations;
       const int runs = o.sqp_runs + p.sqp_runs;
@@ -552,10 +624,11 @@ Optimum OtherSides(const BoatModel& model, const Request& request,
 Optimum Optimize(const BoatModel& model, const Request& request,
                  std::span<const ControlSpec> bounds, const Optimum* start,
                  const OptimizerOptions& options) {
-  Optimum o = OptimizeModes(model, request, bounds, start, options);
+  ColdStarts cold_starts;
+  Optimum o = OptimizeModes(model, request, bounds, start, options, &cold_starts);
   if (options.every_side && o.ok()) {
     o.other_side_deficit = 0;
-    o = OtherSides(model, request, bounds, start, std::move(o), options);
+    o = OtherSides(model, request, bounds, start, std::move(o), options, &cold_starts);
   }
   return o;
 }
