@@ -19,8 +19,11 @@
 # where there were about twelve): one boat 1.40 s CPU (2.67 s wall), then
 # 1.01 s (1.71 s wall); no-op 0.87 s, then 0.80 s; make -q 0.82 s, then
 # 0.73 s; the summary of every boat 1.54 s, then 1.64 s; the summary of one
-# changed boat, which the one-boat run pays, 0.12 s. The stages' make is
-# most of what is left: it stats some 80,000 files.
+# changed boat, which the one-boat run pays, 0.12 s. Again later that day on
+# the machine idle but for this: no-op 0.68 s, one boat 0.85 s wall (0.90 s
+# CPU), the summary of every boat 1.18 s, of one changed boat 0.11 s, make
+# -q 0.62 s. The stages' make is most of what is left: it stats some 80,000
+# files.
 set -eu
 src=$(cd "$(dirname "$0")/.." && pwd)
 n=${1:-10000}
