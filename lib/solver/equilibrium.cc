@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
 #include <vector>
 
 #include "lib/core/solve1d.h"
@@ -40,14 +39,13 @@ struct EquilibriumProblem {
   Residuals At(double speed, double heel) {
     for (size_t k = stored; k-- > 0 && k + kRecent >= stored;) {
       const Evaluated& e = recent[k % kRecent];
-      if (Same(e.speed, speed) && Same(e.heel, heel)) return e.residuals;
+      if (SameBits(e.speed, speed) && SameBits(e.heel, heel)) return e.residuals;
     }
     ++evaluations;
     const Residuals r = ExtendedResiduals(model, wind, {speed, heel}, controls);
     recent[stored++ % kRecent] = {speed, heel, r};
     return r;
   }
-  static bool Same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
   double Fs() const { return model.ForceScale(wind); }
   double Ms() const { return model.MomentScale(wind); }
 };
@@ -143,7 +141,7 @@ class SpeedRoot {
     const AtSpeed last = tried_.empty() ? AtSpeed() : tried_.back().second;
     if (last.residuals.drive_n == root.f) return last;
     for (auto it = tried_.rbegin(); it != tried_.rend(); ++it) {
-      if (EquilibriumProblem::Same(it->first, root.x)) return it->second;
+      if (SameBits(it->first, root.x)) return it->second;
     }
     return HeelFor(p_, root.x);
   }

@@ -1,11 +1,17 @@
 #pragma once
 
+#include <cstring>
 #include <span>
 #include <string>
 
 #include "lib/solver/boat_model.h"
 
 namespace orc::solver {
+
+// The same argument, bit for bit (0 and -0 differ): the models are
+// functions of their arguments, so a state evaluated before is looked up
+// by this instead of evaluated again.
+inline bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 struct EquilibriumOptions {
   // Residuals below these fractions of the model's force and moment scales

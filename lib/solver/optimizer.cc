@@ -305,8 +305,6 @@ bool IsSideOf(std::span<const ControlSpec> side, std::span<const ControlSpec> bo
   return narrowed == 1;
 }
 
-bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
 // The equilibria of the cold starts of one Optimize call. The side of a
 // breakpoint solved first, the whole range after it, and the other mode
 // (OptimizeModes) start cold from the same controls and guess where the
@@ -472,8 +470,8 @@ Optimum OptimizeOnce(const BoatModel& model, const Request& request,
         // From a balanced start, or, with nothing to de-power, from the
         // overpowered state itself (the SQP's restoration takes it on).
         const double heel = mode == Mode::kUpright ? 0.0 : e.motion.heel_rad;
-        const SqpStart cold{scaled(e.motion.speed_ms, heel, controls, twa0), {}, {}};
-        const SqpResult r = SolveSqp(sqp, cold, options.sqp);
+        const SqpStart from_rest{scaled(e.motion.speed_ms, heel, controls, twa0), {}, {}};
+        const SqpResult r = SolveSqp(sqp, from_rest, options.sqp);
         consider(Finish(model, request, layout, problem, r, options));
         if (mode == Mode::kHeeled && LooksUpright(r)) {
           // Righting moment to spare at zero heel, whatever the crew does:

@@ -461,6 +461,7 @@ class WindSolver {
     // The best grid point by VMG of each run that sails in the range.
     struct Seed {
       size_t c, r;
+      double a, b;  // the range of angles it sails in
       const Optimum* seed;
       double vmg;
     };
@@ -478,7 +479,7 @@ class WindSolver {
           if (!seed || v > sign * seed->equilibrium.motion.speed_ms * std::cos(seed->twa_rad))
             seed = &o;
         }
-        if (seed) seeds.push_back({c, r, seed, VmgOf(*seed, sign)});
+        if (seed) seeds.push_back({c, r, a, b, seed, VmgOf(*seed, sign)});
       }
     }
     // Refined from the best grid VMG down, so that the margin below prunes
@@ -488,20 +489,16 @@ class WindSolver {
     // of equal grid VMGs is the configurations'.
     std::stable_sort(seeds.begin(), seeds.end(),
                      [](const Seed& x, const Seed& y) { return x.vmg > y.vmg; });
-    std::optional<Optimum> winner;
-    int winner_config = -1;
-    size_t winner_run = 0;
-    for (const auto& [c, r, seed, seed_vmg] : seeds) {
+    std::optional<VmgWinner> winner;
+    auto best_vmg = [&] { return VmgOf(std::get<2>(*winner), sign); };
+    for (const auto& [c, r, a, b, seed, seed_vmg] : seeds) {
       const Configuration& cfg = configs_[c];
-      const double a = std::max(lo, cfg.twa_min_rad), b = std::min(hi, cfg.twa_max_rad);
       // Only runs whose grid VMG comes near the best so far are refined.
-      if (winner && seed_vmg < (1 - options_.competitive_margin) * VmgOf(*winner, sign)) continue;
+      if (winner && seed_vmg < (1 - options_.competitive_margin) * best_vmg()) continue;
       const Run& run = cfg.runs[r];
       Optimum o;
       try {
-        Optimum from = *seed;
-        from.twa_rad = seed->twa_rad;
-        o = Optimize(*run.model, {{tws_, seed->twa_rad}, objective, a, b}, BoundsOf(run), &from,
+        o = Optimize(*run.model, {{tws_, seed->twa_rad}, objective, a, b}, BoundsOf(run), seed,
                      options_.optimizer);
       } catch (const std::exception& e) {
         summary_.warnings.push_back(PointName(cfg, run, tws_, seed->twa_rad) + ": " +
@@ -514,11 +511,7 @@ class WindSolver {
           o.ok() && run.model->InRegime({tws_, o.twa_rad}, o.equilibrium.motion, o.controls);
       // The grid point is the better answer.
       if (!in_regime || VmgOf(o, sign) < seed_vmg) o = *seed;
-      if (!winner || VmgOf(o, sign) > VmgOf(*winner, sign)) {
-        winner = o;
-        winner_config = int(c);
-        winner_run = r;
-      }
+      if (!winner || VmgOf(o, sign) > best_vmg()) winner.emplace(c, r, o);
     }
     if (!winner) {
       char buf[96];
@@ -527,11 +520,12 @@ class WindSolver {
       summary_.warnings.push_back(buf);
       return false;
     }
-    if (who) who->emplace(size_t(winner_config), winner_run, *winner);
-    out->set_twa_rad(winner->twa_rad);
-    out->set_speed_ms(winner->equilibrium.motion.speed_ms);
-    out->set_vmg_ms(VmgOf(*winner, sign));
-    out->set_configuration(winner_config);
+    const auto& [c, r, o] = *winner;
+    out->set_twa_rad(o.twa_rad);
+    out->set_speed_ms(o.equilibrium.motion.speed_ms);
+    out->set_vmg_ms(VmgOf(o, sign));
+    out->set_configuration(int(c));
+    if (who) *who = winner;
     return true;
   }
   static double VmgOf(const Optimum& o, double sign) {

@@ -233,7 +233,9 @@ TEST(Optimizer, ANeighboursSideOfABreakpointIsSolvedFirst) {
       EXPECT_NEAR(warm.equilibrium.motion.speed_ms, best, 1e-6 * best)
           << tws << (above ? " above" : " below");
       const bool inside = above ? flat > 0.7 + 1e-4 : flat < 0.7 - 1e-4;
-      if (inside) EXPECT_LT(warm.evaluations, cold.evaluations) << tws;
+      if (inside) {
+        EXPECT_LT(warm.evaluations, cold.evaluations) << tws;
+      }
     }
   }
   EXPECT_EQ(where, (std::set<int>{-1, 0, 1}))
