@@ -150,10 +150,14 @@ void AddJibConfigurations(const Context& c, orc::v1::RigAnalysis* rig) {
     SetReachingAngles(c, &config);
     Finish(std::move(config), rig);
   }
-  {
-    // No-spinnaker configuration: 1.064 times the jib area from 60 to 180
-    // degrees TWA, asymmetric-on-pole coefficients with a pole aboard (SPL,
-    // or a whisker pole of at least 0.9 J), else asymmetric on centreline.
+  // The jib downwind is a sail set of the "No Spinnaker" configuration
+  // (5.2.2); 7.2 lists for a boat with spinnakers the upwind sails and the
+  // largest of each off-wind type, not the jib downwind. So it is run only
+  // for a boat that has no spinnaker.
+  if (c.rig.spinnakers_size() == 0) {
+    // 1.064 times the jib area from 60 to 180 degrees TWA,
+    // asymmetric-on-pole coefficients with a pole aboard (SPL, or a whisker
+    // pole of at least 0.9 J), else asymmetric on centreline.
     const bool pole =
         boat_rig.spl_m() > 0 || (boat_rig.has_wpl_m() && boat_rig.wpl_m() >= whisker_limit);
     SailSet config =

@@ -9,8 +9,8 @@ namespace orc::rig {
 
 // The sail configurations vpp-solve runs (5.2.2-5.2.5, 8.1.1), from a Rig
 // whose sail analyses are complete: the upwind set (mainsail and the largest
-// jib, or the mainsail alone); the jib on a leeward whisker pole; the
-// no-spinnaker jib downwind; the largest spinnaker of each configuration
+// jib, or the mainsail alone); the jib on a leeward whisker pole; the jib
+// downwind of a boat without spinnakers; the largest spinnaker of each configuration
 // (symmetric on pole, asymmetric on pole, asymmetric on centreline); each
 // headsail set flying not flown inside the forestay; and each spinnaker with
 // SHW/SFL < 0.85 run as a headsail set flying. A mizzen joins every set, a

@@ -53,8 +53,7 @@ void BM_Build(benchmark::State& bench) {
 }
 
 BENCHMARK_CAPTURE(BM_Evaluate, main_genoa, 0);
-BENCHMARK_CAPTURE(BM_Evaluate, jib_downwind, 1);
-BENCHMARK_CAPTURE(BM_Evaluate, symmetric_spinnaker, 2);
+BENCHMARK_CAPTURE(BM_Evaluate, symmetric_spinnaker, 1);
 BENCHMARK(BM_Build);
 
 }  // namespace

@@ -64,9 +64,8 @@ TEST_P(Fleet, EveryConfigurationDrivesWhereItIsSailed) {
 // From full sail to the least the configuration allows, in 40 steps of its
 // reduction parameter and then of flat: the sails' heeling moment never
 // rises, and falls over the range. It stays level where a step acts on no
-// sail (RED from 2 to 1 of a jib-scheme configuration without a jib, such as
-// the jib downwind). Flat is a de-powering control only with the apparent
-// wind forward of the beam: abaft it the lift leans forward, and flattening
+// sail (RED from 2 to 1 of a jib-scheme configuration without a jib). Flat is a de-powering control
+// only with the apparent wind forward of the beam: abaft it the lift leans forward, and flattening
 // trades it for the drag, which heels the more; so flat is checked reaching.
 TEST_P(Fleet, DepoweringLowersTheHeelingMoment) {
   for (const AeroModel& model : Models()) {

@@ -1,5 +1,5 @@
 // The aero model on riganal's analysis of the sample cr10 (main and
-// roller-furling genoa, jib downwind, symmetric spinnaker on a pole): the
+// roller-furling genoa, symmetric spinnaker on a pole): the
 // adapter from rig.pb, and the physics over every angle of every
 // configuration.
 #include "lib/aero/rig_adapter.h"
@@ -41,7 +41,7 @@ std::vector<AeroModel> Models() {
 
 TEST(RigAdapter, ReadsEveryConfiguration) {
   const auto& rig = Cr10();
-  ASSERT_EQ(rig.configurations_size(), 3);
+  ASSERT_EQ(rig.configurations_size(), 2);
   const AeroConfiguration up = ConfigurationFromRig(rig, 0, SideArea(), "cr10");
   ASSERT_EQ(up.sails.size(), 2u);
   EXPECT_EQ(up.sails[0].role, SailRole::kMainsail);
@@ -60,7 +60,7 @@ TEST(RigAdapter, ReadsEveryConfiguration) {
   EXPECT_EQ(up.windage[0].side_area_by_heel_m2.size(), 2u);
   EXPECT_EQ(up.windage[1].reef_share, ReefShare::kRfm);
   EXPECT_EQ(up.windage[2].reef_share, ReefShare::kOneMinusRfm);
-  const AeroConfiguration spin = ConfigurationFromRig(rig, 2, SideArea(), "cr10");
+  const AeroConfiguration spin = ConfigurationFromRig(rig, 1, SideArea(), "cr10");
   EXPECT_EQ(spin.depowering, Depowering::kReef);
   EXPECT_NEAR(spin.min_reef, rig.spinnakers(0).min_reef(), 1e-15);
   EXPECT_TRUE(spin.sails[1].power.has_value());
@@ -85,7 +85,7 @@ TEST(RigAdapter, FullSailPlanIsRiganals) {
 
 TEST(RigAdapter, BadRigFileIsAnInputErrorNamingTheField) {
   orc::v1::RigAnalysis rig = Cr10();
-  EXPECT_THROW(ConfigurationFromRig(rig, 3, SideArea(), "rig.pb"), InputError);
+  EXPECT_THROW(ConfigurationFromRig(rig, 2, SideArea(), "rig.pb"), InputError);
   rig.mutable_configurations(1)->mutable_sails(1)->set_area_m2(-3);
   try {
     ConfigurationFromRig(rig, 1, SideArea(), "rig.pb");
@@ -181,13 +181,13 @@ TEST(RigAdapter, UpwindTheSailsDriveAndTheWindageHoldsBack) {
 TEST(RigAdapter, DownwindTheWindagePushes) {
   const std::vector<AeroModel> models = Models();
   // Dead run slower than the wind: the apparent wind is from astern.
-  const AeroForces f = models[2].Evaluate({units::KnotsToMs(10), Radians(180), 2, 0, 1, 1});
+  const AeroForces f = models[1].Evaluate({units::KnotsToMs(10), Radians(180), 2, 0, 1, 1});
   EXPECT_NEAR(f.sails.awa_rad, Radians(180), 1e-12);
   EXPECT_GT(f.sails.thrust_n, 0);
   // Drag drives; the only heeling force is the lift, CL cos(180) (the
   // mainsail's CL is -0.112 there).
-  const double q_area = 0.5 * models[2].constants().air_density_kgm3 * f.sails.aws_ms *
-                        f.sails.aws_ms * models[2].configuration().reference_area_m2;
+  const double q_area = 0.5 * models[1].constants().air_density_kgm3 * f.sails.aws_ms *
+                        f.sails.aws_ms * models[1].configuration().reference_area_m2;
   EXPECT_NEAR(f.sails.thrust_n, q_area * f.sails.cd, 1e-9 * f.sails.thrust_n);
   EXPECT_NEAR(f.sails.heeling_force_n, -q_area * f.sails.cl, 1e-9 * f.sails.thrust_n);
   for (const WindageForces& w : f.windage) EXPECT_GE(w.thrust_n, 0);
@@ -195,7 +195,7 @@ TEST(RigAdapter, DownwindTheWindagePushes) {
 
 TEST(RigAdapter, SpinnakerAreaCarriesThePowerAndShapeFunctions) {
   const std::vector<AeroModel> models = Models();
-  const AeroModel& spin = models[2];
+  const AeroModel& spin = models[1];
   const Sail& s = spin.configuration().sails[1];
   // Light air, so that SHAPE acts (AWS below 6 kt).
   const AeroForces f = spin.Evaluate({units::KnotsToMs(4), Radians(150), 1, 0, 1, 1});

@@ -28,7 +28,7 @@ stages rc12 "$work/rc12"
 d=$work/cr10
 expect_rc 0 "$bin/vpp-solve" "$d/lpp.pb" "$d/rig.pb" "$cr" -o "$d/polar.pb" --tws 6,12 \
   --report "$d/polar.txt" --svg "$d/polar.svg"
-expect_in "$work/stderr" "wrote $d/polar.pb: 3 sail configurations, 2 wind speeds"
+expect_in "$work/stderr" "wrote $d/polar.pb: 2 sail configurations, 2 wind speeds"
 expect_in "$d/polar.txt" "TWS 6.0 kt"
 expect_in "$d/polar.txt" "beat: TWA"
 expect_in "$d/polar.svg" "<svg"

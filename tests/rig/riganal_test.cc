@@ -67,28 +67,20 @@ std::vector<orc::v1::ConfigurationKind> Kinds(const orc::v1::RigAnalysis& rig) {
 TEST(Riganal, ConfigurationsOfEachSampleBoat) {
   using K = orc::v1::ConfigurationKind;
   const std::map<std::string, std::vector<K>> expected = {
-      {"cr10",
-       {orc::v1::CONFIGURATION_KIND_UPWIND, orc::v1::CONFIGURATION_KIND_JIB_DOWNWIND,
-        orc::v1::CONFIGURATION_KIND_SYMMETRIC_POLE}},
+      {"cr10", {orc::v1::CONFIGURATION_KIND_UPWIND, orc::v1::CONFIGURATION_KIND_SYMMETRIC_POLE}},
       // A3 (SHW/SFL 0.81) is also run as a headsail set flying.
       {"rc12",
-       {orc::v1::CONFIGURATION_KIND_UPWIND, orc::v1::CONFIGURATION_KIND_JIB_DOWNWIND,
-        orc::v1::CONFIGURATION_KIND_ASYMMETRIC_CENTRELINE,
+       {orc::v1::CONFIGURATION_KIND_UPWIND, orc::v1::CONFIGURATION_KIND_ASYMMETRIC_CENTRELINE,
         orc::v1::CONFIGURATION_KIND_FLYING_HEADSAIL,
         orc::v1::CONFIGURATION_KIND_SPINNAKER_AS_FLYING}},
       {"sb8",
-       {orc::v1::CONFIGURATION_KIND_UPWIND, orc::v1::CONFIGURATION_KIND_JIB_DOWNWIND,
-        orc::v1::CONFIGURATION_KIND_ASYMMETRIC_CENTRELINE}},
+       {orc::v1::CONFIGURATION_KIND_UPWIND, orc::v1::CONFIGURATION_KIND_ASYMMETRIC_CENTRELINE}},
       {"maxi20",
-       {orc::v1::CONFIGURATION_KIND_UPWIND, orc::v1::CONFIGURATION_KIND_JIB_DOWNWIND,
-        orc::v1::CONFIGURATION_KIND_ASYMMETRIC_CENTRELINE,
+       {orc::v1::CONFIGURATION_KIND_UPWIND, orc::v1::CONFIGURATION_KIND_ASYMMETRIC_CENTRELINE,
         orc::v1::CONFIGURATION_KIND_FLYING_HEADSAIL}},
-      {"cb11",
-       {orc::v1::CONFIGURATION_KIND_UPWIND, orc::v1::CONFIGURATION_KIND_JIB_DOWNWIND,
-        orc::v1::CONFIGURATION_KIND_SYMMETRIC_POLE}},
+      {"cb11", {orc::v1::CONFIGURATION_KIND_UPWIND, orc::v1::CONFIGURATION_KIND_SYMMETRIC_POLE}},
       {"ck15",
-       {orc::v1::CONFIGURATION_KIND_UPWIND, orc::v1::CONFIGURATION_KIND_JIB_DOWNWIND,
-        orc::v1::CONFIGURATION_KIND_ASYMMETRIC_CENTRELINE,
+       {orc::v1::CONFIGURATION_KIND_UPWIND, orc::v1::CONFIGURATION_KIND_ASYMMETRIC_CENTRELINE,
         orc::v1::CONFIGURATION_KIND_FLYING_HEADSAIL}}};
   for (const auto& [name, kinds] : expected) {
     SCOPED_TRACE(name);
@@ -111,20 +103,46 @@ TEST(Riganal, ConfigurationsOfEachSampleBoat) {
 TEST(Riganal, LargestSailOfEachKindIsRun) {
   const orc::v1::RigAnalysis rig = Analyse("rc12");
   EXPECT_EQ(rig.jib().name(), "J1");
-  const auto& asym = rig.configurations(2);
+  const auto& asym = rig.configurations(1);
   EXPECT_EQ(asym.sails(1).name(), "A2");
   EXPECT_NEAR(asym.limits().min_reef(),
               0.85 * rig.spinnakers(0).default_area_m2() / rig.spinnakers(0).area_m2(), 1e-12);
-  EXPECT_EQ(rig.configurations(4).sails(1).name(), "A3");
-  EXPECT_DOUBLE_EQ(rig.configurations(4).limits().min_reef(), 0.91);
-  // The jib downwind: 1.064 x the jib from 60 degrees TWA; no pole aboard
-  // the rc12, so the asymmetric-on-centreline coefficients.
+  EXPECT_EQ(rig.configurations(3).sails(1).name(), "A3");
+  EXPECT_DOUBLE_EQ(rig.configurations(3).limits().min_reef(), 0.91);
+}
+
+// The jib downwind belongs to the "No Spinnaker" configuration (5.2.2): a
+// boat without spinnakers gets it, 1.064 x the jib from 60 degrees TWA; a
+// boat with one does not (7.2 lists the upwind sails and the largest
+// off-wind sail of each type). With no pole aboard (the rc12's) the
+// asymmetric-on-centreline coefficients; with a pole (the cr10's SPL) the
+// asymmetric-on-pole ones.
+TEST(Riganal, JibDownwindOnlyWithoutSpinnakers) {
+  for (const char* name : {"rc12", "cr10", "sb8"}) {
+    const orc::v1::RigAnalysis rig = Analyse(name);
+    for (const auto& c : rig.configurations()) {
+      EXPECT_NE(c.kind(), orc::v1::CONFIGURATION_KIND_JIB_DOWNWIND) << name;
+    }
+  }
+  auto without_spinnakers = [](const std::string& name) {
+    orc::v1::Boat boat = SampleBoat(name);
+    boat.mutable_sails()->clear_spinnakers();
+    return RunRiganal({}, boat, SampleHull(name), AllRules().rig()).rig;
+  };
+  const orc::v1::RigAnalysis rig = without_spinnakers("rc12");
+  using K = orc::v1::ConfigurationKind;
+  EXPECT_EQ(Kinds(rig), (std::vector<K>{orc::v1::CONFIGURATION_KIND_UPWIND,
+                                        orc::v1::CONFIGURATION_KIND_JIB_DOWNWIND,
+                                        orc::v1::CONFIGURATION_KIND_FLYING_HEADSAIL}));
+  ASSERT_GE(rig.configurations_size(), 2);
   const auto& jd = rig.configurations(1);
+  EXPECT_TRUE(jd.non_spinnaker());
   EXPECT_NEAR(jd.sails(1).area_m2(), 1.064 * rig.jib().area_m2(), 1e-12);
   EXPECT_NEAR(jd.limits().min_twa_rad(), units::Radians(60), 1e-12);
   EXPECT_NE(jd.sails(1).coefficients().source().find("Table 5.9"), std::string::npos);
-  // The cr10 has a pole: asymmetric-on-pole coefficients (Table 5.10).
-  EXPECT_NE(Analyse("cr10").configurations(1).sails(1).coefficients().source().find("Table 5.10"),
+  const orc::v1::RigAnalysis poled = without_spinnakers("cr10");
+  ASSERT_EQ(poled.configurations(1).kind(), orc::v1::CONFIGURATION_KIND_JIB_DOWNWIND);
+  EXPECT_NE(poled.configurations(1).sails(1).coefficients().source().find("Table 5.10"),
             std::string::npos);
 }
 
@@ -278,7 +296,7 @@ TEST(Riganal, WhiskerPoleConfiguration) {
   orc::v1::Boat boat = SampleBoat("cr10");
   boat.mutable_rig()->set_wpl_m(3.0);  // below 0.9 J = 3.51: used to leeward
   orc::v1::RigAnalysis rig = RunRiganal({}, boat, SampleHull("cr10"), AllRules().rig()).rig;
-  ASSERT_EQ(rig.configurations_size(), 4);
+  ASSERT_EQ(rig.configurations_size(), 3);
   const auto& w = rig.configurations(1);
   EXPECT_EQ(w.kind(), orc::v1::CONFIGURATION_KIND_WHISKER_POLE);
   EXPECT_TRUE(w.non_spinnaker());
@@ -290,7 +308,7 @@ TEST(Riganal, WhiskerPoleConfiguration) {
   EXPECT_NEAR(w.limits().min_twa_rad(), units::Radians(60), 1e-12);
   boat.mutable_rig()->set_wpl_m(3.6);  // to windward: no whisker configuration
   rig = RunRiganal({}, boat, SampleHull("cr10"), AllRules().rig()).rig;
-  EXPECT_EQ(rig.configurations_size(), 3);
+  EXPECT_EQ(rig.configurations_size(), 2);
 }
 
 TEST(Riganal, FlyingHeadsailsLegacyAndInsideTheForestay) {
