@@ -116,7 +116,7 @@ orc_test(aero_test
   DEPS orc_aero orc_io)
 orc_test(vpp_test
   SOURCES vpp/vpp_solve_test.cc vpp/yacht_model_test.cc vpp/special_runs_test.cc
-    vpp/no_spinnaker_test.cc
+    vpp/no_spinnaker_test.cc vpp/wind_list_test.cc
   DEPS orc_vpp orc_sample_stages)
 
 # A timed run of the aero model's evaluation (not a test).

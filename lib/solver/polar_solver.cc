@@ -19,6 +19,14 @@ using orc::units::Radians;
 
 // Angles are keyed to a thousandth of a degree so that the fine grid, the
 // certificate angles and the survey's angles meet exactly.
+// A dip in a run's polar between two neighbouring angles deeper than this
+// (relative) is taken for a second, slower equilibrium and solved again
+// (RetryDips); shallower ones are the models' own (at 1e-4 they are common
+// and solving them again finds nothing better). Passes over the angles at
+// most.
+constexpr double kDipTolerance = 1e-3;
+constexpr int kDipPasses = 4;
+
 long Key(double twa) { return std::lround(Degrees(twa) * 1000); }
 double Angle(long key) { return Radians(double(key) / 1000); }
 
@@ -356,6 +364,7 @@ class WindSolver {
     if (!found) return;  // the run does not sail here
     March(c, r, angles, home, nullptr, false);
     RetryInterior(c, r, angles);
+    RetryDips(c, r, angles);
   }
 
   // A run sails on both sides of an angle, so "no drive" or "overpowered"
@@ -380,6 +389,43 @@ class WindSolver {
         const Optimum start = p.at(Key(angles[n]));
         if (!NotSailed(SolvePoint(c, r, angles[i], &start, false))) break;
       }
+    }
+  }
+
+  // A run's speed has no dip between two neighbouring angles: an angle
+  // slower than both is the optimum of the start the march gave it, a
+  // second, slower equilibrium (dss10 at 24 kt: 10-13 kt at 92-94 deg
+  // between neighbours at 19-20 kt, when the wind speeds solved before it
+  // were 10 and 20 kt). Solved again from each neighbour and the faster
+  // optimum kept, in both directions until nothing improves, so that a run
+  // of several such angles is mended from its faster end.
+  void RetryDips(size_t c, size_t r, const std::vector<double>& angles) {
+    RunPolar& p = solved_[c][r];
+    auto speed = [&](size_t i) {
+      auto it = p.find(Key(angles[i]));
+      return it != p.end() && it->second.ok() ? it->second.equilibrium.motion.speed_ms : 0.0;
+    };
+    auto mend = [&](size_t i) {
+      const double v = speed(i), lo = speed(i - 1), hi = speed(i + 1);
+      if (!(v > 0 && lo > 0 && hi > 0) || v >= (1 - kDipTolerance) * std::min(lo, hi)) return false;
+      Optimum best = p.at(Key(angles[i]));
+      bool better = false;
+      for (size_t n : {i - 1, i + 1}) {
+        const Optimum start = p.at(Key(angles[n]));
+        const Optimum o = SolvePoint(c, r, angles[i], &start, false);
+        if (o.ok() && o.equilibrium.motion.speed_ms > best.equilibrium.motion.speed_ms) {
+          best = o;
+          better = true;
+        }
+      }
+      p[Key(angles[i])] = best;
+      return better;
+    };
+    for (int pass = 0; pass < kDipPasses; ++pass) {
+      bool improved = false;
+      for (size_t i = 1; i + 1 < angles.size(); ++i) improved |= mend(i);
+      for (size_t i = angles.size() - 1; i-- > 1;) improved |= mend(i);
+      if (!improved) break;
     }
   }
 
