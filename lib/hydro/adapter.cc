@@ -105,10 +105,20 @@ void Configuration(const Boat& boat, const HydroRun& run, HydroParameters* p) {
   }
 }
 
-// Depth below a flotation's waterplane of a centreline point (x, z) of the
-// hull frame (lpp.proto Plane: -sin(heel) y + cos(heel) z = height + slope x).
-double DepthBelow(const orc::v1::Plane& plane, double x_m, double z_m) {
-  return plane.height_m() + plane.slope() * x_m - std::cos(plane.heel_rad()) * z_m;
+// Depth below a flotation's waterplane of a point (x, y, z) of the hull
+// frame, by default on the centreline (lpp.proto Plane: -sin(heel) y +
+// cos(heel) z = height + slope x).
+double DepthBelow(const orc::v1::Plane& plane, double x_m, double z_m, double y_m = 0) {
+  return plane.height_m() + plane.slope() * x_m - std::cos(plane.heel_rad()) * z_m +
+         std::sin(plane.heel_rad()) * y_m;
+}
+
+// The share of a straight stretch below the water, from the depths of its
+// two ends (negative above).
+double WetShare(double depth_a_m, double depth_b_m) {
+  if (depth_a_m >= 0 && depth_b_m >= 0) return 1;
+  if (depth_a_m <= 0 && depth_b_m <= 0) return 0;
+  return std::max(depth_a_m, depth_b_m) / std::fabs(depth_a_m - depth_b_m);
 }
 
 // How an appendage of lpp.pb enters the model.
@@ -191,14 +201,27 @@ AppendageCondition AppendageAt(const Context& ctx, const Source& src,
   const double heel = row.plane().heel_rad();
   const bool canted = src.kind == AppendageKind::kKeel && ctx.run.keel_canted;
   const double scale = std::cos(heel - (canted ? ctx.cant_rad : 0.0));
+  // 3.5.1: friction (and the strip's residuary volume, 6.3.3) on the wetted
+  // portion only. Only foils lift the hull (lift_m > 0); with none every
+  // appendage keeps lpp's areas exactly.
+  const auto wet_share = [&](double depth_a_m, double depth_b_m) {
+    return lift_m > 0 ? WetShare(depth_a_m - lift_m, depth_b_m - lift_m) /
+                            std::max(WetShare(depth_a_m, depth_b_m), 1e-9)
+                      : 1.0;
+  };
   if (src.from == Source::kStripped) {
     const orc::v1::Appendage& s = ctx.lpp.appendages(src.index);
+    const double x = 0.5 * (s.x_forward_m() + s.x_aft_m());
+    const orc::v1::Plane& sailing = ctx.lpp.sailing_trim().plane();
     for (const orc::v1::AppendageStrip& ls : s.strips()) {
       AppendageStrip strip;
-      strip.area_m2 = ls.wetted_area_m2();
+      const double share = std::min(wet_share(DepthBelow(sailing, x, ls.z_top_m()) * scale,
+                                              DepthBelow(sailing, x, ls.z_bottom_m()) * scale),
+                                    1.0);
+      strip.area_m2 = ls.wetted_area_m2() * share;
       strip.chord_m = ls.mean_chord_m();
       strip.thickness_chord = ls.tc();
-      strip.volume_m3 = ls.volume_m3();
+      strip.volume_m3 = ls.volume_m3() * share;
       strip.depth_m = std::max(ls.mean_depth_m() * scale - lift_m, 0.0);
       strip.bulb = ls.bulb();
       a.strips.push_back(strip);
@@ -213,13 +236,20 @@ AppendageCondition AppendageAt(const Context& ctx, const Source& src,
       heel_row < wetting.size() && src.index < wetting[heel_row].immersed_wetted_area_m2_size()
           ? wetting[heel_row].immersed_wetted_area_m2(src.index)
           : d.immersed_wetted_area_m2();
+  // The span from root to tip (the leeward one of a pair, outboard at its
+  // angle) at this row's flotation, lifted.
+  const double tip_y = d.y_offset_m() + d.span_m() * std::sin(d.angle_rad());
+  const double lifted =
+      std::min(wet_share(DepthBelow(row.plane(), d.x_m(), d.root_z_m(), d.y_offset_m()),
+                         DepthBelow(row.plane(), d.x_m(), d.tip_z_m(), tip_y)),
+               1.0);
   const double share = ShareDown(d, ctx.run.boards_down);
-  immersed *= share;
+  immersed *= share * lifted;
   AppendageStrip strip;
   strip.area_m2 = immersed;
   strip.chord_m = d.mean_chord_m();
   strip.thickness_chord = d.tc();
-  strip.volume_m3 = d.volume_m3() * share;
+  strip.volume_m3 = d.volume_m3() * share * lifted;
   const bool bulb = d.kind() == orc::v1::APPENDAGE_KIND_BULB;
   strip.bulb = bulb;
   const double mid =
@@ -249,11 +279,13 @@ double MhsdAtHeel(const orc::v1::Lpp& lpp, const HeelRows& table, double heel_ra
   return hull_keel > 0 ? mhsd * lpp.draft().mhsd_m() / hull_keel : mhsd;
 }
 
+// The hull at a heel row, moved by the volume row's change from upright at
+// full volume, its appendages raised by lift_m (the loss of canoe draft, or
+// flying the canoe draft of the heel row: then Tmax loses it too).
 HullCondition ConditionAt(const Context& ctx, const std::vector<Source>& sources,
                           const orc::v1::Hydrostatics& row, int heel_row,
                           const orc::v1::Hydrostatics* volume, const orc::v1::Hydrostatics& upright,
-                          double fraction) {
-  // Heel row, moved by the volume row's change from upright at full volume.
+                          double fraction, double lift, bool flying) {
   auto mix = [&](auto get) { return volume ? get(row) + get(*volume) - get(upright) : get(row); };
   HullCondition c;
   c.heel_rad = row.plane().heel_rad();
@@ -283,8 +315,8 @@ HullCondition ConditionAt(const Context& ctx, const std::vector<Source>& sources
   // lpp.pb's yaw is bow to starboard with starboard down: the hull's own
   // leeway is the opposite (bow to windward positive).
   c.hull_yaw_asymmetry_rad = -row.yaw_rad();
-  c.max_draft_m = mix([](const auto& h) { return h.tmax_m(); });
-  const double lift = volume ? upright.tc_m() - volume->tc_m() : 0.0;
+  c.max_draft_m =
+      flying ? std::max(row.tmax_m() - lift, 1e-3) : mix([](const auto& h) { return h.tmax_m(); });
   const double keel_angle = c.heel_rad - (ctx.run.keel_canted ? ctx.cant_rad : 0.0);
   double mhsd = MhsdAtHeel(ctx.lpp, ctx.heel_table, keel_angle);
   // Boards down (3.4.2, 3.4.3): the deepest of the keel and each board at
@@ -303,6 +335,7 @@ HullCondition ConditionAt(const Context& ctx, const std::vector<Source>& sources
       const orc::v1::Appendage& k = ctx.lpp.appendages(s.index);
       c.keel_root_depth_m =
           DepthBelow(row.plane(), 0.5 * (k.x_forward_m() + k.x_aft_m()), k.z_root_m()) - lift;
+      if (flying) c.keel_root_depth_m = std::max(c.keel_root_depth_m, 0.0);
       break;
     }
   }
@@ -320,6 +353,20 @@ HullCondition ConditionAt(const Context& ctx, const std::vector<Source>& sources
 }
 
 }  // namespace
+
+std::vector<VolumeRow> VolumeRowsOf(const orc::v1::Lpp& lpp) {
+  std::vector<VolumeRow> rows;
+  if (lpp.volume_table_size() < 2) return rows;
+  const double v0 = lpp.volume_table(0).volume_m3();
+  double last = 1;
+  for (int k = 1; k < lpp.volume_table_size(); ++k) {
+    const double f = lpp.volume_table(k).volume_m3() / v0;
+    if (!(f > 0 && f < last)) continue;
+    rows.push_back({k, f});
+    last = f;
+  }
+  return rows;
+}
 
 HydroParameters HydroParametersFrom(const orc::v1::Lpp& lpp, const orc::v1::Boat& boat,
                                     const orc::v1::RigAnalysis& rig, const HydroRun& run) {
@@ -391,13 +438,10 @@ HydroParameters HydroParametersFrom(const orc::v1::Lpp& lpp, const orc::v1::Boat
     p.foils.push_back(f);
   }
   std::vector<const orc::v1::Hydrostatics*> volumes = {nullptr};
-  if (!p.foils.empty() && lpp.volume_table_size() > 1 && !run.water_ballast) {
-    const double v0 = lpp.volume_table(0).volume_m3();
-    for (int k = 1; k < lpp.volume_table_size(); ++k) {
-      const double f = lpp.volume_table(k).volume_m3() / v0;
-      if (!(f > 0 && f < p.buoyancy_fraction.back())) continue;
-      p.buoyancy_fraction.push_back(f);
-      volumes.push_back(&lpp.volume_table(k));
+  if (!p.foils.empty() && !run.water_ballast) {
+    for (const VolumeRow& v : VolumeRowsOf(lpp)) {
+      p.buoyancy_fraction.push_back(v.fraction);
+      volumes.push_back(&lpp.volume_table(v.row));
     }
   }
   for (size_t v = 0; v < volumes.size(); ++v) {
@@ -405,8 +449,22 @@ HydroParameters HydroParametersFrom(const orc::v1::Lpp& lpp, const orc::v1::Boat
       const orc::v1::Hydrostatics& row = heel_table.Get(h);
       if (v == 0) p.heel_rad.push_back(row.plane().heel_rad());
       const orc::v1::Hydrostatics* vol = volumes[v];
-      p.conditions.push_back(ConditionAt(
-          ctx, sources, row, h, vol, vol ? lpp.volume_table(0) : upright, p.buoyancy_fraction[v]));
+      const double lift = vol ? upright.tc_m() - vol->tc_m() : 0.0;
+      p.conditions.push_back(ConditionAt(ctx, sources, row, h, vol,
+                                         vol ? lpp.volume_table(0) : upright,
+                                         p.buoyancy_fraction[v], lift, false));
+    }
+  }
+  // Flying (3.5.3): the lowest volume's hull (its quantities are not used
+  // with the hull out of the water), raised until the canoe body just clears
+  // the water, the lowest flight that keeps it out: the appendages and
+  // foils wet only below there (3.5.1). The text gives no ride height; a
+  // higher one would only wet less.
+  if (run.full_foiling && volumes.size() > 1) {
+    for (int h = 0; h < heel_table.size(); ++h) {
+      const orc::v1::Hydrostatics& row = heel_table.Get(h);
+      p.flying.push_back(ConditionAt(ctx, sources, row, h, volumes.back(), lpp.volume_table(0),
+                                     p.buoyancy_fraction.back(), row.tc_m(), true));
     }
   }
 

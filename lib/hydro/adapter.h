@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 #include "lib/hydro/parameters.h"
 #include "proto/boat.pb.h"
 #include "proto/lpp.pb.h"
@@ -34,13 +36,24 @@ struct HydroRun {
 void ApplyBoat(const orc::v1::Boat& boat, const orc::v1::RigAnalysis& rig, const HydroRun& run,
                HydroParameters* p);
 
+// A row of lpp.pb's volume table the semi-foiling model sails on (3.5.2)
+// and its volume over the sailing volume (row 0): after row 0 every row of
+// positive volume below the last one taken, volume decreasing.
+struct VolumeRow {
+  int row = 0;
+  double fraction = 1;
+};
+std::vector<VolumeRow> VolumeRowsOf(const orc::v1::Lpp& lpp);
+
 // The parameters of one VPP run: ApplyBoat, then the conditions from
 // lpp.pb's heel table (stability.water_ballast's with the tank full) (and, for yachts with foils,
 // its volume table, the two combined as heel row + volume row - upright row), its appendages
 // (strips of the stripped ones, one strip per dimensioned one, boards up or
-// down as the run says), the canoe body's lift line, MHSD at every heel and
-// its transom. InputError naming the lpp.pb field when the file cannot give
-// a usable model.
+// down as the run says, each cut to its wetted portion where the foils lift
+// the hull, 3.5.1), the canoe body's lift line, MHSD at every heel, its
+// transom and, for the full-foiling run, the flying conditions (3.5.3).
+// InputError naming the lpp.pb field when the file cannot give a usable
+// model.
 HydroParameters HydroParametersFrom(const orc::v1::Lpp& lpp, const orc::v1::Boat& boat,
                                     const orc::v1::RigAnalysis& rig, const HydroRun& run);
 

@@ -115,7 +115,12 @@ HydroModel::HydroModel(const HydroParameters& parameters, const orc::v1::Rules& 
     throw InputError("hydro parameters: appendages: " + std::to_string(strip_offset_.back()) +
                      " strips — expected at most " + std::to_string(kMaxStrips));
   }
-  for (const HullCondition& c : p_.conditions) {
+  // Nodes: the conditions, then the flying ones (3.5.3).
+  std::vector<const HullCondition*> nodes;
+  for (const HullCondition& c : p_.conditions) nodes.push_back(&c);
+  for (const HullCondition& c : p_.flying) nodes.push_back(&c);
+  for (const HullCondition* node : nodes) {
+    const HullCondition& c = *node;
     std::vector<AppendageStrip> strips;
     double volume = c.canoe_volume_m3;
     for (size_t a = 0; a < c.appendages.size(); ++a) {
@@ -165,7 +170,11 @@ double HydroModel::FlyingCl(double speed_ms, double heel_rad) const {
                          heel_rad);
 }
 
-HydroModel::Blend HydroModel::BlendAt(double heel_rad, double fraction) const {
+const HullCondition& HydroModel::Node(size_t i) const {
+  return i < p_.conditions.size() ? p_.conditions[i] : p_.flying[i - p_.conditions.size()];
+}
+
+HydroModel::Blend HydroModel::BlendAt(double heel_rad, double fraction, bool flying) const {
   const auto& heels = p_.heel_rad;
   const auto& fractions = p_.buoyancy_fraction;
   const size_t nh = heels.size();
@@ -173,9 +182,10 @@ HydroModel::Blend HydroModel::BlendAt(double heel_rad, double fraction) const {
   // VPP interpolates them; a linear blend would kink the drag at every row,
   // where the optimiser's best heel would then sit).
   const CubicWeights h = CubicWeightsAt(heels, std::fabs(heel_rad));
-  size_t v = 0;
+  // Flying, the flying conditions (after the grid's fractions x heels).
+  size_t v = flying && !p_.flying.empty() ? fractions.size() : 0;
   double tv = 0;
-  if (fractions.size() > 1) {
+  if (v == 0 && fractions.size() > 1) {
     const double f = std::clamp(fraction, fractions.back(), fractions.front());
     while (v + 2 < fractions.size() && f < fractions[v + 1]) ++v;
     tv = (fractions[v] - f) / (fractions[v] - fractions[v + 1]);
@@ -192,7 +202,7 @@ HydroModel::Blend HydroModel::BlendAt(double heel_rad, double fraction) const {
     }
   };
   add(v, 1 - tv);
-  if (fractions.size() > 1) add(v + 1, tv);
+  if (tv > 0) add(v + 1, tv);
   return b;
 }
 
@@ -200,8 +210,7 @@ HullCondition HydroModel::Scalars(const Blend& b) const {
   HullCondition c;
   for (auto field : kScalarFields) {
     double sum = 0;
-    for (int i = 0; i < b.count; ++i)
-      sum += b.weight[size_t(i)] * (p_.conditions[b.node[size_t(i)]].*field);
+    for (int i = 0; i < b.count; ++i) sum += b.weight[size_t(i)] * (Node(b.node[size_t(i)]).*field);
     c.*field = sum;
   }
   return c;
@@ -361,7 +370,7 @@ HydroForces HydroModel::Evaluate(const HydroState& state) const {
   }
   const bool hull_in_water = !f.flying;
 
-  const Blend blend = BlendAt(state.heel_rad, f.buoyancy_fraction);
+  const Blend blend = BlendAt(state.heel_rad, f.buoyancy_fraction, f.flying);
   HullCondition c = Scalars(blend);
   f.hydrostatic_lift_n = f.flying ? 0.0 : rho_ * units::kGravity * c.volume_m3;
   // The cubic blend may dip a hair below zero where a quantity grows from
@@ -401,8 +410,7 @@ HydroForces HydroModel::Evaluate(const HydroState& state) const {
   for (size_t a = 0; a < p_.appendages.size(); ++a) {
     double area = 0;
     for (int i = 0; i < blend.count; ++i) {
-      area +=
-          blend.weight[size_t(i)] * p_.conditions[blend.node[size_t(i)]].appendages[a].lift_area_m2;
+      area += blend.weight[size_t(i)] * Node(blend.node[size_t(i)]).appendages[a].lift_area_m2;
     }
     switch (p_.appendages[a].kind) {
       case AppendageKind::kRudder: in.rudder_lift_area_m2 += area; break;
@@ -436,7 +444,7 @@ HydroForces HydroModel::Evaluate(const HydroState& state) const {
   // Rail-under drag (6.7) on the upright residuary resistance.
   const double onset = rules_.rail_under().onset_heel_rad();
   if (std::fabs(state.heel_rad) > onset) {
-    const Blend upright = BlendAt(0, f.buoyancy_fraction);
+    const Blend upright = BlendAt(0, f.buoyancy_fraction, f.flying);
     const HullCondition cu = Scalars(upright);
     StripBuffer upright_strips;
     Strips(upright, upright_strips);

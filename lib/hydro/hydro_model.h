@@ -113,7 +113,9 @@ class HydroModel {
   };
   using StripBuffer = std::array<AppendageStrip, kMaxStrips>;
 
-  Blend BlendAt(double heel_rad, double fraction) const;
+  // Flying (3.5.3) on HydroParameters::flying where there are such conditions.
+  Blend BlendAt(double heel_rad, double fraction, bool flying) const;
+  const HullCondition& Node(size_t i) const;  // conditions, then flying
   HullCondition Scalars(const Blend& b) const;
   void Strips(const Blend& b, StripBuffer& out) const;
   Residuary ResiduaryAt(const Blend& b, const HullCondition& c, const StripBuffer& strips,

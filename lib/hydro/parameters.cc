@@ -175,6 +175,18 @@ std::string ParametersProblem(const HydroParameters& p) {
       CheckCondition(pr, at, c, p, p.conditions.front());
     }
   }
+  if (pr.ok() && !p.flying.empty() && p.flying.size() != nh) {
+    pr.Fail("flying", std::to_string(p.flying.size()) + " conditions — expected " +
+                          std::to_string(nh) + " (one per heel angle) or none");
+  }
+  for (size_t h = 0; pr.ok() && h < p.flying.size(); ++h) {
+    const std::string at = "flying[" + std::to_string(h) + "]";
+    if (p.flying[h].heel_rad != p.heel_rad[h]) {
+      pr.Fail(at, "at heel " + FormatNumber(p.flying[h].heel_rad) + " rad — expected heel_rad[" +
+                      std::to_string(h) + "]");
+    }
+    CheckCondition(pr, at, p.flying[h], p, p.conditions.front());
+  }
   pr.Positive("displacement_kg", p.displacement_kg);
   pr.NonNegative("canard.span_m", p.canard.span_m);
   pr.Finite("canard.angle_rad", p.canard.angle_rad);

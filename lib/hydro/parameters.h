@@ -237,6 +237,10 @@ struct HydroParameters {
   std::vector<double> heel_rad;
   std::vector<double> buoyancy_fraction = {1.0};
   std::vector<HullCondition> conditions;
+  // The full-foiling run (3.5.3) flying: one condition per heel_rad, the
+  // hull raised until its canoe body clears the water, the appendages and
+  // foils cut to their wetted portion there (3.5.1); empty otherwise.
+  std::vector<HullCondition> flying;
   std::vector<Appendage> appendages;
 
   double displacement_kg = 0;  // sailing trim (W of eqs 3.17-3.19)

@@ -211,7 +211,11 @@ class WindSolver {
     before.reset();
     last = at_home;
     for (size_t i = home; i-- > 0;) {
-      const Optimum o = at(i, start_for(angles[i], &predicted));
+      Optimum o = at(i, start_for(angles[i], &predicted));
+      // A run with a take-off speed (3.5.3) may land out of its regime from
+      // its neighbour's optimum where a cold start flies (foil9 at 24 kt,
+      // 80 degrees): tried once before the march stops.
+      if (NotSailed(o) && Gated(c, r)) o = SolvePoint(c, r, angles[i], nullptr, every_side);
       if (NotSailed(o)) break;
       if (o.ok()) {
         if (last.ok()) before = last;

@@ -6,6 +6,7 @@
 #include "lib/core/error.h"
 #include "lib/core/text.h"
 #include "lib/core/units.h"
+#include "lib/hydro/adapter.h"
 
 namespace orc::vpp {
 namespace {
@@ -66,10 +67,40 @@ CubicSpline CurveOf(const orc::v1::Lpp& lpp, Curve which, const std::string& whe
   return SplineOf(curve, where + ": " + field);
 }
 
+// What the hull's RM_phi loses at volume row `row` of lpp's heel table at
+// every volume against the sailing volume's (row 0), heel by heel.
+CubicSpline VolumeDelta(const orc::v1::Lpp& lpp, int row, const std::string& where) {
+  const int nh = lpp.heel_table_size();
+  const std::string field = where + ": heel_volume_table";
+  if (lpp.heel_volume_table_size() != nh * lpp.volume_table_size()) {
+    throw InputError(field + ": " + std::to_string(lpp.heel_volume_table_size()) +
+                     " rows — expected " + std::to_string(nh * lpp.volume_table_size()) +
+                     ", the heel table at every volume of volume_table (3.5.2)");
+  }
+  std::vector<double> heels, deltas;
+  for (int h = 0; h < nh; ++h) {
+    const orc::v1::Hydrostatics& at = lpp.heel_volume_table(row * nh + h);
+    const orc::v1::Hydrostatics& full = lpp.heel_volume_table(h);
+    const double heel = at.plane().heel_rad();
+    if (!(std::isfinite(at.righting_moment_nm()) && std::isfinite(full.righting_moment_nm())) ||
+        (!heels.empty() && !(heel > heels.back())) || heel != full.plane().heel_rad()) {
+      throw InputError(field + "[" + std::to_string(row * nh + h) +
+                       "]: expected finite righting moments at the heels of heel_table");
+    }
+    heels.push_back(heel);
+    deltas.push_back(at.righting_moment_nm() - full.righting_moment_nm());
+  }
+  if (heels.size() < 4 || heels.front() != 0) {
+    throw InputError(field + ": " + std::to_string(heels.size()) +
+                     " heels — expected at least 4 from 0 degrees");
+  }
+  return CubicSpline(heels, deltas);
+}
+
 }  // namespace
 
 RightingMoment::RightingMoment(const orc::v1::Lpp& lpp, Curve curve, const std::string& where,
-                               bool water_ballast)
+                               bool water_ballast, bool hull_volumes)
     : curve_(CurveOf(lpp, curve, where)),
       rmv_coefficient_nm_(water_ballast ? lpp.stability().water_ballast().rmv().coefficient_nm()
                                         : lpp.stability().rmv().coefficient_nm()),
@@ -95,11 +126,55 @@ RightingMoment::RightingMoment(const orc::v1::Lpp& lpp, Curve curve, const std::
                      FormatNumber(crew_upright_nm_) + " — expected zero or more");
   }
   sqrt_lsm1_ft_ = std::sqrt(units::MetresToFeet(lsm1));
+  if (!hull_volumes) return;
+  // Semi-foiling (3.5.2, eq 3.17): the hull at the volumes the hydro model
+  // sails on.
+  const orc::v1::Hydrostatics& full = lpp.volume_table(0);
+  for (const hydro::VolumeRow& v : hydro::VolumeRowsOf(lpp)) {
+    const orc::v1::Hydrostatics& at = lpp.volume_table(v.row);
+    const double l0 = full.lengths().lsm1_m(), l = at.lengths().lsm1_m();
+    if (!(l0 > 0 && l > 0 && full.displacement_kg() > 0)) {
+      throw InputError(where + ": volume_table[" + std::to_string(v.row) +
+                       "]: LSM1 or displacement not positive — expected the hull at that volume");
+    }
+    // Eq 4.32: RMV grows with DSPL LSM1 and falls with sqrt(LSM1) in SLR.
+    const double rmv = at.displacement_kg() * l / (full.displacement_kg() * l0) * std::sqrt(l0 / l);
+    volumes_.push_back({v.fraction, VolumeDelta(lpp, v.row, where), rmv});
+  }
 }
 
-double RightingMoment::Rmv(double speed_ms, double heel_rad) const {
+RightingMoment::VolumeBlend RightingMoment::BlendAt(double fraction) const {
+  VolumeBlend b;
+  if (volumes_.empty() || fraction >= 1) return b;
+  const double f = std::max(fraction, volumes_.back().fraction);
+  // The first row at or below f (f is at least the last row's), and the
+  // one above it (-1: the sailing volume).
+  size_t k = 0;
+  while (k + 1 < volumes_.size() && f < volumes_[k].fraction) ++k;
+  const double above = k == 0 ? 1.0 : volumes_[k - 1].fraction;
+  b.lower = int(k) - 1;
+  b.upper = int(k);
+  b.t = (above - f) / (above - volumes_[k].fraction);
+  return b;
+}
+
+double RightingMoment::Hull(double heel_rad, double fraction) const {
+  double rm = curve_(heel_rad) + (delta_ ? delta_->operator()(heel_rad) : 0.0);
+  const VolumeBlend b = BlendAt(fraction);
+  if (b.upper < 0) return rm;
+  const double lower = b.lower < 0 ? 0.0 : volumes_[size_t(b.lower)].delta(heel_rad);
+  return rm + (1 - b.t) * lower + b.t * volumes_[size_t(b.upper)].delta(heel_rad);
+}
+
+double RightingMoment::Rmv(double speed_ms, double heel_rad, double fraction) const {
   const double slr = units::MsToKnots(speed_ms) / sqrt_lsm1_ft_;
-  return rmv_coefficient_nm_ * slr * units::Degrees(heel_rad);  // eq 4.32
+  double factor = 1;
+  const VolumeBlend b = BlendAt(fraction);
+  if (b.upper >= 0) {
+    const double lower = b.lower < 0 ? 1.0 : volumes_[size_t(b.lower)].rmv_factor;
+    factor = (1 - b.t) * lower + b.t * volumes_[size_t(b.upper)].rmv_factor;
+  }
+  return factor * rmv_coefficient_nm_ * slr * units::Degrees(heel_rad);  // eq 4.32
 }
 
 double RightingMoment::Crew(double heel_rad, double position) const {

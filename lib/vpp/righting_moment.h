@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "lib/core/interpolation.h"
 #include "proto/lpp.pb.h"
@@ -18,6 +19,15 @@ namespace orc::vpp {
 // 4.32 from lpp's coefficient at the displacement sailed; the crew's moment of eqs
 // 4.30-4.31 scaled by the crew position (the optimiser's control, 4.4.3).
 // The foils' roll moment (3.5) comes from the hydro model.
+//
+// Semi-foiling (3.5.2) the foils carry part of the weight and the hull
+// floats at a smaller volume (eq 3.17), a buoyancy fraction of the sailing
+// displacement's: its RM_phi is then the curve moved by what lpp's heel
+// table at that volume (heel_volume_table, the sailing centre of gravity,
+// free trim) loses against the one at the sailing volume, linear in the
+// fraction between volume rows as the hydro model blends them; and RMV's
+// DSPL and LSM1 are those of the volume row (eq 4.32's bracket is kept at
+// the sailing trim's: lpp.pb does not carry it per volume).
 class RightingMoment {
  public:
   enum class Curve {
@@ -35,29 +45,50 @@ class RightingMoment {
   // InputError "<where>: stability.curve: ..." when lpp.pb's curve cannot
   // be used (too short, heels not increasing from 0). With water_ballast,
   // RMV is that of the heavier trim of stability.water_ballast (3.4.4).
+  // hull_volumes: the semi-foiling hull at the volumes of lpp.pb's volume
+  // table (hydro::VolumeRowsOf); InputError naming heel_volume_table when
+  // it does not hold them.
   RightingMoment(const orc::v1::Lpp& lpp, Curve curve, const std::string& where,
-                 bool water_ballast = false);
+                 bool water_ballast = false, bool hull_volumes = false);
 
-  // RM_phi, N m: the curve (natural cubic spline through its points).
-  double Hull(double heel_rad) const {
-    return curve_(heel_rad) + (delta_ ? delta_->operator()(heel_rad) : 0.0);
-  }
+  // RM_phi, N m: the curve (natural cubic spline through its points), at a
+  // buoyancy fraction (1: the sailing displacement; the volume rows' range
+  // bounds it).
+  double Hull(double heel_rad, double fraction = 1) const;
   // RMV of eq 4.32, N m: coefficient x SLR x heel in degrees, SLR the
   // speed-length ratio V [kn] / sqrt(LSM1 [ft]).
-  double Rmv(double speed_ms, double heel_rad) const;
+  double Rmv(double speed_ms, double heel_rad, double fraction = 1) const;
   // The crew's moment at a heel for a position in [-1, 1] (1: full to
   // windward), N m: eq 4.30 is position x crew_rm_upright x cos(heel).
   double Crew(double heel_rad, double position) const;
-  double Total(double heel_rad, double speed_ms, double crew_position) const {
-    return Hull(heel_rad) - Rmv(speed_ms, heel_rad) + Crew(heel_rad, crew_position);
+  double Total(double heel_rad, double speed_ms, double crew_position, double fraction = 1) const {
+    return Hull(heel_rad, fraction) - Rmv(speed_ms, heel_rad, fraction) +
+           Crew(heel_rad, crew_position);
   }
 
   double crew_rm_upright_nm() const { return crew_upright_nm_; }
   double crew_arm_m() const { return crew_arm_m_; }
 
  private:
+  // A volume row: its buoyancy fraction, RM_phi's change from the sailing
+  // volume's at every heel, and RMV's factor (DSPL LSM1 / sqrt(LSM1) against
+  // the sailing volume's).
+  struct VolumeCurve {
+    double fraction = 1;
+    CubicSpline delta;
+    double rmv_factor = 1;
+  };
+  // The volume rows' weights at a fraction: the two rows around it (index
+  // into volumes_, -1 for the sailing volume) and the second's weight.
+  struct VolumeBlend {
+    int lower = -1, upper = -1;
+    double t = 0;
+  };
+  VolumeBlend BlendAt(double fraction) const;
+
   CubicSpline curve_;
   std::optional<CubicSpline> delta_;  // kWaterOnCentrelineKeelCanted
+  std::vector<VolumeCurve> volumes_;  // fraction decreasing, below 1
   double rmv_coefficient_nm_ = 0;
   double sqrt_lsm1_ft_ = 1;
   double crew_upright_nm_ = 0;

@@ -107,10 +107,13 @@ YachtModel::State YachtModel::Compute(const solver::Wind& wind, const solver::Mo
   s.drag_n = s.hydro.total_n + s.heel_limit_n;
   s.heeling_moment_nm = s.aero.heeling_moment_nm + parts_.rm4_m * s.aero.heeling_force_n;  // eq 3.5
   // Flying (3.5.3), the hull's stability is gone: the foils' roll moment
-  // alone holds the boat, and the solver de-powers to match it.
+  // alone holds the boat, and the solver de-powers to match it. Semi-foiling
+  // (3.5.2) the hull's is that of the volume it floats at (eq 3.17).
   s.righting_moment_nm = s.hydro.foil_roll_moment_nm;
-  if (!s.hydro.flying)
-    s.righting_moment_nm += parts_.righting->Total(heel, motion.speed_ms, u[kCrew]);  // eq 3.8
+  if (!s.hydro.flying) {
+    s.righting_moment_nm += parts_.righting->Total(heel, motion.speed_ms, u[kCrew],
+                                                   s.hydro.buoyancy_fraction);  // eq 3.8
+  }
   s.residuals = {s.aero.thrust_n - s.drag_n, s.heeling_moment_nm - s.righting_moment_nm};
   return s;
 }

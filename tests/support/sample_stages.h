@@ -20,6 +20,6 @@ const SampleStages& SampleBoatStages(const std::string& name);
 
 // The sample fleet's boat names.
 inline constexpr const char* kSampleBoats[] = {"cb11", "ck15", "cr10", "maxi20", "rc12",
-                                               "sb8",  "wb12", "fw11", "dss10"};
+                                               "sb8",  "wb12", "fw11", "dss10",  "foil9"};
 
 }  // namespace orc::testing

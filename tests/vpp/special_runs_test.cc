@@ -9,6 +9,7 @@
 #include "lib/core/units.h"
 #include "lib/hydro/adapter.h"
 #include "lib/hydro/foils.h"
+#include "lib/hydro/hydro_model.h"
 #include "lib/rules/rules.h"
 #include "lib/solver/optimizer.h"
 #include "lib/vpp/models.h"
@@ -194,7 +195,8 @@ TEST(Foils, SemiAndFullFoilingRuns) {
 
 // The DSS (eqs 3.9-3.15): a horizontal board to leeward lifts straight up
 // (normal_z 1 upright), its centre half way out along it; its lift rights
-// the boat (its roll moment enters RM_total, eq 3.8 with 3.5) and the
+// the boat (its roll moment enters RM_total, eq 3.8 with 3.5, while the
+// hull it lifts floats at a smaller volume and rights less, 3.5.2) and the
 // optimiser uses it more in a breeze than in light air, where its drag
 // costs more than its righting gains.
 TEST(Dss, ItsLiftRightsTheBoatAndIsUsedInABreeze) {
@@ -211,8 +213,17 @@ TEST(Dss, ItsLiftRightsTheBoatAndIsUsedInABreeze) {
   const YachtModel::State off = y.Compute(wind, motion, std::vector<double>{1, 1, 1, 0});
   const YachtModel::State on = y.Compute(wind, motion, std::vector<double>{1, 1, 1, 0.5});
   EXPECT_GT(on.hydro.foil_roll_moment_nm, 0);
+  EXPECT_EQ(off.hydro.buoyancy_fraction, 1);
+  EXPECT_LT(on.hydro.buoyancy_fraction, 1);
+  const RightingMoment hull(d.lpp, RightingMoment::Curve::kSailing, "lpp.pb", false, true);
+  const double hull_loss = hull.Hull(motion.heel_rad) -
+                           hull.Hull(motion.heel_rad, on.hydro.buoyancy_fraction) -
+                           hull.Rmv(motion.speed_ms, motion.heel_rad) +
+                           hull.Rmv(motion.speed_ms, motion.heel_rad, on.hydro.buoyancy_fraction);
+  EXPECT_GT(hull_loss, 0);
+  // 1e-9: the same sums.
   EXPECT_NEAR(on.righting_moment_nm - off.righting_moment_nm,
-              on.hydro.foil_roll_moment_nm - off.hydro.foil_roll_moment_nm,
+              on.hydro.foil_roll_moment_nm - off.hydro.foil_roll_moment_nm - hull_loss,
               1e-9 * on.righting_moment_nm);
   EXPECT_GT(on.hydro.induced_foils_n, 0);
   // Eq 3.15: the hull and keel carry the aero side force less the foil's;
@@ -304,6 +315,178 @@ TEST(Foils, FlyingOnlyAboveTheTakeoffSpeedWithTheVerticalEquilibrium) {
   for (const auto& cp : r.polar.winds(2).configurations()) {
     for (const auto& p : cp.points()) EXPECT_EQ(p.run(), 0);
   }
+}
+
+// Semi-foiling (3.5.2) the foil carries part of the weight and the hull
+// floats at the volume of eq 3.17: its RM_phi is the sailing curve moved by
+// what lpp's heel table at that volume (heel_volume_table) loses against
+// the sailing volume's, linear between the two volume rows around the
+// buoyancy fraction; RMV (eq 4.32) has the DSPL and LSM1 of the volume,
+// the crew's moment (eq 4.30) is the crew's. Computed here from lpp.pb's
+// rows at 20 degrees, a heel of both the curve (2 degree steps) and the
+// heel table (5 degree steps).
+TEST(Foils, SemiFoilingHullRightsAtTheVolumeItFloatsAt) {
+  const auto& f9 = SampleBoatStages("foil9");
+  const VppModels m(SpecialInputs(f9), SpecialRules(), {});
+  const YachtModel& semi = m.model(UpwindOf(f9), 0);
+  const double heel = Radians(20), speed = KnotsToMs(8);
+  const YachtModel::State s =
+      semi.Compute({KnotsToMs(14), Radians(60)}, {speed, heel}, std::vector<double>{1, 1, 1, 0.6});
+  const double f = s.hydro.buoyancy_fraction;
+  ASSERT_GT(f, 0.5);
+  ASSERT_LT(f, 0.8);
+
+  const orc::v1::Lpp& lpp = f9.lpp;
+  const int nh = lpp.heel_table_size(), h = 4;
+  ASSERT_NEAR(lpp.heel_table(h).plane().heel_rad(), heel, 1e-12);
+  const double v0 = lpp.volume_table(0).volume_m3();
+  int k = 1;
+  while (lpp.volume_table(k + 1).volume_m3() / v0 > f) ++k;
+  const double fk = lpp.volume_table(k).volume_m3() / v0;
+  const double fk1 = lpp.volume_table(k + 1).volume_m3() / v0;
+  ASSERT_GE(fk, f);
+  const double t = (fk - f) / (fk - fk1);
+  auto delta = [&](int row) {
+    return lpp.heel_volume_table(row * nh + h).righting_moment_nm() -
+           lpp.heel_volume_table(h).righting_moment_nm();
+  };
+  double curve = 0;
+  for (const auto& r : lpp.stability().curve()) {
+    if (std::fabs(r.heel_rad() - heel) < 1e-12) curve = r.righting_moment_nm();
+  }
+  ASSERT_GT(curve, 0);
+  const double hull = curve + (1 - t) * delta(k) + t * delta(k + 1);
+  auto rmv_factor = [&](int row) {  // DSPL LSM1 / sqrt(LSM1), over the sailing volume's
+    const auto& a = lpp.volume_table(row);
+    const auto& b = lpp.volume_table(0);
+    return a.displacement_kg() * std::sqrt(a.lengths().lsm1_m()) /
+           (b.displacement_kg() * std::sqrt(b.lengths().lsm1_m()));
+  };
+  const double slr = units::MsToKnots(speed) /
+                     std::sqrt(units::MetresToFeet(lpp.sailing_trim().lengths().lsm1_m()));
+  const double rmv = ((1 - t) * rmv_factor(k) + t * rmv_factor(k + 1)) *
+                     lpp.stability().rmv().coefficient_nm() * slr * 20;
+  const double crew = lpp.stability().crew().crew_rm_upright_nm() * std::cos(heel);
+  // 1e-9: the same sums (the splines pass through their rows).
+  EXPECT_NEAR(s.righting_moment_nm - s.hydro.foil_roll_moment_nm, hull - rmv + crew, 1e-9 * curve);
+  // The lighter hull rights far less than the full displacement's curve.
+  EXPECT_LT(hull, 0.8 * curve);
+}
+
+// Flying (3.5.3) the hull is out of the water, lifted (at the least) until
+// its canoe body clears it: the appendages' friction is over their wetted
+// portion there (3.5.1), and the induced drag's Tmax (eq 3.14) loses the
+// canoe draft. foil9's bulb keel stays wet to its root, its foil (root at
+// the hull side, 0.35 m above its tip) comes half out; semi-foiling runs
+// have no flying conditions.
+TEST(Foils, FlyingTheAppendagesWetOnlyBelowTheRaisedWaterplane) {
+  const auto& f9 = SampleBoatStages("foil9");
+  const hydro::HydroParameters semi = hydro::HydroParametersFrom(f9.lpp, f9.boat, f9.rig, {});
+  hydro::HydroRun run;
+  run.full_foiling = true;
+  const hydro::HydroParameters full = hydro::HydroParametersFrom(f9.lpp, f9.boat, f9.rig, run);
+  EXPECT_TRUE(semi.flying.empty());
+  ASSERT_EQ(full.flying.size(), full.heel_rad.size());
+  size_t keel = 99, foil = 99;
+  for (size_t a = 0; a < full.appendages.size(); ++a) {
+    if (full.appendages[a].kind == hydro::AppendageKind::kKeel) keel = a;
+    if (full.appendages[a].kind == hydro::AppendageKind::kFoil) foil = a;
+  }
+  ASSERT_LT(keel, full.appendages.size());
+  ASSERT_LT(foil, full.appendages.size());
+  const auto area = [](const hydro::AppendageCondition& a) {
+    double sum = 0;
+    for (const hydro::AppendageStrip& s : a.strips) sum += s.area_m2;
+    return sum;
+  };
+  const orc::v1::Appendage& lpp_keel = f9.lpp.appendages(0);
+  ASSERT_EQ(lpp_keel.kind(), orc::v1::APPENDAGE_KIND_KEEL);
+  ASSERT_EQ(lpp_keel.strips_size(), 5);
+  for (size_t h = 0; h < full.heel_rad.size(); ++h) {
+    const orc::v1::Hydrostatics& row = f9.lpp.heel_table(int(h));
+    const hydro::HullCondition& flying = full.flying[h];
+    // 1e-12: the same difference.
+    EXPECT_NEAR(flying.max_draft_m, row.tmax_m() - row.tc_m(), 1e-12) << h;
+    if (full.heel_rad[h] > Radians(30)) continue;
+    // The keel's four lower strips, below the canoe body's lowest point:
+    // wet as sailing; the top one, whose root is above it, in part.
+    for (int s = 0; s < 4; ++s) {
+      EXPECT_EQ(flying.appendages[keel].strips[size_t(s)].area_m2,
+                lpp_keel.strips(s).wetted_area_m2())
+          << h << " " << s;
+    }
+    EXPECT_LT(flying.appendages[keel].strips[4].area_m2, lpp_keel.strips(4).wetted_area_m2());
+    EXPECT_GT(flying.appendages[keel].strips[4].area_m2, 0.5 * lpp_keel.strips(4).wetted_area_m2());
+    if (h == 0) {
+      // Upright: the top strip's root and bottom below the sailing
+      // waterplane at the keel's middle station, the water lifted by Tc,
+      // the strip wet in the share of its height still below it.
+      const orc::v1::Plane& plane = f9.lpp.sailing_trim().plane();
+      const double x = 0.5 * (lpp_keel.x_forward_m() + lpp_keel.x_aft_m());
+      const double water = plane.height_m() + plane.slope() * x - row.tc_m();
+      const double top = water - lpp_keel.strips(4).z_top_m();
+      const double bottom = water - lpp_keel.strips(4).z_bottom_m();
+      ASSERT_LT(top, 0);
+      // 1e-12: the same quotient.
+      EXPECT_NEAR(flying.appendages[keel].strips[4].area_m2,
+                  lpp_keel.strips(4).wetted_area_m2() * bottom / (bottom - top), 1e-12);
+    }
+    if (full.heel_rad[h] <= Radians(20)) {
+      EXPECT_LT(area(flying.appendages[foil]), 0.8 * area(semi.conditions[h].appendages[foil]))
+          << h;
+    }
+  }
+  // A flying state's appendage friction against the same with the
+  // semi-foiling hull's lowest volume (the model before flying conditions).
+  hydro::HydroParameters old = full;
+  old.flying.clear();
+  const hydro::HydroModel now(full, SpecialRules()), before(old, SpecialRules());
+  hydro::HydroState st;
+  st.speed_ms = KnotsToMs(16);
+  st.heel_rad = Radians(5);
+  st.side_force_n = 2000;
+  st.drive_force_n = 800;
+  st.tws_ms = KnotsToMs(18);
+  st.twa_rad = Radians(60);
+  const hydro::HydroForces a = now.Evaluate(st), b = before.Evaluate(st);
+  ASSERT_TRUE(a.flying);
+  EXPECT_LT(a.viscous_appendages_n, b.viscous_appendages_n);
+  EXPECT_EQ(a.viscous_canoe_n, 0);
+}
+
+// foil9's best polar: where it flies (3.5.3) at an angle up to the beam
+// reach it flies there in every stronger wind too (more wind, more speed
+// and lift; the polar solver's survey must find the flying run at every
+// angle it flies, not stop at one whose neighbour's start lands out of its
+// regime), and its beat VMG keeps rising with the wind.
+TEST(Foils, OnceFlyingItFliesInStrongerWinds) {
+  const auto& f9 = SampleBoatStages("foil9");
+  const VppSolveResult r = RunVppSolve({}, SpecialInputs(f9), SpecialRules());
+  auto flies = [](const orc::v1::WindPolar& w, int i) {
+    for (const auto& p : w.configurations(w.configuration(i)).points()) {
+      if (std::fabs(p.twa_rad() - w.twa_rad(i)) < 1e-9) return p.flying();
+    }
+    return false;
+  };
+  const auto& winds = r.polar.winds();
+  int flown = 0;
+  for (int k = 0; k + 1 < winds.size(); ++k) {
+    const auto& w = winds[k];
+    const auto& next = winds[k + 1];
+    for (int i = 0; i < w.twa_rad_size(); ++i) {
+      if (w.twa_rad(i) > Radians(90) + 1e-9 || !flies(w, i)) continue;
+      ++flown;
+      for (int j = 0; j < next.twa_rad_size(); ++j) {
+        if (std::fabs(next.twa_rad(j) - w.twa_rad(i)) > 1e-9) continue;
+        EXPECT_TRUE(flies(next, j)) << units::MsToKnots(next.tws_ms()) << " kt, "
+                                    << units::Degrees(next.twa_rad(j)) << " deg";
+      }
+    }
+    if (units::MsToKnots(w.tws_ms()) >= 15.9) {
+      EXPECT_GT(next.beat().vmg_ms(), w.beat().vmg_ms()) << units::MsToKnots(next.tws_ms());
+    }
+  }
+  EXPECT_GT(flown, 50);
 }
 
 }  // namespace

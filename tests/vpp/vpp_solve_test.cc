@@ -108,14 +108,27 @@ TEST_P(SamplePolar, SpeedsRiseWithTheWindInLightAndMediumAir) {
 // limit near 21.5 degrees under spinnaker; a slower configuration may heel
 // more, overpowered, where it is not the one sailed), and de-powering used
 // in a breeze.
+//
+// A foiler (foil9) beats flying once the wind lets it (3.5.3): it flies
+// only at or above the take-off speed of eq 3.18 (near 10 kt of boat
+// speed), which it first reaches on a close reach, and flying sheds the
+// canoe body's drag, so its VMG-optimal beat is then wider, as real
+// foilers sail it: up to 60 degrees, at a speed above the take-off speed.
+// Where it does not fly it beats as any yacht.
 TEST_P(SamplePolar, AnglesHeelAndTrimAreASailingYachts) {
   const auto& polar = SolvedPolar(GetParam()).polar;
+  const auto configs =
+      VppModels(InputsOf(SampleBoatStages(GetParam())), VppRules(), {}).SolverConfigurations();
   bool depowered = false;
   for (const auto& wind : polar.winds()) {
     const double tws_kt = MsToKnots(wind.tws_ms());
+    double takeoff = 0;  // of the beat's configuration's flying run (0: none)
+    for (const auto& run : configs[size_t(wind.beat().configuration())].runs)
+      takeoff = std::max(takeoff, run.takeoff_speed_ms);
+    const bool flown = takeoff > 0 && wind.beat().speed_ms() >= takeoff;
     if (tws_kt >= 5.9 && tws_kt <= 20.1) {
       EXPECT_GE(Degrees(wind.beat().twa_rad()), 35) << tws_kt;
-      EXPECT_LE(Degrees(wind.beat().twa_rad()), 50) << tws_kt;
+      EXPECT_LE(Degrees(wind.beat().twa_rad()), flown ? 60 : 50) << tws_kt;
     }
     for (int i = 1; i + 1 < wind.twa_rad_size(); ++i) {
       const int c = wind.configuration(i);
