@@ -19,11 +19,13 @@ FoilForces FoilLoads(std::span<const FoilGeometry> foils, double cl, double q_pa
     const double ny = foil.normal_y * cos_h + foil.normal_z * sin_h;
     const double nz = -foil.normal_y * sin_h + foil.normal_z * cos_h;
     const double py = foil.centre_y_m * cos_h + foil.centre_z_m * sin_h;
-    const double pz = -foil.centre_y_m * sin_h + foil.centre_z_m * cos_h;
     const double fy = lift * ny, fz = lift * nz;  // eqs 3.10-3.11 (fy to leeward)
     f.side_force_n -= fy;
     f.vertical_force_n += fz;
-    f.roll_moment_nm += py * fz - pz * fy;
+    // 3.5.2: the foils right the boat by their vertical force applied to
+    // leeward; their side force is part of FHA, whose moment eq 3.5 takes
+    // at RM4 (counted here as well, it would be counted twice).
+    f.roll_moment_nm += py * fz;
     const double aspect =
         2 * std::pow(rules.span_factor() * foil.span_m, 2) / foil.area_m2;    // eq 3.13
     f.induced_drag_n += c * c * q_pa * foil.area_m2 / (units::kPi * aspect);  // eq 3.12

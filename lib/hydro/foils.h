@@ -12,8 +12,9 @@ namespace orc::hydro {
 struct FoilForces {
   double side_force_n = 0;      // towards windward (eq 3.10), subtracted in eq 3.15
   double vertical_force_n = 0;  // up (eqs 3.11, 3.16)
-  double roll_moment_nm = 0;    // about the centreline at the waterplane, righting positive
-  double induced_drag_n = 0;    // eqs 3.12-3.13
+  double roll_moment_nm =
+      0;  // of the vertical force, about the centreline at the waterplane, righting positive
+  double induced_drag_n = 0;  // eqs 3.12-3.13
 };
 
 // The foils at lift coefficient cl (capped at 0.9), dynamic head q and heel

@@ -20,8 +20,9 @@ const orc::v1::HydroFoilRules& FoilRules() { return rules::DefaultRules().rules.
 // and 10 deg of heel (eq 3.9): L = 6000 N along a normal now 10 deg to
 // windward, so 6000 sin 10 = 1041.89 N to windward and 6000 cos 10 =
 // 5908.85 N up (eqs 3.10-3.11); the centre heeled to (2.2 cos 10 - 1.0 sin
-// 10, -2.2 sin 10 - 1.0 cos 10) = (1.99293, -1.36683) m gives 1.99293 x
-// 5908.85 - 1.36683 x 1041.89 = 10351.8 N m righting; eq 3.13 ARe = 2
+// 10, -2.2 sin 10 - 1.0 cos 10) = (1.99293, -1.36683) m gives the vertical
+// force's 1.99293 x 5908.85 = 11775.9 N m righting (the side force's moment
+// is FHA's at RM4, eq 3.5, not the foil's); eq 3.13 ARe = 2
 // (0.92 x 3)^2 / 1.2 = 12.696, eq 3.12 0.5^2 q 1.2 / (pi 12.696) = 75.215
 // N. 1e-9 N: the same arithmetic.
 TEST(Foils, ForcesByHand) {
@@ -30,14 +31,13 @@ TEST(Foils, ForcesByHand) {
   const double side = lift * std::sin(units::Radians(20) - heel);
   const double up = lift * std::cos(units::Radians(20) - heel);
   const double y = 2.2 * std::cos(heel) - 1.0 * std::sin(heel);
-  const double z = -2.2 * std::sin(heel) - 1.0 * std::cos(heel);
   const double are = 2 * std::pow(0.92 * 3, 2) / 1.2;
   const FoilForces f = FoilLoads(foils, 0.5, 1e4, heel, FoilRules());
   EXPECT_NEAR(f.side_force_n, side, 1e-9);
   EXPECT_NEAR(f.vertical_force_n, up, 1e-9);
-  EXPECT_NEAR(f.roll_moment_nm, y * up + z * side, 1e-9);
+  EXPECT_NEAR(f.roll_moment_nm, y * up, 1e-9);
   EXPECT_NEAR(f.induced_drag_n, 0.5 * 0.5 * 1e4 * 1.2 / (std::numbers::pi * are), 1e-9);
-  EXPECT_NEAR(f.roll_moment_nm, 10351.8, 0.05);
+  EXPECT_NEAR(f.roll_moment_nm, 11775.9, 0.05);
 }
 
 TEST(Foils, LiftCoefficientCappedAt09) {
