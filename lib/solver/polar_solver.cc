@@ -25,6 +25,9 @@ using orc::units::Radians;
 // and solving them again finds nothing better). Passes over the angles at
 // most.
 constexpr double kDipTolerance = 1e-3;
+// A bend of the heel along the angles (its second difference) larger than
+// this may be a switch between two branches of optima (RetryDips).
+constexpr double kBranchHeelRad = 0.0261799;  // 1.5 degrees
 constexpr int kDipPasses = 4;
 
 long Key(double twa) { return std::lround(Degrees(twa) * 1000); }
@@ -400,22 +403,47 @@ class WindSolver {
   // slower than both is the optimum of the start the march gave it, a
   // second, slower equilibrium (dss10 at 24 kt: 10-13 kt at 92-94 deg
   // between neighbours at 19-20 kt, when the wind speeds solved before it
-  // were 10 and 20 kt). Solved again from each neighbour and the faster
-  // optimum kept, in both directions until nothing improves, so that a run
-  // of several such angles is mended from its faster end.
+  // were 10 and 20 kt). And where the heel bends sharply along the angles
+  // (kBranchHeelRad) the optimum may have switched between two branches,
+  // the slower of which is the start's (cb11 at 22 kt: 42 deg at 23.2 deg
+  // of heel, 3.3e-3 slower than at 20.8 as at 40 deg). Such an angle is
+  // solved again from its neighbours (a dip) or from the neighbour across
+  // the larger step of heel (a bend), the faster optimum kept, in both
+  // directions until nothing improves, so that a run of several is mended
+  // from its faster end.
   void RetryDips(size_t c, size_t r, const std::vector<double>& angles) {
     RunPolar& p = solved_[c][r];
-    auto speed = [&](size_t i) {
+    auto sailed = [&](size_t i) {
       auto it = p.find(Key(angles[i]));
-      return it != p.end() && it->second.ok() ? it->second.equilibrium.motion.speed_ms : 0.0;
+      return it != p.end() && it->second.ok() ? &it->second : nullptr;
+    };
+    auto speed = [&](size_t i) {
+      const Optimum* o = sailed(i);
+      return o ? o->equilibrium.motion.speed_ms : 0.0;
     };
     auto mend = [&](size_t i) {
-      const double v = speed(i), lo = speed(i - 1), hi = speed(i + 1);
-      if (!(v > 0 && lo > 0 && hi > 0) || v >= (1 - kDipTolerance) * std::min(lo, hi)) return false;
-      Optimum best = p.at(Key(angles[i]));
+      const Optimum* here = sailed(i);
+      if (!here) return false;
+      const double v = here->equilibrium.motion.speed_ms;
+      const double lo = speed(i - 1), hi = speed(i + 1);
+      if (!(lo > 0 && hi > 0)) return false;
+      const bool dip = v < (1 - kDipTolerance) * std::min(lo, hi);
+      // The heel's second difference: smooth along one branch (it rises
+      // steeply towards the beat, but steadily), large where it switches.
+      const double bend = sailed(i - 1)->equilibrium.motion.heel_rad -
+                          2 * here->equilibrium.motion.heel_rad +
+                          sailed(i + 1)->equilibrium.motion.heel_rad;
+      if (!dip && !(std::fabs(bend) > kBranchHeelRad)) return false;
+      // From both neighbours for a dip; for a bend from the one across the
+      // larger step of heel, the other branch.
+      const double h = here->equilibrium.motion.heel_rad;
+      const bool below_larger = std::fabs(sailed(i - 1)->equilibrium.motion.heel_rad - h) >
+                                std::fabs(sailed(i + 1)->equilibrium.motion.heel_rad - h);
+      Optimum best = *here;
       bool better = false;
       for (size_t n : {i - 1, i + 1}) {
-        const Optimum start = p.at(Key(angles[n]));
+        if (!dip && (n == i - 1) != below_larger) continue;
+        const Optimum start = *sailed(n);
         const Optimum o = SolvePoint(c, r, angles[i], &start, false);
         if (o.ok() && o.equilibrium.motion.speed_ms > best.equilibrium.motion.speed_ms) {
           best = o;

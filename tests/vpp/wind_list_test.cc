@@ -1,13 +1,16 @@
-// The polar at one wind speed does not depend on which other wind speeds
-// are solved with it (each wind's survey starts from the one before): a
-// false, slower equilibrium that one start lands on is mended from the
-// angles around it (the polar solver's RetryDips).
+// The polar does not depend on where the optimiser started: not on which
+// other wind speeds are solved with it (each wind's survey starts from the
+// one before), nor on the neighbour an angle was started from. A slower
+// equilibrium or a slower branch of optima that one start lands on is
+// mended from the angles around it (the polar solver's RetryDips).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "lib/core/units.h"
 #include "lib/rules/rules.h"
+#include "lib/solver/optimizer.h"
+#include "lib/vpp/models.h"
 #include "lib/vpp/vpp_solve.h"
 #include "tests/support/sample_stages.h"
 
@@ -17,6 +20,7 @@ namespace {
 using units::Degrees;
 using units::KnotsToMs;
 using units::MsToKnots;
+using units::Radians;
 
 orc::v1::Polar Solve(const std::string& name, std::vector<double> tws_kt) {
   const auto& s = orc::testing::SampleBoatStages(name);
@@ -52,6 +56,38 @@ TEST(WindList, TheOtherWindSpeedsDoNotMoveAPolar) {
       }
       EXPECT_NEAR(w.beat().vmg_ms(), same->beat().vmg_ms(), 1e-5 * same->beat().vmg_ms());
       EXPECT_NEAR(w.run().vmg_ms(), same->run().vmg_ms(), 1e-5 * same->run().vmg_ms());
+    }
+  }
+}
+
+// Upwind in a breeze the optimum has two branches (cb11 at 22 kt: heel
+// 20.8 and 23.2 deg, reef 0.69 and 0.79); the polar's point at 42 deg had
+// been on the slower, 3.3e-3 below the optimum continued from 40 deg. Each
+// point of the main and jib at 20 and 22 kt, 38-60 deg, is at least as fast
+// as the optimum continued along the angles from 38 deg, to 1e-5.
+TEST(WindList, NoAngleIsSlowerThanItsNeighbourFindsIt) {
+  for (const char* name : {"cb11", "fw11"}) {
+    const auto& s = orc::testing::SampleBoatStages(name);
+    const VppSolveInputs in{&s.lpp, &s.rig, &s.boat, "lpp.pb", "rig.pb"};
+    const VppModels models(in, rules::DefaultRules().rules, {});
+    const orc::v1::Polar polar = Solve(name, {20, 22});
+    for (const auto& w : polar.winds()) {
+      const double tws_kt = MsToKnots(w.tws_ms());
+      solver::Optimum last;
+      for (double deg = 38; deg <= 60 + 1e-9; deg += 2) {
+        const solver::Optimum o = solver::MaximizeSpeed(
+            models.model(0, 0), {w.tws_ms(), Radians(deg)}, last.ok() ? &last : nullptr);
+        if (!o.ok()) continue;
+        last = o;
+        for (const auto& cp : w.configurations()) {
+          if (cp.configuration() != 0) continue;
+          for (const auto& p : cp.points()) {
+            if (std::fabs(Degrees(p.twa_rad()) - deg) > 1e-9) continue;
+            EXPECT_GE(p.speed_ms(), (1 - 1e-5) * o.equilibrium.motion.speed_ms)
+                << name << " " << tws_kt << " kt " << deg << " deg";
+          }
+        }
+      }
     }
   }
 }
