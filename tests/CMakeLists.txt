@@ -112,7 +112,7 @@ orc_test(aero_test
   SOURCES aero/environment_test.cc aero/blanketing_test.cc aero/depowering_test.cc
           aero/sail_set_test.cc aero/effective_height_test.cc aero/windage_test.cc
           aero/aero_model_test.cc aero/rig_adapter_test.cc aero/aero_rules_test.cc
-          aero/robustness_test.cc aero/fleet_test.cc
+          aero/robustness_test.cc aero/fleet_test.cc aero/lookup_test.cc
   DEPS orc_aero orc_io)
 orc_test(vpp_test
   SOURCES vpp/vpp_solve_test.cc vpp/yacht_model_test.cc vpp/special_runs_test.cc

@@ -47,6 +47,9 @@ void CheckState(const AeroState& s, double reef_max) {
   if (!(s.reef >= 0 && s.reef <= reef_max)) BadState("reef must be in [0, Limits().reef_max]");
 }
 
+// Whether none of an element's areas is exposed at rfm (Table 5.12).
+bool Hidden(const WindageElement& e, double rfm) { return ExposedShare(e.reef_share, rfm) == 0; }
+
 }  // namespace
 
 // The sail set solved at one height of the wind.
@@ -87,11 +90,17 @@ AeroModel::AeroModel(AeroConfiguration config, const orc::v1::Rules& rules,
     }
     prepared_.push_back(std::move(p));
   }
+  std::vector<const std::vector<double>*> grids;
+  for (const PreparedSail& p : prepared_) grids.push_back(&p.awa_rad);
+  sail_grid_ = SharedGrid(grids);
   for (const WindageElement& w : config_.windage) {
-    side_areas_.push_back(w.side_area_heel_rad.empty()
-                              ? Table1D()
-                              : Table1D(w.side_area_heel_rad, w.side_area_by_heel_m2,
-                                        Extrapolation::kClamp, Interpolation::kMonotoneCubic));
+    PreparedElement e;
+    if (!w.side_area_heel_rad.empty()) {
+      e.side_area = Table1D(w.side_area_heel_rad, w.side_area_by_heel_m2, Extrapolation::kClamp,
+                            Interpolation::kMonotoneCubic);
+    }
+    e.along_mast = AlongMast(w.kind);
+    elements_.push_back(std::move(e));
   }
 }
 
@@ -116,13 +125,14 @@ AeroModel::Solved AeroModel::SolveAtHeight(const TrueWind& wind, const ReducedPl
   Solved out;
   out.wind = wind.At(constants_.wind.Factor(wind_height_m));
   const double awa = out.wind.awa_rad;
-  std::array<SailTerm, kMaxSails> terms;
   const size_t n = config_.sails.size();
+  const size_t row = sail_grid_.Row(awa);  // one search for all the sails
+  SailSetSum sum;
   for (size_t i = 0; i < n; ++i) {
     const Sail& sail = config_.sails[i];
     const PreparedSail& p = prepared_[i];
-    const GridPosition at = Locate(p.awa_rad, awa);
-    SailTerm& t = terms[i];
+    const GridPosition at = sail_grid_.Locate(i, p.awa_rad, row, awa);
+    SailTerm t;
     t.cl = ValueAt(p.cl, at);
     t.cd = ValueAt(p.cd, at);
     if (sail.roller_furling) {
@@ -144,26 +154,29 @@ AeroModel::Solved AeroModel::SolveAtHeight(const TrueWind& wind, const ReducedPl
     t.weight_m2 = BlanketingAt(sail, awa, constants_.blanketing) * area;
     t.height_m = heights[i];
     t.jib = sail.role == SailRole::kJib;
+    sum.Add(t);
   }
-  out.set = CombineSails(std::span<const SailTerm>(terms.data(), n), config_.reference_area_m2);
+  out.set = sum.Result(config_.reference_area_m2);  // CombineSails
   out.next_height_m = (config_.rig.hbi_m + twist * out.set.zce_m) * cos_heel;
   return out;
 }
 
 WindageForces AeroModel::ElementForces(size_t index, const TrueWind& true_wind, double heel_rad,
-                                       double rfm) const {
+                                       SinCos heel, double rfm) const {
   const WindageElement& e = config_.windage[index];
-  const double z = WindageHeight(e, heel_rad, rfm);
-  const double wind_z = AlongMast(e.kind) ? z * std::cos(heel_rad) : z;
+  const PreparedElement& p = elements_[index];
+  const double z = WindageHeight(e, heel, rfm);
+  const double wind_z = p.along_mast ? z * heel.cos : z;
   const ApparentWind wind = true_wind.At(constants_.wind.Factor(wind_z));
-  const Table1D& side = side_areas_[index];
-  const double side_area = side.xs().empty() ? e.area_side_m2 : Lookup(side, heel_rad);  // eq 5.30
+  const double side_area =
+      p.side_area.xs().empty() ? e.area_side_m2 : Lookup(p.side_area, heel_rad);  // eq 5.30
   const double q = 0.5 * constants_.air_density_kgm3 * wind.aws_ms * wind.aws_ms;
+  // One sine and cosine of the local AWA for the drag area and its components.
+  const SinCos awa = SinCos::Of(wind.awa_rad);
   WindageForces f;
-  f.drag_n =
-      q * WindageDragArea(e, wind.awa_rad, side_area, ExposedShare(e.reef_share, rfm));  // eq 5.26
-  f.thrust_n = -f.drag_n * std::cos(wind.awa_rad);
-  f.heeling_force_n = f.drag_n * std::sin(wind.awa_rad);
+  f.drag_n = q * WindageDragArea(e, awa, side_area, ExposedShare(e.reef_share, rfm));  // eq 5.26
+  f.thrust_n = -f.drag_n * awa.cos;
+  f.heeling_force_n = f.drag_n * awa.sin;
   f.heeling_moment_nm = f.heeling_force_n * z;
   return f;
 }
@@ -184,9 +197,12 @@ AeroForces AeroModel::Evaluate(const AeroState& state) const {
     moment_sum += areas[i] * heights[i];
   }
   const double twist = TwistFactor(state.flat, plan.fractionality, plan.overlap, constants_.twist);
-  const double cos_heel = std::cos(state.heel_rad);
+  // The heel's sine and cosine serve the wind triangle, the sails' height
+  // and every windage element.
+  const SinCos heel = SinCos::Of(state.heel_rad);
+  const double cos_heel = heel.cos;
   const double hbi = config_.rig.hbi_m;
-  const TrueWind wind(state.tws_ms, state.twa_rad, state.speed_ms, state.heel_rad);
+  const TrueWind wind(state.tws_ms, SinCos::Of(state.twa_rad), state.speed_ms, heel);
   auto solve = [&](double z) {
     ++out.wind_evaluations;
     return SolveAtHeight(wind, plan, areas, heights, twist, cos_heel, z);
@@ -256,7 +272,15 @@ AeroForces AeroModel::Evaluate(const AeroState& state) const {
   out.heeling_force_n = s.heeling_force_n;
   out.heeling_moment_nm = s.heeling_moment_nm;
   for (size_t i = 0; i < config_.windage.size(); ++i) {
-    const WindageForces f = ElementForces(i, wind, state.heel_rad, plan.rfm);
+    if (Hidden(config_.windage[i], plan.rfm) && out.thrust_n != 0 && out.heeling_force_n != 0 &&
+        out.heeling_moment_nm != 0) {
+      // Nothing of the element is exposed (the bare mast above a full
+      // mainsail): its forces are zeros (+0 or -0), and adding one changes
+      // a sum only when the sum is -0, so it is skipped when the totals are
+      // not zero. The sums by kind start at +0 and cannot become -0.
+      continue;
+    }
+    const WindageForces f = ElementForces(i, wind, state.heel_rad, heel, plan.rfm);
     WindageForces& kind = out.windage[size_t(config_.windage[i].kind)];
     kind.drag_n += f.drag_n;
     kind.thrust_n += f.thrust_n;

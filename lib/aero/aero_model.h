@@ -9,6 +9,8 @@
 #include "lib/aero/configuration.h"
 #include "lib/aero/depowering.h"
 #include "lib/aero/environment.h"
+#include "lib/aero/lookup.h"
+#include "lib/aero/sin_cos.h"
 #include "lib/aero/windage.h"
 #include "proto/rules.pb.h"
 
@@ -80,7 +82,8 @@ inline constexpr std::string_view kRulesRead[] = {"aero", "rig.spinnaker"};
 // angle: Evaluate finds the consistent height by the secant method (Brent's
 // method if that stalls), in three or four evaluations of the sail set.
 // Each windage element sees the wind at its own height (5.3). One
-// evaluation costs about 1 us (tests/aero/aero_bench.cc).
+// evaluation costs about 0.7 us (tests/aero/aero_bench.cc), half of it in
+// the atan2, hypot, log and sin/cos of the wind triangles.
 class AeroModel {
  public:
   // Checks the configuration (InputError naming `where`) and the aero rules
@@ -115,14 +118,21 @@ class AeroModel {
                        const std::array<double, kMaxSails>& areas,
                        const std::array<double, kMaxSails>& heights, double twist, double cos_heel,
                        double wind_height_m) const;
-  WindageForces ElementForces(size_t index, const TrueWind& wind, double heel_rad,
+  WindageForces ElementForces(size_t index, const TrueWind& wind, double heel_rad, SinCos heel,
                               double rfm) const;
 
   AeroConfiguration config_;
   AeroConstants constants_;
   orc::v1::SpinnakerRules spinnaker_rules_;
   std::vector<PreparedSail> prepared_;
-  std::vector<Table1D> side_areas_;  // per windage element; empty table: constant
+  SharedGrid sail_grid_;  // the prepared sails' angles, searched once per AWA
+  // A windage element's side area against heel (an empty table: constant)
+  // and whether its height is measured along the mast (AlongMast).
+  struct PreparedElement {
+    Table1D side_area;
+    bool along_mast = false;
+  };
+  std::vector<PreparedElement> elements_;  // one per windage element
 };
 
 }  // namespace orc::aero

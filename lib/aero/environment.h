@@ -1,5 +1,9 @@
 #pragma once
 
+#include <cmath>
+
+#include "lib/aero/sin_cos.h"
+
 namespace orc::aero {
 
 // The environment of chapter 7: the wind profile, the wind triangle with
@@ -12,7 +16,12 @@ namespace orc::aero {
 class WindProfile {
  public:
   WindProfile(double z0_m = 0.005, double zref_m = 10);
-  double Factor(double z_m) const;
+  // Inline: evaluated for every windage element and sail set at every
+  // iteration of the solver.
+  double Factor(double z_m) const {
+    if (!(z_m > z0_m_)) return 0;
+    return std::log(z_m / z0_m_) * inverse_log_ref_;  // eq 7.1
+  }
   double z0_m() const { return z0_m_; }
   double zref_m() const { return zref_m_; }
 
@@ -34,7 +43,15 @@ struct ApparentWind {
 class TrueWind {
  public:
   TrueWind(double tws_ms, double twa_rad, double speed_ms, double heel_rad);
-  ApparentWind At(double profile_factor) const;
+  // The same with the angles' sines and cosines given (the same result).
+  TrueWind(double tws_ms, SinCos twa, double speed_ms, SinCos heel);
+  // Inline, as Factor.
+  ApparentWind At(double profile_factor) const {
+    const double along = profile_factor * along_ + speed_ms_;  // eq 7.2 denominator
+    const double across = profile_factor * across_;            // eq 7.2 numerator
+    // atan2 keeps beta_A in [0, pi] when the along component turns negative.
+    return {std::atan2(across, along), std::hypot(across, along)};  // eqs 7.2, 7.3
+  }
 
  private:
   double along_, across_, speed_ms_;

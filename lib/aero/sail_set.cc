@@ -8,20 +8,15 @@
 namespace orc::aero {
 
 SailSetCoefficients CombineSails(std::span<const SailTerm> sails, double reference_area_m2) {
-  SailSetCoefficients set;
-  double moment = 0, weight = 0, heights = 0, jib_drag = 0;
-  for (const SailTerm& s : sails) {
-    set.cl_max += s.cl * s.weight_m2;                       // eq 5.36
-    set.cd0_max += s.cd * s.weight_m2;                      // eq 5.37
-    set.kpp_cl2 += s.kp * s.cl * s.cl * s.weight_m2;        // eq 5.41
-    const double w = std::hypot(s.cl, s.cd) * s.weight_m2;  // eq 5.39
-    moment += s.height_m * w;
-    weight += w;
-    heights += s.height_m;
-    if (s.jib) jib_drag += s.cd * s.weight_m2;
-  }
-  set.fcdj = set.cd0_max > 0 ? jib_drag / set.cd0_max : 0;
-  set.zce_m = weight > 0 ? moment / weight : (sails.empty() ? 0 : heights / double(sails.size()));
+  SailSetSum sum;
+  for (const SailTerm& s : sails) sum.Add(s);
+  return sum.Result(reference_area_m2);
+}
+
+SailSetCoefficients SailSetSum::Result(double reference_area_m2) const {
+  SailSetCoefficients set = set_;
+  set.fcdj = set.cd0_max > 0 ? jib_drag_ / set.cd0_max : 0;
+  set.zce_m = weight_ > 0 ? moment_ / weight_ : (count_ == 0 ? 0 : heights_ / double(count_));
   set.cl_max /= reference_area_m2;
   set.cd0_max /= reference_area_m2;
   set.kpp_cl2 /= reference_area_m2;

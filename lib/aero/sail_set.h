@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cmath>
+#include <cstddef>
 #include <span>
 
 #include "proto/rules_aero.pb.h"
@@ -36,6 +38,30 @@ struct SailSetCoefficients {
 // sum of the weights in the denominator (equal to the printed one when the
 // forces are parallel). With no weight at all, the mean of the heights.
 SailSetCoefficients CombineSails(std::span<const SailTerm> sails, double reference_area_m2);
+
+// The sums of CombineSails taken one sail at a time, for the model's inner
+// loop (no array of terms to fill): Add each sail in turn, then Result is
+// CombineSails of the sails added, to the bit.
+class SailSetSum {
+ public:
+  void Add(const SailTerm& s) {
+    set_.cl_max += s.cl * s.weight_m2;                      // eq 5.36
+    set_.cd0_max += s.cd * s.weight_m2;                     // eq 5.37
+    set_.kpp_cl2 += s.kp * s.cl * s.cl * s.weight_m2;       // eq 5.41
+    const double w = std::hypot(s.cl, s.cd) * s.weight_m2;  // eq 5.39
+    moment_ += s.height_m * w;
+    weight_ += w;
+    heights_ += s.height_m;
+    if (s.jib) jib_drag_ += s.cd * s.weight_m2;
+    ++count_;
+  }
+  SailSetCoefficients Result(double reference_area_m2) const;
+
+ private:
+  SailSetCoefficients set_;
+  double moment_ = 0, weight_ = 0, heights_ = 0, jib_drag_ = 0;
+  size_t count_ = 0;
+};
 
 // Eq 5.40: Z_CE / Z_CE(flat = 1). The overlap bracket 1 - (overlap - 0.9) /
 // 0.6 is held within [0, 1]: the text calibrates it between a jib without

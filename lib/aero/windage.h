@@ -1,6 +1,9 @@
 #pragma once
 
+#include <cmath>
+
 #include "lib/aero/configuration.h"
+#include "lib/aero/sin_cos.h"
 
 namespace orc::aero {
 
@@ -22,14 +25,32 @@ struct WindageForces {
 // exposed is the share of both areas exposed at rfm.
 double WindageDragArea(const WindageElement& element, double awa_rad, double side_area_m2,
                        double exposed);
+// The same with the angle's sine and cosine given (the same result);
+// inline, as the model evaluates it for every element at every iteration.
+inline double WindageDragArea(const WindageElement& e, SinCos awa, double side_area_m2,
+                              double exposed) {
+  return exposed * (e.cd_front * e.area_front_m2 * std::abs(awa.cos) +
+                    e.cd_side * side_area_m2 * awa.sin);  // eq 5.27
+}
 
 // The share of an element's areas exposed at the mainsail reduction rfm
 // (Table 5.12: the mast beside the sail, x rfm, and above it, x (1 - rfm)).
-double ExposedShare(ReefShare share, double rfm);
+inline double ExposedShare(ReefShare share, double rfm) {
+  switch (share) {
+    case ReefShare::kRfm: return rfm;
+    case ReefShare::kOneMinusRfm: return 1 - rfm;
+    case ReefShare::kAll: break;
+  }
+  return 1;
+}
 
 // The element's height above the waterline at a heel and rfm (Table 5.12),
 // which is also the arm of its heeling moment.
 double WindageHeight(const WindageElement& element, double heel_rad, double rfm);
+// The same with the heel's sine and cosine given (the same result; inline).
+inline double WindageHeight(const WindageElement& e, SinCos heel, double rfm) {
+  return e.zce_m + e.zce_heel_m * heel.sin + e.zce_rfm_m * rfm;  // Table 5.12
+}
 
 // Mast and rigging heights are measured along the mast: their height above
 // the water, where the wind gradient is taken, is z cos(heel). The hull and

@@ -224,10 +224,8 @@ TEST(AeroModel, RollerFurlingDragGrowsAsTheJibIsReduced) {
 }
 
 // The mast beside the sail (Table 5.12: HBI + EHM rfm / 2, area x rfm, Cd
-// 0.4 head-on and 0.6 abeam) heeled 25 degrees at rfm 0.8: 5.8 m along the
-// mast, the wind taken 5.8 cos 25 above the water, abeam.
-TEST(AeroModel, MastWindageHandWorked) {
-  AeroConfiguration c = SingleSail();
+// 0.4 head-on and 0.6 abeam) of SingleSail's rig.
+WindageElement MastBesideSingleSail() {
   WindageElement mast;
   mast.kind = WindageKind::kMastSail;
   mast.cd_front = 0.4;
@@ -237,7 +235,14 @@ TEST(AeroModel, MastWindageHandWorked) {
   mast.reef_share = ReefShare::kRfm;
   mast.zce_m = 1;
   mast.zce_rfm_m = 6;
-  c.windage = {mast};
+  return mast;
+}
+
+// MastBesideSingleSail heeled 25 degrees at rfm 0.8: 5.8 m along the mast,
+// the wind taken 5.8 cos 25 above the water, abeam.
+TEST(AeroModel, MastWindageHandWorked) {
+  AeroConfiguration c = SingleSail();
+  c.windage = {MastBesideSingleSail()};
   const AeroModel model(c, Rules());
   const AeroForces f = model.Evaluate(State(8, 90, 0, 25, 1, 0.8));
   const WindageForces& w = f.windage[size_t(WindageKind::kMastSail)];
@@ -249,6 +254,43 @@ TEST(AeroModel, MastWindageHandWorked) {
   EXPECT_NEAR(w.thrust_n, 0, 1e-12 * drag);
   EXPECT_NEAR(w.heeling_moment_nm, drag * 5.8, 1e-12 * drag);
   EXPECT_NEAR(f.heeling_moment_nm, f.sails.heeling_moment_nm + drag * 5.8, 1e-9);
+}
+
+// The bare mast above the mainsail (Table 5.12: its areas x (1 - rfm)) is
+// hidden at full mainsail (RED 2, rfm 1): the forces are those of the rig
+// without it, to the bit, its own are zero, and the mast beside the sail
+// (x rfm) still has its drag. With the mainsail reduced (RED 0.8, rfm 0.8)
+// the bare mast adds drag: thrust down, heeling moment up (AWA about 40
+// degrees).
+TEST(AeroModel, HiddenWindageAddsNothing) {
+  AeroConfiguration without = SingleSail();
+  without.windage = {MastBesideSingleSail()};
+  AeroConfiguration with = without;
+  WindageElement bare = MastBesideSingleSail();
+  bare.kind = WindageKind::kMastBare;
+  bare.reef_share = ReefShare::kOneMinusRfm;
+  bare.zce_m = 7;
+  bare.zce_rfm_m = 3;
+  with.windage.push_back(bare);
+  const AeroModel a(with, Rules()), b(without, Rules());
+
+  const AeroForces full = a.Evaluate(State(8, 60, 3, 20, 1, 2));
+  const AeroForces full_without = b.Evaluate(State(8, 60, 3, 20, 1, 2));
+  EXPECT_EQ(full.thrust_n, full_without.thrust_n);
+  EXPECT_EQ(full.heeling_force_n, full_without.heeling_force_n);
+  EXPECT_EQ(full.heeling_moment_nm, full_without.heeling_moment_nm);
+  const WindageForces& hidden = full.windage[size_t(WindageKind::kMastBare)];
+  EXPECT_EQ(hidden.drag_n, 0);
+  EXPECT_EQ(hidden.thrust_n, 0);
+  EXPECT_EQ(hidden.heeling_force_n, 0);
+  EXPECT_EQ(hidden.heeling_moment_nm, 0);
+  EXPECT_GT(full.windage[size_t(WindageKind::kMastSail)].drag_n, 0);
+
+  const AeroForces reduced = a.Evaluate(State(8, 60, 3, 20, 1, 0.8));
+  const AeroForces reduced_without = b.Evaluate(State(8, 60, 3, 20, 1, 0.8));
+  EXPECT_GT(reduced.windage[size_t(WindageKind::kMastBare)].drag_n, 0);
+  EXPECT_LT(reduced.thrust_n, reduced_without.thrust_n);
+  EXPECT_GT(reduced.heeling_moment_nm, reduced_without.heeling_moment_nm);
 }
 
 // A jib whose lift jumps where the apparent wind crosses an angle that the
