@@ -105,8 +105,10 @@ AeroConstants CompileAeroRules(const orc::v1::AeroRules& rules) {
   NonNegative(span.fractionality_coefficient(), "effective_span.fractionality_coefficient");
   NonNegative(span.overlap_coefficient(), "effective_span.overlap_coefficient");
   NonNegative(span.geometry_reference(), "effective_span.geometry_reference");
+  // Figure 5.15's curve, smooth between the traced points (a kink at each
+  // would be a local optimum for the AWA of a state to sit on).
   c.kheff = CheckedTable(span.kheff_awa_deg(), span.kheff(), rad, "effective_span.kheff_awa_deg",
-                         "effective_span.kheff");
+                         "effective_span.kheff", Interpolation::kMonotoneCubic);
   for (int i = 0; i < span.kheff().size(); ++i) {
     Positive(span.kheff(i), "effective_span.kheff[" + std::to_string(i) + "]");
   }

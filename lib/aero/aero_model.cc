@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "lib/aero/blanketing.h"
 #include "lib/aero/effective_height.h"
@@ -79,14 +80,25 @@ AeroModel::AeroModel(AeroConfiguration config, const orc::v1::Rules& rules,
       std::sort(p.awa_rad.begin(), p.awa_rad.end());
       p.awa_rad.erase(std::unique(p.awa_rad.begin(), p.awa_rad.end()), p.awa_rad.end());
     }
-    // Both tables are piecewise linear, so on the union of their angles they
-    // are reproduced exactly.
+    // The coefficients run between the tables' angles as the monotone cubic
+    // through them (Fritsch and Carlson): the figures the tables sample are
+    // smooth curves, and a kink at each tabulated angle would give the
+    // optimiser a local optimum wherever the AWA of a state crosses one.
+    // Each cubic is reproduced exactly on the union of the two tables'
+    // angles by its values and slopes there.
+    const Smooth cl(s.coefficients.awa_rad, s.coefficients.cl);
+    const Smooth cd(s.coefficients.awa_rad, s.coefficients.cd);
+    const std::optional<Smooth> dcd0 =
+        s.roller_furling
+            ? std::optional<Smooth>(Smooth(s.roller_furling->awa_rad, s.roller_furling->dcd0_max))
+            : std::nullopt;
     for (double a : p.awa_rad) {
-      p.cl.push_back(InterpolateLinear(s.coefficients.awa_rad, s.coefficients.cl, a));
-      p.cd.push_back(InterpolateLinear(s.coefficients.awa_rad, s.coefficients.cd, a));
-      p.dcd0_max.push_back(s.roller_furling ? InterpolateLinear(s.roller_furling->awa_rad,
-                                                                s.roller_furling->dcd0_max, a)
-                                            : 0.0);
+      p.cl.push_back(cl.Value(a));
+      p.cl_slope.push_back(cl.Slope(a));
+      p.cd.push_back(cd.Value(a));
+      p.cd_slope.push_back(cd.Slope(a));
+      p.dcd0_max.push_back(dcd0 ? dcd0->Value(a) : 0.0);
+      p.dcd0_slope.push_back(dcd0 ? dcd0->Slope(a) : 0.0);
     }
     prepared_.push_back(std::move(p));
   }
@@ -133,13 +145,13 @@ AeroModel::Solved AeroModel::SolveAtHeight(const TrueWind& wind, const ReducedPl
     const PreparedSail& p = prepared_[i];
     const GridPosition at = sail_grid_.Locate(i, p.awa_rad, row, awa);
     SailTerm t;
-    t.cl = ValueAt(p.cl, at);
-    t.cd = ValueAt(p.cd, at);
+    t.cl = CubicAt(p.awa_rad, p.cl, p.cl_slope, at);
+    t.cd = CubicAt(p.awa_rad, p.cd, p.cd_slope, at);
     if (sail.roller_furling) {
       // eq 5.10, on the overlap the reduced jib has now.
       const RollerFurlingDrag& rf = *sail.roller_furling;
-      t.cd +=
-          ValueAt(p.dcd0_max, at) * std::max(0.0, rf.overlap_full - plan.overlap) / rf.overlap_span;
+      t.cd += CubicAt(p.awa_rad, p.dcd0_max, p.dcd0_slope, at) *
+              std::max(0.0, rf.overlap_full - plan.overlap) / rf.overlap_span;
     }
     t.kp = sail.coefficients.kp;
     double area = areas[i];

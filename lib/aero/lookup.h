@@ -1,6 +1,7 @@
 #pragma once
 
 #include <algorithm>
+#include <utility>
 #include <vector>
 
 #include "lib/core/interpolation.h"
@@ -62,6 +63,42 @@ class SharedGrid {
 inline double ValueAt(const std::vector<double>& ys, GridPosition p) {
   return p.t == 0 ? ys[p.i] : ys[p.i] + p.t * (ys[p.i + 1] - ys[p.i]);
 }
+
+// The cubic Hermite value at p on a grid xs with values ys and slopes ms
+// (held at the end values outside, as Locate places them).
+inline double CubicAt(const std::vector<double>& xs, const std::vector<double>& ys,
+                      const std::vector<double>& ms, GridPosition p) {
+  if (p.t == 0) return ys[p.i];
+  if (p.t == 1) return ys[p.i + 1];
+  const double h = xs[p.i + 1] - xs[p.i], t = p.t;
+  const double h00 = (2 * t - 3) * t * t + 1, h10 = ((t - 2) * t + 1) * t;
+  const double h01 = (3 - 2 * t) * t * t, h11 = (t - 1) * t * t;
+  return h00 * ys[p.i] + h10 * h * ms[p.i] + h01 * ys[p.i + 1] + h11 * h * ms[p.i + 1];
+}
+
+// A monotone cubic through a table's points (Fritsch and Carlson), with its
+// value and slope anywhere, held at the end values outside: to carry it to
+// another grid by values and slopes.
+class Smooth {
+ public:
+  Smooth(std::vector<double> xs, std::vector<double> ys) : xs_(std::move(xs)), ys_(std::move(ys)) {
+    if (xs_.size() > 1) ms_ = MonotoneCubicSlopes(xs_, ys_);
+  }
+  double Value(double x) const {
+    if (xs_.size() == 1 || x <= xs_.front()) return ys_.front();
+    if (x >= xs_.back()) return ys_.back();
+    const size_t i = FindSegment(xs_, x);
+    return HermiteValue(xs_[i], xs_[i + 1], ys_[i], ys_[i + 1], ms_[i], ms_[i + 1], x);
+  }
+  double Slope(double x) const {
+    if (xs_.size() == 1 || x < xs_.front() || x > xs_.back()) return 0;
+    const size_t i = FindSegment(xs_, x);
+    return HermiteSlope(xs_[i], xs_[i + 1], ys_[i], ys_[i + 1], ms_[i], ms_[i + 1], x);
+  }
+
+ private:
+  std::vector<double> xs_, ys_, ms_;
+};
 
 // A table of the aero rules (linear or monotone cubic, as it was built).
 inline double Lookup(const Table1D& table, double x) { return table(x); }

@@ -81,6 +81,25 @@ std::vector<double> MonotoneSlopes(const std::vector<double>& x, const std::vect
 
 }  // namespace
 
+std::vector<double> MonotoneCubicSlopes(const std::vector<double>& xs,
+                                        const std::vector<double>& ys) {
+  CheckTable(xs, ys.size(), "MonotoneCubicSlopes");
+  return MonotoneSlopes(xs, ys);
+}
+
+double HermiteValue(double x0, double x1, double y0, double y1, double m0, double m1, double x) {
+  const double h = x1 - x0;
+  const Hermite b((x - x0) / h);
+  return b.h00 * y0 + b.h10 * h * m0 + b.h01 * y1 + b.h11 * h * m1;
+}
+
+double HermiteSlope(double x0, double x1, double y0, double y1, double m0, double m1, double x) {
+  const double h = x1 - x0, t = (x - x0) / h;
+  // d/dx of the basis: (6t^2 - 6t)/h, 3t^2 - 4t + 1, (6t - 6t^2)/h, 3t^2 - 2t.
+  return (6 * t * t - 6 * t) / h * y0 + (3 * t * t - 4 * t + 1) * m0 +
+         (6 * t - 6 * t * t) / h * y1 + (3 * t * t - 2 * t) * m1;
+}
+
 Table1D::Table1D(std::vector<double> xs, std::vector<double> ys, Extrapolation outside,
                  Interpolation between)
     : xs_(std::move(xs)), ys_(std::move(ys)), outside_(outside) {

@@ -28,6 +28,17 @@ enum class Interpolation {
   kMonotoneCubic,
 };
 
+// The slopes at the points of the monotone piecewise cubic through them
+// (Fritsch and Carlson, Table1D's kMonotoneCubic): xs strictly increasing;
+// two points give the chord's slope at both.
+std::vector<double> MonotoneCubicSlopes(const std::vector<double>& xs,
+                                        const std::vector<double>& ys);
+
+// The cubic Hermite segment from (x0, y0) to (x1, y1) with slopes m0 and m1:
+// its value and its slope at x.
+double HermiteValue(double x0, double x1, double y0, double y1, double m0, double m1, double x);
+double HermiteSlope(double x0, double x1, double y0, double y1, double m0, double m1, double x);
+
 // A 1-D table owning its points, for repeated evaluation.
 class Table1D {
  public:

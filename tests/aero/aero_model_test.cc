@@ -58,9 +58,11 @@ TEST(AeroModel, HandWorkedBeamReach) {
 // along the mast, one sail) is 6 cos 20 = 5.63816 m above the water, where
 // V_T = 7.28851 (eq 7.1); the triangle with the cross component x cos 20
 // (eqs 7.2-7.3) gives AWA 41.9445 degrees and AWS 9.00579; kheff there
-// 0.996888 (linear between the stand-in's 1.028 at 40 and 0.948 at 45
-// degrees), heff 12.3156 (eqs 5.42-5.45), then eqs 5.46-5.52 and 5.56 as in
-// the beam reach. Tolerance 1e-9 relative: the CE height converges to 1e-9 m.
+// 0.993541 (the monotone cubic between the stand-in's 1.028 at 40 and 0.948
+// at 45 degrees, each point's slope the harmonic mean of its chords, to 1.133
+// at 35 and 0.899 at 50), heff 12.2742 (eqs 5.42-5.45), then eqs 5.46-5.52
+// and 5.56 as in the beam reach. Tolerance 1e-9 relative: the CE height
+// converges to 1e-9 m.
 TEST(AeroModel, HandWorkedHeeledCloseReach) {
   const AeroModel model(SingleSail(), Rules());
   const AeroForces f = model.Evaluate(State(8, 60, 3, 20, 1, 2));
@@ -70,7 +72,11 @@ TEST(AeroModel, HandWorkedHeeledCloseReach) {
   const double across = factor * 8 * std::sin(Radians(60)) * std::cos(Radians(20));
   const double awa = std::atan2(across, along), aws = std::hypot(across, along);
   const double awa_deg = awa * 180 / kPi;
-  const double kheff = 1.028 + (0.948 - 1.028) * (awa_deg - 40) / 5;
+  const double c35 = (1.028 - 1.133) / 5, c40 = (0.948 - 1.028) / 5, c45 = (0.899 - 0.948) / 5;
+  const double m40 = 2 / (1 / c35 + 1 / c40), m45 = 2 / (1 / c40 + 1 / c45);
+  const double t = (awa_deg - 40) / 5;
+  const double kheff = ((2 * t - 3) * t * t + 1) * 1.028 + ((t - 2) * t + 1) * t * 5 * m40 +
+                       (3 - 2 * t) * t * t * 0.948 + (t - 1) * t * t * 5 * m45;
   const double heff = (1.1 + 0.5 * (0.68 + 0.31 * 0.9 - 1.1)) * kheff * 12;
   const double efficiency = 0.01 + 20 / (kPi * heff * heff);
   const double cl = 1.2, cd = 0.05 + efficiency * cl * cl * 1.06;
@@ -85,7 +91,7 @@ TEST(AeroModel, HandWorkedHeeledCloseReach) {
   EXPECT_NEAR(f.heeling_moment_nm, 6 * heeling, 5836.0 * 1e-9);
   // The comment's rounded figures, to catch a hand computation gone wrong.
   EXPECT_NEAR(awa_deg, 41.9445, 1e-4);
-  EXPECT_NEAR(heff, 12.3156, 1e-4);
+  EXPECT_NEAR(heff, 12.2742, 1e-4);
 }
 
 // A main and genoa with the real tables of Tables 5.2 and 5.5 (low sets).

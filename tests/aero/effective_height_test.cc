@@ -31,7 +31,12 @@ TEST(EffectiveSpan, KheffTrace) {
   EXPECT_DOUBLE_EQ(k(Radians(80)), 0.800);   // and 0.80 at 80
   EXPECT_DOUBLE_EQ(k(Radians(120)), 0.800);  // held beyond
   EXPECT_DOUBLE_EQ(k(0), 1.0);
-  EXPECT_NEAR(k(Radians(22.5)), 0.5 * (1.4513 + 1.365), 1e-14);
+  // Between the points the monotone cubic (Fritsch and Carlson): at 22.5,
+  // halfway from the peak at 20 (slope 0) to 1.365 at 25, whose slope is the
+  // harmonic mean of its chords to 20 and to 30 (1.248), per degree.
+  const double c1 = (1.365 - 1.4513) / 5, c2 = (1.248 - 1.365) / 5;
+  const double m25 = 2 / (1 / c1 + 1 / c2);
+  EXPECT_NEAR(k(Radians(22.5)), 0.5 * (1.4513 + 1.365) - 0.125 * 5 * m25, 1e-14);
 }
 
 TEST(EffectiveHeight, JibSpinnakerAndBlend) {

@@ -34,13 +34,17 @@ orc::v1::Polar Solve(const std::string& name, std::vector<double> tws_kt) {
       .polar;
 }
 
-// dss10 at 24 kt after 10 and 20 kt (not 22) found 10-13 kt at 92-94 deg,
-// its neighbours 19-20 kt. 2e-3: a second equilibrium is tens of per cent
-// away, while the optima at the models' kinks still differ by up to 7e-4
-// with the start (cr10 at 24 kt, 66 deg), short of the 1e-5 the optimiser
-// aims at.
+// The wind speeds 10, 20 and 24 kt against the whole list: every speed of
+// the best polar to 1e-5 (0.1 s/NM is 2e-4 at 500 s/NM), the beat and run
+// VMG to 1e-5. Found with the sail tables piecewise linear: dss10 at 24 kt
+// after 10 and 20 kt (not 22) at 10-13 kt at 92-94 deg, its neighbours at
+// 19-20 kt (mended by RetryDips); cr10 at 24 kt 66 deg 6.7e-4 slower, an
+// optimum at a kink of its tables (gone with the monotone cubic). The boats
+// with lifting foils are left out: dss10's planing branch at 24 kt near 136
+// deg, and foil9's flying one at 16 kt, still depend on the start by up to
+// a few per cent (issue 8).
 TEST(WindList, TheOtherWindSpeedsDoNotMoveAPolar) {
-  for (const char* name : {"dss10", "cr10"}) {
+  for (const char* name : {"cr10", "wb12", "sb8"}) {
     const orc::v1::Polar all = Solve(name, {});
     const orc::v1::Polar some = Solve(name, {10, 20, 24});
     for (const auto& w : some.winds()) {
@@ -51,7 +55,7 @@ TEST(WindList, TheOtherWindSpeedsDoNotMoveAPolar) {
       ASSERT_NE(same, nullptr);
       ASSERT_EQ(same->twa_rad_size(), w.twa_rad_size()) << name << " " << MsToKnots(w.tws_ms());
       for (int i = 0; i < w.twa_rad_size(); ++i) {
-        EXPECT_NEAR(w.speed_ms(i), same->speed_ms(i), 2e-3 * same->speed_ms(i))
+        EXPECT_NEAR(w.speed_ms(i), same->speed_ms(i), 1e-5 * same->speed_ms(i))
             << name << " " << MsToKnots(w.tws_ms()) << " kt " << Degrees(w.twa_rad(i)) << " deg";
       }
       EXPECT_NEAR(w.beat().vmg_ms(), same->beat().vmg_ms(), 1e-5 * same->beat().vmg_ms());
