@@ -384,19 +384,34 @@ class WindSolver {
       auto it = p.find(Key(angles[i]));
       return it != p.end() && it->second.ok();
     };
-    for (size_t i = 1; i + 1 < angles.size(); ++i) {
+    auto retry = [&](size_t i) {
       auto it = p.find(Key(angles[i]));
-      if (it == p.end() || !NotSailed(it->second)) continue;
+      if (it == p.end() || !NotSailed(it->second)) return;
       size_t lo = i, hi = i;
       while (lo > 0 && !sailed(lo)) --lo;
       while (hi + 1 < angles.size() && !sailed(hi)) ++hi;
-      if (!sailed(lo) || !sailed(hi)) continue;
+      if (!sailed(lo) || !sailed(hi)) return;
+      bool mended = false;
       for (size_t n : {i - 1, i + 1}) {
         if (!sailed(n)) continue;
         const Optimum start = p.at(Key(angles[n]));
-        if (!NotSailed(SolvePoint(c, r, angles[i], &start, false))) break;
+        mended = !NotSailed(SolvePoint(c, r, angles[i], &start, false));
+        if (mended) break;
       }
-    }
+      // Neither neighbour's optimum leads to a balance in one step: halfway
+      // first (03080004NUI at 20 kt: the main and genoa at 62-66 deg
+      // between 60 and 68 sailed, where a cold start finds no drive).
+      for (size_t n : {i - 1, i + 1}) {
+        if (mended || !sailed(n)) continue;
+        const Optimum start = p.at(Key(angles[n]));
+        const Optimum half =
+            SolvePoint(c, r, Angle(Key(0.5 * (angles[n] + angles[i]))), &start, false);
+        if (half.ok()) mended = !NotSailed(SolvePoint(c, r, angles[i], &half, false));
+      }
+    };
+    // Up and down, so that a run of several is mended from either end.
+    for (size_t i = 1; i + 1 < angles.size(); ++i) retry(i);
+    for (size_t i = angles.size() - 1; i-- > 1;) retry(i);
   }
 
   // A run's speed has no dip between two neighbouring angles: an angle
