@@ -399,8 +399,8 @@ class WindSolver {
         if (mended) break;
       }
       // Neither neighbour's optimum leads to a balance in one step: halfway
-      // first (03080004NUI at 20 kt: the main and genoa at 62-66 deg
-      // between 60 and 68 sailed, where a cold start finds no drive).
+      // first (03080004NUI at 20 kt: the main and genoa at 66 deg, reached
+      // from 68 through 67; a cold start there finds no drive).
       for (size_t n : {i - 1, i + 1}) {
         if (mended || !sailed(n)) continue;
         const Optimum start = p.at(Key(angles[n]));
