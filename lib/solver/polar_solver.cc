@@ -385,8 +385,11 @@ class WindSolver {
       return it != p.end() && it->second.ok();
     };
     auto retry = [&](size_t i) {
+      // A verdict, or an angle never solved: the march towards the wind
+      // stops at its first verdict, which may lie above angles the survey
+      // sailed (03080004NUI at 20 kt: 62-64 deg below 66, 60 sailed).
       auto it = p.find(Key(angles[i]));
-      if (it == p.end() || !NotSailed(it->second)) return;
+      if (it != p.end() && !NotSailed(it->second)) return;
       size_t lo = i, hi = i;
       while (lo > 0 && !sailed(lo)) --lo;
       while (hi + 1 < angles.size() && !sailed(hi)) ++hi;

@@ -9,7 +9,10 @@
 #                          past 20 deg of leeway found no beat at 20-24 kt;
 #   03620004VTT (CRO.json) a Stag 29 whose jib, sailed at 56 and 60 deg in
 #                          24 kt, was judged overpowered at 58 from the
-#                          march's start: a gap da-nmp refused.
+#                          march's start: a gap da-nmp refused;
+#   03080004NUI (SUI.json) the march towards the wind stopped at a verdict at
+#                          20 kt 66 deg and never solved 62-64, which the
+#                          survey sailed below (60): a gap da-nmp refused.
 # Skipped (77) without the shared feed: a user's clone has none.
 # Usage: feed_regressions_test.sh SOURCE_DIR BUILD_DIR
 set -u
@@ -22,15 +25,16 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 . "$src/tests/e2e/lib.sh"
 
-for pair in NOR.csv:03440004WDT EST.json:04340004VLU FIN.json:04140004V06 CRO.json:03620004VTT; do
+for pair in NOR.csv:03440004WDT EST.json:04340004VLU FIN.json:04140004V06 CRO.json:03620004VTT \
+  SUI.json:03080004NUI; do
   "$bin/orcfeed" boats "$feeds/${pair%%:*}" -o "$work/fleet" -q --ref "${pair#*:}"
   rc=$?
   [ "$rc" -eq 0 ] || [ "$rc" -eq 2 ] || fail "orcfeed boats ${pair%%:*} --ref ${pair#*:} exited $rc"
 done
 make -s -f "$src/Makefile.fleet" FLEET="$work/fleet" OUT="$work/out" BUILD="$build" -j2 \
   > "$work/make.log" 2>&1 || { tail -20 "$work/make.log" >&2; fail "the fleet run failed"; }
-expect_in "$work/out/summary.txt" "4 boats, 0 failed stages"
-for ref in 03440004WDT 04340004VLU 04140004V06 03620004VTT; do
+expect_in "$work/out/summary.txt" "5 boats, 0 failed stages"
+for ref in 03440004WDT 04340004VLU 04140004V06 03620004VTT 03080004NUI; do
   [ -f "$work/out/$ref/cert.pb" ] || fail "no certificate for $ref"
 done
 echo "feed regressions: pass"

@@ -40,9 +40,9 @@ orc::v1::Polar Solve(const std::string& name, std::vector<double> tws_kt) {
 // after 10 and 20 kt (not 22) at 10-13 kt at 92-94 deg, its neighbours at
 // 19-20 kt (mended by RetryDips); cr10 at 24 kt 66 deg 6.7e-4 slower, an
 // optimum at a kink of its tables (gone with the monotone cubic). The boats
-// with lifting foils are left out: dss10's planing branch at 24 kt near 136
-// deg, and foil9's flying one at 16 kt, still depend on the start by up to
-// a few per cent (issue 8).
+// with lifting foils are left out: dss10's run VMG at 22-24 kt (its planing
+// branch) and foil9 at 12-14 kt still depend on the start by up to 8e-3
+// (issue 8).
 TEST(WindList, TheOtherWindSpeedsDoNotMoveAPolar) {
   for (const char* name : {"cr10", "wb12", "sb8"}) {
     const orc::v1::Polar all = Solve(name, {});
