@@ -86,18 +86,21 @@ AeroModel::AeroModel(AeroConfiguration config, const orc::v1::Rules& rules,
     // optimiser a local optimum wherever the AWA of a state crosses one.
     // Each cubic is reproduced exactly on the union of the two tables'
     // angles by its values and slopes there.
-    const Smooth cl(s.coefficients.awa_rad, s.coefficients.cl);
-    const Smooth cd(s.coefficients.awa_rad, s.coefficients.cd);
-    const std::optional<Smooth> dcd0 =
+    auto smooth = [](const std::vector<double>& xs, const std::vector<double>& ys) {
+      return Table1D(xs, ys, Extrapolation::kClamp, Interpolation::kMonotoneCubic);
+    };
+    const Table1D cl = smooth(s.coefficients.awa_rad, s.coefficients.cl);
+    const Table1D cd = smooth(s.coefficients.awa_rad, s.coefficients.cd);
+    const std::optional<Table1D> dcd0 =
         s.roller_furling
-            ? std::optional<Smooth>(Smooth(s.roller_furling->awa_rad, s.roller_furling->dcd0_max))
+            ? std::optional<Table1D>(smooth(s.roller_furling->awa_rad, s.roller_furling->dcd0_max))
             : std::nullopt;
     for (double a : p.awa_rad) {
-      p.cl.push_back(cl.Value(a));
+      p.cl.push_back(cl(a));
       p.cl_slope.push_back(cl.Slope(a));
-      p.cd.push_back(cd.Value(a));
+      p.cd.push_back(cd(a));
       p.cd_slope.push_back(cd.Slope(a));
-      p.dcd0_max.push_back(dcd0 ? dcd0->Value(a) : 0.0);
+      p.dcd0_max.push_back(dcd0 ? (*dcd0)(a) : 0.0);
       p.dcd0_slope.push_back(dcd0 ? dcd0->Slope(a) : 0.0);
     }
     prepared_.push_back(std::move(p));

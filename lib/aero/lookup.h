@@ -1,17 +1,16 @@
 #pragma once
 
 #include <algorithm>
-#include <utility>
 #include <vector>
 
 #include "lib/core/interpolation.h"
 
 namespace orc::aero {
 
-// Linear interpolation held at the ends, as InterpolateLinear does, for the
-// model's inner loop: on tables checked when the model is built, without the
-// per-call checks (whose message InterpolateLinear builds on every call),
-// and with one search shared by the columns of a table.
+// The sails' tables in the model's inner loop: located as InterpolateLinear
+// locates (held at the ends), on tables checked when the model is built,
+// without per-call checks, with one search shared by the columns of a
+// table, and evaluated as the monotone cubic carried by values and slopes.
 
 // Where x falls in a strictly increasing grid: segment i and weight t.
 struct GridPosition {
@@ -60,45 +59,16 @@ class SharedGrid {
   std::vector<size_t> segments_;  // row by row, one per grid
 };
 
-inline double ValueAt(const std::vector<double>& ys, GridPosition p) {
-  return p.t == 0 ? ys[p.i] : ys[p.i] + p.t * (ys[p.i + 1] - ys[p.i]);
-}
-
 // The cubic Hermite value at p on a grid xs with values ys and slopes ms
 // (held at the end values outside, as Locate places them).
 inline double CubicAt(const std::vector<double>& xs, const std::vector<double>& ys,
                       const std::vector<double>& ms, GridPosition p) {
   if (p.t == 0) return ys[p.i];
   if (p.t == 1) return ys[p.i + 1];
-  const double h = xs[p.i + 1] - xs[p.i], t = p.t;
-  const double h00 = (2 * t - 3) * t * t + 1, h10 = ((t - 2) * t + 1) * t;
-  const double h01 = (3 - 2 * t) * t * t, h11 = (t - 1) * t * t;
-  return h00 * ys[p.i] + h10 * h * ms[p.i] + h01 * ys[p.i + 1] + h11 * h * ms[p.i + 1];
+  const HermiteBasis b(p.t);
+  const double h = xs[p.i + 1] - xs[p.i];
+  return b.h00 * ys[p.i] + b.h10 * h * ms[p.i] + b.h01 * ys[p.i + 1] + b.h11 * h * ms[p.i + 1];
 }
-
-// A monotone cubic through a table's points (Fritsch and Carlson), with its
-// value and slope anywhere, held at the end values outside: to carry it to
-// another grid by values and slopes.
-class Smooth {
- public:
-  Smooth(std::vector<double> xs, std::vector<double> ys) : xs_(std::move(xs)), ys_(std::move(ys)) {
-    if (xs_.size() > 1) ms_ = MonotoneCubicSlopes(xs_, ys_);
-  }
-  double Value(double x) const {
-    if (xs_.size() == 1 || x <= xs_.front()) return ys_.front();
-    if (x >= xs_.back()) return ys_.back();
-    const size_t i = FindSegment(xs_, x);
-    return HermiteValue(xs_[i], xs_[i + 1], ys_[i], ys_[i + 1], ms_[i], ms_[i + 1], x);
-  }
-  double Slope(double x) const {
-    if (xs_.size() == 1 || x < xs_.front() || x > xs_.back()) return 0;
-    const size_t i = FindSegment(xs_, x);
-    return HermiteSlope(xs_[i], xs_[i + 1], ys_[i], ys_[i + 1], ms_[i], ms_[i + 1], x);
-  }
-
- private:
-  std::vector<double> xs_, ys_, ms_;
-};
 
 // A table of the aero rules (linear or monotone cubic, as it was built).
 inline double Lookup(const Table1D& table, double x) { return table(x); }

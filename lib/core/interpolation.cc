@@ -39,16 +39,6 @@ double InterpolateLinear(std::span<const double> xs, std::span<const double> ys,
 
 namespace {
 
-// Hermite basis on [0, 1]: value = h00 y0 + h10 h m0 + h01 y1 + h11 h m1.
-struct Hermite {
-  double h00, h10, h01, h11;
-  explicit Hermite(double t)
-      : h00((2 * t - 3) * t * t + 1),
-        h10(((t - 2) * t + 1) * t),
-        h01((3 - 2 * t) * t * t),
-        h11((t - 1) * t * t) {}
-};
-
 // Fritsch-Carlson slopes: zero at a local extremum of the data, the
 // weighted harmonic mean of the neighbouring chords elsewhere, which keeps
 // each segment monotone.
@@ -81,25 +71,6 @@ std::vector<double> MonotoneSlopes(const std::vector<double>& x, const std::vect
 
 }  // namespace
 
-std::vector<double> MonotoneCubicSlopes(const std::vector<double>& xs,
-                                        const std::vector<double>& ys) {
-  CheckTable(xs, ys.size(), "MonotoneCubicSlopes");
-  return MonotoneSlopes(xs, ys);
-}
-
-double HermiteValue(double x0, double x1, double y0, double y1, double m0, double m1, double x) {
-  const double h = x1 - x0;
-  const Hermite b((x - x0) / h);
-  return b.h00 * y0 + b.h10 * h * m0 + b.h01 * y1 + b.h11 * h * m1;
-}
-
-double HermiteSlope(double x0, double x1, double y0, double y1, double m0, double m1, double x) {
-  const double h = x1 - x0, t = (x - x0) / h;
-  // d/dx of the basis: (6t^2 - 6t)/h, 3t^2 - 4t + 1, (6t - 6t^2)/h, 3t^2 - 2t.
-  return (6 * t * t - 6 * t) / h * y0 + (3 * t * t - 4 * t + 1) * m0 +
-         (6 * t - 6 * t * t) / h * y1 + (3 * t * t - 2 * t) * m1;
-}
-
 Table1D::Table1D(std::vector<double> xs, std::vector<double> ys, Extrapolation outside,
                  Interpolation between)
     : xs_(std::move(xs)), ys_(std::move(ys)), outside_(outside) {
@@ -122,8 +93,22 @@ double Table1D::operator()(double x) const {
   const double h = xs_[i + 1] - xs_[i];
   const double t = (x - xs_[i]) / h;
   if (slopes_.empty() || t < 0 || t > 1) return ys_[i] + t * (ys_[i + 1] - ys_[i]);
-  const Hermite b(t);
+  const HermiteBasis b(t);
   return b.h00 * ys_[i] + b.h10 * h * slopes_[i] + b.h01 * ys_[i + 1] + b.h11 * h * slopes_[i + 1];
+}
+
+double Table1D::Slope(double x) const {
+  const size_t n = xs_.size();
+  Check(n > 0, "Table1D: evaluated without points");
+  if (n == 1) return 0;
+  if (outside_ == Extrapolation::kClamp && (x < xs_.front() || x > xs_.back())) return 0;
+  const size_t i = FindSegment(xs_, x);
+  const double h = xs_[i + 1] - xs_[i];
+  const double t = (x - xs_[i]) / h;
+  if (slopes_.empty() || t < 0 || t > 1) return (ys_[i + 1] - ys_[i]) / h;
+  // The derivatives of the basis functions, by t, over h.
+  return (6 * t * t - 6 * t) / h * ys_[i] + (3 * t * t - 4 * t + 1) * slopes_[i] +
+         (6 * t - 6 * t * t) / h * ys_[i + 1] + (3 * t * t - 2 * t) * slopes_[i + 1];
 }
 
 CubicWeights CubicWeightsAt(std::span<const double> xs, double x) {
@@ -143,7 +128,7 @@ CubicWeights CubicWeightsAt(std::span<const double> xs, double x) {
   }
   const size_t i = FindSegment(xs, x);
   const double h = xs[i + 1] - xs[i];
-  const Hermite b((x - xs[i]) / h);
+  const HermiteBasis b((x - xs[i]) / h);
   // Weights over the points i-1 .. i+2 (some absent at the ends).
   std::array<double, 4> on{};  // on[k]: point i - 1 + k
   on[1] += b.h00;

@@ -28,16 +28,16 @@ enum class Interpolation {
   kMonotoneCubic,
 };
 
-// The slopes at the points of the monotone piecewise cubic through them
-// (Fritsch and Carlson, Table1D's kMonotoneCubic): xs strictly increasing;
-// two points give the chord's slope at both.
-std::vector<double> MonotoneCubicSlopes(const std::vector<double>& xs,
-                                        const std::vector<double>& ys);
-
-// The cubic Hermite segment from (x0, y0) to (x1, y1) with slopes m0 and m1:
-// its value and its slope at x.
-double HermiteValue(double x0, double x1, double y0, double y1, double m0, double m1, double x);
-double HermiteSlope(double x0, double x1, double y0, double y1, double m0, double m1, double x);
+// The cubic Hermite basis on [0, 1]: a segment of width h from (y0, slope
+// m0) to (y1, m1) is h00 y0 + h10 h m0 + h01 y1 + h11 h m1 at t.
+struct HermiteBasis {
+  double h00, h10, h01, h11;
+  explicit HermiteBasis(double t)
+      : h00((2 * t - 3) * t * t + 1),
+        h10(((t - 2) * t + 1) * t),
+        h01((3 - 2 * t) * t * t),
+        h11((t - 1) * t * t) {}
+};
 
 // A 1-D table owning its points, for repeated evaluation.
 class Table1D {
@@ -47,6 +47,8 @@ class Table1D {
           Extrapolation outside = Extrapolation::kClamp,
           Interpolation between = Interpolation::kLinear);
   double operator()(double x) const;
+  // The table's slope at x (0 where it is held outside its points).
+  double Slope(double x) const;
   const std::vector<double>& xs() const { return xs_; }
   const std::vector<double>& ys() const { return ys_; }
 

@@ -1,7 +1,7 @@
 // The sails' tables located with one search (lookup.h): SharedGrid gives,
 // for every grid it was built from, the position that grid's own Locate
 // finds, to the bit. And a table carried to a finer grid by the values and
-// slopes of its monotone cubic (Smooth, CubicAt) is the same cubic.
+// slopes of its monotone cubic (Table1D::Slope, CubicAt) is the same cubic.
 #include "lib/aero/lookup.h"
 
 #include <gtest/gtest.h>
@@ -57,27 +57,25 @@ TEST(SharedGrid, GridsOfOnePoint) {
 // A coefficient table (a jib's CL against AWA in degrees, Table 5.5's
 // shape) carried to the union with a second table's points: at every x
 // CubicAt on the union gives Table1D's monotone cubic on the table's own
-// points (1e-12: the same cubic, written on shorter segments), and Smooth's
-// slope is its derivative (central differences, 1e-6).
-TEST(Smooth, CarriedToAFinerGridItIsTheSameCubic) {
+// points (1e-12: the same cubic, written on shorter segments), and its
+// Slope is its derivative (central differences, 1e-6).
+TEST(CubicAt, CarriedToAFinerGridItIsTheSameCubic) {
   const std::vector<double> xs = {7, 15, 20, 27, 50, 60, 100, 150, 180};
   const std::vector<double> ys = {0, 1.0, 1.375, 1.45, 1.45, 1.25, 0.4, 0, -0.1};
   const Table1D table(xs, ys, Extrapolation::kClamp, Interpolation::kMonotoneCubic);
-  const Smooth smooth(xs, ys);
   std::vector<double> grid = xs;
   for (double extra : {12.0, 33.0, 41.0, 75.0, 120.0}) grid.push_back(extra);
   std::sort(grid.begin(), grid.end());
   std::vector<double> values, slopes;
   for (double x : grid) {
-    values.push_back(smooth.Value(x));
-    slopes.push_back(smooth.Slope(x));
+    values.push_back(table(x));
+    slopes.push_back(table.Slope(x));
   }
   for (double x = 0; x <= 185; x += 0.37) {
     EXPECT_NEAR(CubicAt(grid, values, slopes, Locate(grid, x)), table(x), 1e-12) << x;
     if (x > 8 && x < 179) {
       const double h = 1e-5;
-      EXPECT_NEAR(smooth.Slope(x), (smooth.Value(x + h) - smooth.Value(x - h)) / (2 * h), 1e-6)
-          << x;
+      EXPECT_NEAR(table.Slope(x), (table(x + h) - table(x - h)) / (2 * h), 1e-6) << x;
     }
   }
 }
