@@ -32,6 +32,10 @@ struct ControlSpec {
   // forces kink (RED = 1 of 5.1.3: the jib stops shrinking and the
   // mainsail starts): the optimiser solves either side of one separately.
   std::vector<double> breakpoints;
+  // The control moves weight across the boat (the crew), and its lower
+  // bound is the leeward end: a heeled optimum at zero heel with it there
+  // is held upright, and the optimiser solves the upright problem too.
+  bool leeward_at_lower = false;
 };
 
 // The wind the boat sails in: true wind speed at the reference height and

@@ -14,6 +14,8 @@ namespace {
 constexpr double kSpeedScale = 4.0;  // m/s
 constexpr double kHeelScale = 0.3;   // rad
 constexpr double kAngleScale = 0.5;  // rad
+// A heel this small is zero heel (a heeled optimum on its bound ends at 0).
+constexpr double kZeroHeelRad = 1e-6;
 
 // How the moment equation is met (3.1): by a heel of zero or more, or
 // upright, the boat's righting moment to spare taken up by a slack (when
@@ -530,20 +532,37 @@ Optimum OptimizeOnce(const BoatModel& model, const Request& request,
 
 namespace {
 
+// A heeled optimum at zero heel with the crew at its leeward end: the boat
+// would heel to windward (dss10 downwind, its foil's lift righting it), and
+// the heeled problem, whose moments must balance at a heel of zero or more,
+// can give the foil no more lift; the upright problem, with righting moment
+// to spare, can (dss10 at 22 kt, 134 deg: 9.34 m/s at the foil's largest
+// CL, against 8.90 with the CL cut to 0.80 to keep the balance).
+bool HeldUpright(std::span<const ControlSpec> bounds, const Optimum& o) {
+  if (o.upright || !o.ok() || !(o.equilibrium.motion.heel_rad <= kZeroHeelRad)) return false;
+  for (size_t i = 0; i < bounds.size() && i < o.controls.size(); ++i) {
+    const ControlSpec& c = bounds[i];
+    if (c.leeward_at_lower && o.controls[i] <= c.lower + 1e-3 * (c.upper - c.lower)) return true;
+  }
+  return false;
+}
+
 // Optimize in the mode of the neighbour, then the other where that one
 // did not settle it.
 Optimum OptimizeModes(const BoatModel& model, const Request& request,
                       std::span<const ControlSpec> bounds, const Optimum* start,
                       const OptimizerOptions& options, ColdStarts* cold_starts) {
   // A neighbour sailed upright starts upright; an upright answer whose slack
-  // vanished, or a heeled one that met no moment balance at zero heel, is
-  // tried the other way too.
+  // vanished, a heeled one that met no moment balance at zero heel, or one
+  // held there by the crew to leeward (HeldUpright), is tried the other way
+  // too.
   const Mode first = start && start->ok() && start->upright ? Mode::kUpright : Mode::kHeeled;
   bool hint = false;
   Optimum o = OptimizeOnce(model, request, bounds, start, options, first, &hint, cold_starts);
   const bool slack_left = o.upright && o.warm.x.size() > 1 && o.warm.x(1) > 1e-9;
-  if (o.optimal && (first == Mode::kHeeled || slack_left)) return o;
-  if (first == Mode::kHeeled && !hint && o.ok()) return o;
+  const bool held = HeldUpright(bounds, o);
+  if (o.optimal && (first == Mode::kHeeled || slack_left) && !held) return o;
+  if (first == Mode::kHeeled && !hint && o.ok() && !held) return o;
   // A verdict of the cold start's equilibrium (which searches every heel
   // from upright to MaxHeel) holds for the upright problem too.
   const EquilibriumStatus s = o.equilibrium.status;

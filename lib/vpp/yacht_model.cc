@@ -18,7 +18,7 @@ YachtModel::YachtModel(const YachtParts& parts, const orc::v1::VppRules& rules,
   const aero::TrimLimits lim = parts.aero->Limits(parts.flat8);
   controls_ = {{"flat", lim.flat_min, lim.flat_max, lim.flat_max, 1e-6, lim.flat_min, {}},
                {"reef", lim.reef_min, lim.reef_max, lim.reef_max, 1e-6, lim.reef_min, {}},
-               {"crew", std::min(rules.crew_leeward(), 1.0), 1.0, 1.0, 1e-6, 1.0, {}}};
+               {"crew", std::min(rules.crew_leeward(), 1.0), 1.0, 1.0, 1e-6, 1.0, {}, true}};
   // RED = 1 (5.1.3): the jib has reached its minimum and the mainsail starts
   // to shrink with it; the forces kink there.
   if (parts.aero->configuration().depowering == aero::Depowering::kJibRed && lim.reef_min < 1 &&

@@ -160,6 +160,53 @@ TEST(Optimizer, TheCrewSitsToLeewardForTheBestHeelInLightAir) {
   EXPECT_DOUBLE_EQ(o.controls[0], 1.0);
 }
 
+// A foil's lift both cuts the drag and rights the boat (a DSS downwind):
+// drive a q cos^2(phi) - b v^2 (1 - 0.3 foil), heeling moment c q cos^2(phi),
+// righting moment k sin(phi) + crew r cos(phi) + g foil v^2 cos(phi), crew
+// in [-1, 1] with its leeward end at -1. Heeled, more lift brings the heel to
+// zero and then needs the crew to leeward to keep the moments balanced, so
+// the heeled problem ends with the crew at -1 and the lift short of its
+// largest (here 0.728, 5.65 m/s); the boat sails upright with moment to
+// spare at the largest lift, faster: sqrt(a q / (0.7 b)).
+class LiftingFoilBoat : public BoatModel {
+ public:
+  double a = 40, b = 40, c = 100, k = 20000, r = 1000, g = 150;
+  LiftingFoilBoat() {
+    controls_ = {ControlSpec{"crew", -1.0, 1.0, 1.0, 1e-6, 1.0, {}, true},
+                 ControlSpec{"foil", 0.0, 1.0, 0.0, 1e-6, 0.0, {}}};
+  }
+  const std::vector<ControlSpec>& Controls() const override { return controls_; }
+  Residuals Evaluate(const Wind& wind, const Motion& m, std::span<const double> u) const override {
+    const double q = wind.tws_ms * wind.tws_ms, cos2 = std::pow(std::cos(m.heel_rad), 2);
+    const double v2 = m.speed_ms * m.speed_ms;
+    return {a * q * cos2 - b * v2 * (1 - 0.3 * u[1]),
+            c * q * cos2 -
+                (k * std::sin(m.heel_rad) + (u[0] * r + g * u[1] * v2) * std::cos(m.heel_rad))};
+  }
+  double ForceScale(const Wind&) const override { return 1000; }
+  double MomentScale(const Wind&) const override { return k; }
+  double MaxHeel() const override { return 1.2; }
+  double MaxSpeed() const override { return 30; }
+  void Describe(const Wind&, const Motion&, std::span<const double>,
+                orc::v1::PolarPoint*) const override {}
+
+ private:
+  std::vector<ControlSpec> controls_;
+};
+
+TEST(Optimizer, AHeeledOptimumHeldAtZeroHeelByTheCrewToLeewardGoesOnUpright) {
+  LiftingFoilBoat boat;
+  const Wind wind{5.0, 2.3};
+  const Optimum o = MaximizeSpeed(boat, wind);
+  ASSERT_TRUE(o.ok()) << StatusName(o.equilibrium.status);
+  const double q = wind.tws_ms * wind.tws_ms;
+  // The closed form of the upright optimum; 1e-6 m/s is the SQP's
+  // resolution of the speed here.
+  EXPECT_NEAR(o.equilibrium.motion.speed_ms, std::sqrt(boat.a * q / (0.7 * boat.b)), 1e-6);
+  EXPECT_TRUE(o.upright);
+  EXPECT_NEAR(o.controls[1], 1.0, 1e-6);
+}
+
 // The VMG objective with the angle free gives the best v cos(TWA) of a fine
 // scan of the closed form.
 TEST(Optimizer, BeatAndRunVmgWithTheAngleFree) {

@@ -39,12 +39,14 @@ orc::v1::Polar Solve(const std::string& name, std::vector<double> tws_kt) {
 // VMG to 1e-5. Found with the sail tables piecewise linear: dss10 at 24 kt
 // after 10 and 20 kt (not 22) at 10-13 kt at 92-94 deg, its neighbours at
 // 19-20 kt (mended by RetryDips); cr10 at 24 kt 66 deg 6.7e-4 slower, an
-// optimum at a kink of its tables (gone with the monotone cubic). The boats
-// with lifting foils are left out: dss10's run VMG at 22-24 kt (its planing
-// branch) and foil9 at 12-14 kt still depend on the start by up to 8e-3
-// (issue 8).
+// optimum at a kink of its tables (gone with the monotone cubic); dss10's
+// run VMG at 24 kt 3.6e-4 slower (7.6e-3 at 22 kt after 14 kt), where its
+// DSS foil's lift righted the boat downwind and the heeled problem held it
+// at zero heel with the crew to leeward and the lift cut (mended by the
+// optimiser's upright problem there). foil9 is left out: at 12-14 kt it
+// still depends on the start by up to 1e-3 (issue 8).
 TEST(WindList, TheOtherWindSpeedsDoNotMoveAPolar) {
-  for (const char* name : {"cr10", "wb12", "sb8"}) {
+  for (const char* name : {"cr10", "wb12", "sb8", "dss10"}) {
     const orc::v1::Polar all = Solve(name, {});
     const orc::v1::Polar some = Solve(name, {10, 20, 24});
     for (const auto& w : some.winds()) {
