@@ -24,7 +24,11 @@ FoilForces FoilLoads(std::span<const FoilGeometry> foils, double cl, double q_pa
     f.vertical_force_n += fz;
     // 3.5.2: the foils right the boat by their vertical force applied to
     // leeward; their side force is part of FHA, whose moment eq 3.5 takes
-    // at RM4 (counted here as well, it would be counted twice).
+    // at RM4 (counted here as well, it would be counted twice). The arm is
+    // the horizontal distance from the centreplane at the waterline, as
+    // 3.5.3 places the foils "at some transverse distance from the
+    // centerplane"; the heeled centre of gravity's own offset is not in
+    // the text (about 3 % of foil9's foil moment at 20 deg of heel).
     f.roll_moment_nm += py * fz;
     const double aspect =
         2 * std::pow(rules.span_factor() * foil.span_m, 2) / foil.area_m2;    // eq 3.13
