@@ -2,4 +2,4 @@
 # the vpp-solve stage over the solver.
 orc_library(orc_vpp
   SOURCES righting_moment.cc yacht_model.cc runs.cc models.cc vpp_solve.cc report.cc
-  DEPS orc_solver orc_aero orc_hydro orc_core orc_proto)
+  DEPS orc_solver orc_aero orc_hydro orc_lpp orc_core orc_proto)

@@ -58,7 +58,8 @@ VppModels::VppModels(const VppSolveInputs& in, const orc::v1::Rules& rules,
     // Semi-foiling (3.5.2) the hull's RM follows the volume it floats at.
     const bool hull_volumes = hydro_.back()->parameters().buoyancy_fraction.size() > 1;
     righting_.push_back(std::make_unique<RightingMoment>(lpp_, run.curve, in.lpp_path,
-                                                         run.hydro.water_ballast, hull_volumes));
+                                                         run.hydro.water_ballast, hull_volumes,
+                                                         &rules.lpp().stability()));
   }
 
   // Flat_8 (5.1.3): the flat of the jib upwind at 8 kt and 52 degrees, in

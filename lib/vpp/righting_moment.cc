@@ -7,6 +7,7 @@
 #include "lib/core/text.h"
 #include "lib/core/units.h"
 #include "lib/hydro/adapter.h"
+#include "lib/lpp/stability.h"
 
 namespace orc::vpp {
 namespace {
@@ -100,7 +101,8 @@ CubicSpline VolumeDelta(const orc::v1::Lpp& lpp, int row, const std::string& whe
 }  // namespace
 
 RightingMoment::RightingMoment(const orc::v1::Lpp& lpp, Curve curve, const std::string& where,
-                               bool water_ballast, bool hull_volumes)
+                               bool water_ballast, bool hull_volumes,
+                               const orc::v1::StabilityRules* stability)
     : curve_(CurveOf(lpp, curve, where)),
       rmv_coefficient_nm_(water_ballast ? lpp.stability().water_ballast().rmv().coefficient_nm()
                                         : lpp.stability().rmv().coefficient_nm()),
@@ -127,19 +129,24 @@ RightingMoment::RightingMoment(const orc::v1::Lpp& lpp, Curve curve, const std::
   }
   sqrt_lsm1_ft_ = std::sqrt(units::MetresToFeet(lsm1));
   if (!hull_volumes) return;
+  Check(stability != nullptr, "RightingMoment: the hull at its volumes needs the stability rules");
   // Semi-foiling (3.5.2, eq 3.17): the hull at the volumes the hydro model
   // sails on.
   const orc::v1::Hydrostatics& full = lpp.volume_table(0);
   for (const hydro::VolumeRow& v : hydro::VolumeRowsOf(lpp)) {
     const orc::v1::Hydrostatics& at = lpp.volume_table(v.row);
     const double l0 = full.lengths().lsm1_m(), l = at.lengths().lsm1_m();
-    if (!(l0 > 0 && l > 0 && full.displacement_kg() > 0)) {
+    if (!(l0 > 0 && l > 0 && at.displacement_kg() > 0 && at.ams1_m2() > 0)) {
       throw InputError(where + ": volume_table[" + std::to_string(v.row) +
-                       "]: LSM1 or displacement not positive — expected the hull at that volume");
+                       "]: LSM1, displacement or AMS1 not positive — expected the hull at that "
+                       "volume");
     }
-    // Eq 4.32: RMV grows with DSPL LSM1 and falls with sqrt(LSM1) in SLR.
-    const double rmv = at.displacement_kg() * l / (full.displacement_kg() * l0) * std::sqrt(l0 / l);
-    volumes_.push_back({v.fraction, VolumeDelta(lpp, v.row, where), rmv});
+    // Eq 4.32 at the volume: DSPL, LSM1 and the bracket's B / sqrt(AMS1)
+    // there (a hull lifted by its foils is narrower at its waterline for
+    // its section), and SLR on its LSM1.
+    const double rmv =
+        lpp::RmvTerms(at.displacement_kg(), l, at.b_m(), at.ams1_m2(), *stability).coefficient_nm();
+    volumes_.push_back({v.fraction, VolumeDelta(lpp, v.row, where), rmv * std::sqrt(l0 / l)});
   }
 }
 
@@ -168,13 +175,13 @@ double RightingMoment::Hull(double heel_rad, double fraction) const {
 
 double RightingMoment::Rmv(double speed_ms, double heel_rad, double fraction) const {
   const double slr = units::MsToKnots(speed_ms) / sqrt_lsm1_ft_;
-  double factor = 1;
+  double coefficient = rmv_coefficient_nm_;
   const VolumeBlend b = BlendAt(fraction);
   if (b.upper >= 0) {
-    const double lower = b.lower < 0 ? 1.0 : volumes_[size_t(b.lower)].rmv_factor;
-    factor = (1 - b.t) * lower + b.t * volumes_[size_t(b.upper)].rmv_factor;
+    const double lower = b.lower < 0 ? coefficient : volumes_[size_t(b.lower)].rmv_coefficient_nm;
+    coefficient = (1 - b.t) * lower + b.t * volumes_[size_t(b.upper)].rmv_coefficient_nm;
   }
-  return factor * rmv_coefficient_nm_ * slr * units::Degrees(heel_rad);  // eq 4.32
+  return coefficient * slr * units::Degrees(heel_rad);  // eq 4.32
 }
 
 double RightingMoment::Crew(double heel_rad, double position) const {

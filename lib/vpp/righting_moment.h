@@ -6,6 +6,7 @@
 
 #include "lib/core/interpolation.h"
 #include "proto/lpp.pb.h"
+#include "proto/rules_lpp.pb.h"
 
 namespace orc::vpp {
 
@@ -48,8 +49,11 @@ class RightingMoment {
   // hull_volumes: the semi-foiling hull at the volumes of lpp.pb's volume
   // table (hydro::VolumeRowsOf); InputError naming heel_volume_table when
   // it does not hold them.
+  // The stability rules give RMV's coefficient at each volume (eq 4.32);
+  // needed with hull_volumes only.
   RightingMoment(const orc::v1::Lpp& lpp, Curve curve, const std::string& where,
-                 bool water_ballast = false, bool hull_volumes = false);
+                 bool water_ballast = false, bool hull_volumes = false,
+                 const orc::v1::StabilityRules* stability = nullptr);
 
   // RM_phi, N m: the curve (natural cubic spline through its points), at a
   // buoyancy fraction (1: the sailing displacement; the volume rows' range
@@ -71,12 +75,13 @@ class RightingMoment {
 
  private:
   // A volume row: its buoyancy fraction, RM_phi's change from the sailing
-  // volume's at every heel, and RMV's factor (DSPL LSM1 / sqrt(LSM1) against
-  // the sailing volume's).
+  // volume's at every heel, and RMV's coefficient there (eq 4.32 with the
+  // volume's DSPL, LSM1, B and AMS1, times sqrt(LSM1 sailing / LSM1 there)
+  // for SLR, which Rmv takes on the sailing LSM1).
   struct VolumeCurve {
     double fraction = 1;
     CubicSpline delta;
-    double rmv_factor = 1;
+    double rmv_coefficient_nm = 0;
   };
   // The volume rows' weights at a fraction: the two rows around it (index
   // into volumes_, -1 for the sailing volume) and the second's weight.

@@ -215,7 +215,8 @@ TEST(Dss, ItsLiftRightsTheBoatAndIsUsedInABreeze) {
   EXPECT_GT(on.hydro.foil_roll_moment_nm, 0);
   EXPECT_EQ(off.hydro.buoyancy_fraction, 1);
   EXPECT_LT(on.hydro.buoyancy_fraction, 1);
-  const RightingMoment hull(d.lpp, RightingMoment::Curve::kSailing, "lpp.pb", false, true);
+  const RightingMoment hull(d.lpp, RightingMoment::Curve::kSailing, "lpp.pb", false, true,
+                            &SpecialRules().lpp().stability());
   const double hull_loss = hull.Hull(motion.heel_rad) -
                            hull.Hull(motion.heel_rad, on.hydro.buoyancy_fraction) -
                            hull.Rmv(motion.speed_ms, motion.heel_rad) +
@@ -321,8 +322,8 @@ TEST(Foils, FlyingOnlyAboveTheTakeoffSpeedWithTheVerticalEquilibrium) {
 // floats at the volume of eq 3.17: its RM_phi is the sailing curve moved by
 // what lpp's heel table at that volume (heel_volume_table) loses against
 // the sailing volume's, linear between the two volume rows around the
-// buoyancy fraction; RMV (eq 4.32) has the DSPL and LSM1 of the volume,
-// the crew's moment (eq 4.30) is the crew's. Computed here from lpp.pb's
+// buoyancy fraction; RMV (eq 4.32) has the DSPL, LSM1, B and AMS1 of the
+// volume, the crew's moment (eq 4.30) is the crew's. Computed here from lpp.pb's
 // rows at 20 degrees, a heel of both the curve (2 degree steps) and the
 // heel table (5 degree steps).
 TEST(Foils, SemiFoilingHullRightsAtTheVolumeItFloatsAt) {
@@ -356,16 +357,19 @@ TEST(Foils, SemiFoilingHullRightsAtTheVolumeItFloatsAt) {
   }
   ASSERT_GT(curve, 0);
   const double hull = curve + (1 - t) * delta(k) + t * delta(k + 1);
-  auto rmv_factor = [&](int row) {  // DSPL LSM1 / sqrt(LSM1), over the sailing volume's
+  // Eq 4.32 at a row, read as stability.h says: coefficient / divisor
+  // DSPL LSM1 (1 - beam (B / sqrt(AMS1) - offset)) g, in N m per SLR and
+  // degree, SLR on the row's own LSM1.
+  const orc::v1::StabilityRules& sr = SpecialRules().lpp().stability();
+  auto rmv_at = [&](int row) {
     const auto& a = lpp.volume_table(row);
-    const auto& b = lpp.volume_table(0);
-    return a.displacement_kg() * std::sqrt(a.lengths().lsm1_m()) /
-           (b.displacement_kg() * std::sqrt(b.lengths().lsm1_m()));
+    const double bracket = 1 - sr.rmv_beam() * (a.b_m() / std::sqrt(a.ams1_m2()) - sr.rmv_offset());
+    const double slr =
+        units::MsToKnots(speed) / std::sqrt(units::MetresToFeet(a.lengths().lsm1_m()));
+    return sr.rmv_coefficient() / sr.rmv_divisor() * a.displacement_kg() * a.lengths().lsm1_m() *
+           bracket * units::kGravity * slr * 20;
   };
-  const double slr = units::MsToKnots(speed) /
-                     std::sqrt(units::MetresToFeet(lpp.sailing_trim().lengths().lsm1_m()));
-  const double rmv = ((1 - t) * rmv_factor(k) + t * rmv_factor(k + 1)) *
-                     lpp.stability().rmv().coefficient_nm() * slr * 20;
+  const double rmv = (1 - t) * rmv_at(k) + t * rmv_at(k + 1);
   const double crew = lpp.stability().crew().crew_rm_upright_nm() * std::cos(heel);
   // 1e-9: the same sums (the splines pass through their rows).
   EXPECT_NEAR(s.righting_moment_nm - s.hydro.foil_roll_moment_nm, hull - rmv + crew, 1e-9 * curve);
