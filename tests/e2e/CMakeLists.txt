@@ -7,6 +7,9 @@ add_test(NAME e2e.tools
           "${orc_tools}")
 add_test(NAME e2e.vpp_solve
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vpp_solve_test.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+add_test(NAME e2e.start_independence
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/start_independence_test.sh ${CMAKE_BINARY_DIR}/bin
+          ${PROJECT_SOURCE_DIR})
 add_test(NAME e2e.outputs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outputs_test.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 add_test(NAME e2e.partners
