@@ -29,10 +29,16 @@ orc::v1::SailSetKind KindOf(ConfigurationKind k) {
   }
 }
 
-bool Spinnaker(ConfigurationKind k) {
+// The sets 5.2.3's soft heel limit holds for: "under spinnaker" is the
+// sail, so a spinnaker's run with the flying headsail's coefficients (5.2.5,
+// SHW/SFL below 0.85) has it too; a headsail set flying does not. On the
+// feed's boats (docs/fidelity.md) the reaches at 110-120 deg in 20-24 kt,
+// 5-10 % faster than ORC's, came 0.5-3.5 points nearer on both samples.
+bool HeelLimited(ConfigurationKind k) {
   return k == orc::v1::CONFIGURATION_KIND_SYMMETRIC_POLE ||
          k == orc::v1::CONFIGURATION_KIND_ASYMMETRIC_POLE ||
-         k == orc::v1::CONFIGURATION_KIND_ASYMMETRIC_CENTRELINE;
+         k == orc::v1::CONFIGURATION_KIND_ASYMMETRIC_CENTRELINE ||
+         k == orc::v1::CONFIGURATION_KIND_SPINNAKER_AS_FLYING;
 }
 
 }  // namespace
@@ -99,7 +105,7 @@ YachtParts VppModels::PartsOf(size_t c, size_t r, double flat8) const {
   p.rm4_m = lpp_.draft().rm4_m();  // eq 4.29
   const ConfigurationKind kind = rig_.configurations(int(c)).kind();
   p.upwind = kind == orc::v1::CONFIGURATION_KIND_UPWIND;
-  p.heel_limit = Spinnaker(kind);
+  p.heel_limit = HeelLimited(kind);
   p.flat8 = flat8;
   p.foil_cl_max = rules_.hydro().foils().cl_max();
   return p;

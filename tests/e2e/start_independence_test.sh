@@ -6,7 +6,10 @@
 # from 2 to 24, where each even wind speed starts from the odd one below it
 # instead of the even one (the survey's home point and the fine grid's
 # marches then begin elsewhere). Both polars go through da-nmp and certify:
-# the printed certificates must be the same, byte for byte.
+# every published number of the two certificates must agree within one unit
+# of its rounding (cert_within_rounding.py: two values either side of a
+# rounding boundary differ by one unit while their unrounded values hardly
+# differ).
 # start_independence_test.sh BIN_DIR SOURCE_DIR
 set -uo pipefail
 bin=$1
@@ -29,12 +32,10 @@ for dir in "$src"/pipelines/sample-fleet/*/; do
     [ "$run" = every_knot ] && tws=(--tws "$every_knot")
     expect_rc 0 "$bin/vpp-solve" "$d/lpp.pb" "$d/rig.pb" "$b" -o "$d/$run.polar.pb" "${tws[@]}"
     expect_rc 0 "$bin/da-nmp" "$d/$run.polar.pb" "$d/lpp.pb" "$d/rig.pb" "$b" -o "$d/$run.rated.pb"
-    expect_rc 0 "$bin/certify" "$d/$run.rated.pb" "$d/lpp.pb" "$d/rig.pb" "$b" \
-      -o "$d/$run.cert.pb" --text "$d/$run.cert.txt"
+    expect_rc 0 "$bin/certify" "$d/$run.rated.pb" "$d/lpp.pb" "$d/rig.pb" "$b" -o "$d/$run.cert.pb"
   done
-  if ! cmp -s "$d/default.cert.txt" "$d/every_knot.cert.txt"; then
-    diff "$d/default.cert.txt" "$d/every_knot.cert.txt" >&2
+  python3 "$src/tests/e2e/cert_within_rounding.py" "$bin/orcdump" "$d/default.cert.pb" \
+    "$d/every_knot.cert.pb" ||
     fail "$boat: the certificate moves when the polar's searches start elsewhere"
-  fi
 done
-echo "start independence: $(ls -d "$src"/pipelines/sample-fleet/*/ | wc -l) sample boats, the same certificate from both wind lists"
+echo "start independence: $(ls -d "$src"/pipelines/sample-fleet/*/ | wc -l) sample boats, their certificates from both wind lists within the published rounding"

@@ -78,27 +78,37 @@ TEST(YachtModel, ResidualsComposeTheAeroHydroAndRightingMoment) {
 }
 
 // Under spinnaker the soft heel limit of 5.2.3 adds drag beyond its onset,
-// quadratic in the excess.
+// quadratic in the excess: with the spinnaker's coefficients and with the
+// flying headsail's (rc12's A3, SHW/SFL below 0.85, 5.2.5), not with the
+// upwind sails nor a headsail set flying (its Code 0).
 TEST(YachtModel, SpinnakerHeelLimitIsSoftAndQuadratic) {
   const auto& s = SampleBoatStages("rc12");
   const auto& rules = rules::DefaultRules().rules;
   const VppModels models({&s.lpp, &s.rig, &s.boat}, rules, {});
-  size_t spinnaker = 0;
-  for (int c = 0; c < s.rig.configurations_size(); ++c) {
-    if (s.rig.configurations(c).kind() == orc::v1::CONFIGURATION_KIND_ASYMMETRIC_CENTRELINE)
-      spinnaker = size_t(c);
-  }
-  ASSERT_GT(spinnaker, 0u);
-  const YachtModel& m = models.model(spinnaker, 0);
+  auto configuration = [&](orc::v1::ConfigurationKind kind) {
+    for (int c = 0; c < s.rig.configurations_size(); ++c) {
+      if (s.rig.configurations(c).kind() == kind) return size_t(c);
+    }
+    return size_t(0);
+  };
   const solver::Wind wind{KnotsToMs(16), Radians(110)};
   const std::vector<double> u = {1, 1, 1};
   const double onset = rules.vpp().spinnaker_heel_onset_deg();
-  EXPECT_EQ(m.Compute(wind, {5, Radians(onset - 1)}, u).heel_limit_n, 0);
   const double weight = s.lpp.sailing_trim().displacement_kg() * units::kGravity;
-  EXPECT_NEAR(m.Compute(wind, {5, Radians(onset + 2)}, u).heel_limit_n,
-              rules.vpp().spinnaker_heel_drag_per_deg2() * weight * 4, 1e-6);
-  EXPECT_EQ(models.model(0, 0).Compute(wind, {5, Radians(onset + 2)}, u).heel_limit_n,
-            0);  // upwind sails
+  for (auto kind : {orc::v1::CONFIGURATION_KIND_ASYMMETRIC_CENTRELINE,
+                    orc::v1::CONFIGURATION_KIND_SPINNAKER_AS_FLYING}) {
+    const size_t c = configuration(kind);
+    ASSERT_GT(c, 0u) << kind;
+    const YachtModel& m = models.model(c, 0);
+    EXPECT_EQ(m.Compute(wind, {5, Radians(onset - 1)}, u).heel_limit_n, 0);
+    EXPECT_NEAR(m.Compute(wind, {5, Radians(onset + 2)}, u).heel_limit_n,
+                rules.vpp().spinnaker_heel_drag_per_deg2() * weight * 4, 1e-6);
+  }
+  const size_t code0 = configuration(orc::v1::CONFIGURATION_KIND_FLYING_HEADSAIL);
+  ASSERT_GT(code0, 0u);
+  for (size_t c : {size_t(0), code0}) {  // the upwind sails, the Code 0
+    EXPECT_EQ(models.model(c, 0).Compute(wind, {5, Radians(onset + 2)}, u).heel_limit_n, 0);
+  }
 }
 
 // 3.4: one run for a conventional boat; the canting keel with daggerboards
