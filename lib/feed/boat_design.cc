@@ -281,6 +281,16 @@ BoatDesign DesignFromCertificate(const orc::v1::Certificate& c) {
   bi->set_certificate_type(id.cert_type() == "CLUB" ? orc::v1::CERTIFICATE_TYPE_CLUB
                                                     : orc::v1::CERTIFICATE_TYPE_INTERNATIONAL);
   bi->set_division(division);
+  // 3.6: the Dynamic Allowance a certificate shows is the one applied to
+  // its GPH, and a Cruiser/Racer has it when it complies with IMS Appendix
+  // 1 (other boats only past 30 years). The feed has no field for the
+  // compliance; a Cruiser/Racer whose certificate shows a DA is taken to
+  // comply (which also adds C/R_ADJ to its pitch gyradius, 6.8). On the 146
+  // boats of sample C (docs/fidelity.md) da-nmp then gives every one of the
+  // 119 with a published DA one, within 0.06 points at the median.
+  if (division == orc::v1::DIVISION_CRUISER_RACER && data.dynamic_allowance_percent() > 0) {
+    bi->set_cruiser_racer_appendix1(true);
+  }
   bi->mutable_age_date()->set_year(age);
   bi->mutable_series_date()->set_year(age);
   bi->set_offset_file("boat.off");

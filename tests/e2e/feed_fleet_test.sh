@@ -41,9 +41,13 @@ expect_in "$work/out/report.html" "<svg"
 expect_in "$work/out/report.csv" "04140004WH2,"
 expect_rc 0 make -f "$src/Makefile.fleet" FLEET="$work/fleet" OUT="$work/out" BUILD="$build" report
 
-# A second run with one boat twenty years older (more dynamic allowance): the diff names it.
+# A second run with one boat no longer complying with IMS Appendix 1 (its
+# certificate shows a dynamic allowance, which orcfeed reads as compliance;
+# at 14 years it then has none, 3.6): the diff names it.
 cp -r "$work/fleet" "$work/fleet2"
-sed -i 's/year: 2012/year: 1980/' "$work/fleet2/04140004VE8/boat.txtpb"
+grep -q "cruiser_racer_appendix1: true" "$work/fleet2/04140004VE8/boat.txtpb" ||
+  fail "orcfeed did not take 04140004VE8 (a Cruiser/Racer with a published DA) to comply with Appendix 1"
+sed -i '/cruiser_racer_appendix1: true/d' "$work/fleet2/04140004VE8/boat.txtpb"
 make -f "$src/Makefile.fleet" FLEET="$work/fleet2" OUT="$work/out2" BUILD="$build" -j2 >/dev/null 2>&1 ||
   fail "the second run failed"
 expect_rc 0 "$bin/fleet-diff" "$work/out" "$work/out2" -o "$work/diff.html" --csv

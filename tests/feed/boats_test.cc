@@ -151,6 +151,24 @@ TEST(Boats, FolderHoldsTheBoatFilesAndThePublishedCertificate) {
   EXPECT_EQ(entries, 4);
 }
 
+// 3.6: a Cruiser/Racer whose certificate shows a Dynamic Allowance
+// complies with IMS Appendix 1 (the DA shown is the one applied, and only
+// compliance gives one to a boat under 30 years); no DA, or another
+// division, says nothing, and the flag is left unset.
+TEST(Boats, ACruiserRacerWithADynamicAllowanceCompliesWithAppendix1) {
+  const Made& m = FixtureBoats();
+  orc::v1::Certificate c =
+      io::ReadStage<orc::v1::Certificate>(m.fleet + "/04140004VE8/published.pb");
+  c.mutable_identity()->set_division("C");
+  c.mutable_data()->set_dynamic_allowance_percent(0.4);
+  EXPECT_TRUE(DesignFromCertificate(c).boat.identity().cruiser_racer_appendix1());
+  c.mutable_data()->set_dynamic_allowance_percent(0);
+  EXPECT_FALSE(DesignFromCertificate(c).boat.identity().cruiser_racer_appendix1());
+  c.mutable_data()->set_dynamic_allowance_percent(0.4);
+  c.mutable_identity()->set_division("R");
+  EXPECT_FALSE(DesignFromCertificate(c).boat.identity().cruiser_racer_appendix1());
+}
+
 TEST(Boats, WritingTheSameFleetAgainChangesNoFile) {
   const Made& m = FixtureBoats();
   std::map<std::string, fs::file_time_type> before;
