@@ -108,9 +108,8 @@ class AeroModel {
 
  private:
   // A sail's coefficient tables on one grid of angles (the union of its own
-  // and its roller-furling table), so that one search serves all three.
-  // A sail's tables on the union of its angles: values and the monotone
-  // cubic's slopes there.
+  // and its roller-furling table), so that one search serves all three:
+  // values and the monotone cubic's slopes there.
   struct PreparedSail {
     std::vector<double> awa_rad, cl, cd, dcd0_max, cl_slope, cd_slope, dcd0_slope;
   };

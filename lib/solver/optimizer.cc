@@ -276,13 +276,16 @@ bool NearBreakpoint(const ControlSpec& c, double bp, double x, double window) {
   return Interior(c, bp) && std::fabs(x - bp) <= window * (c.upper - c.lower);
 }
 
+// A control within this fraction of its range of a value sits on it.
+constexpr double kOnValueWindow = 1e-3;
+
 // The control of `o` that sits on a breakpoint of `bounds` (within a
 // thousandth of its range), or -1; its breakpoint in *at.
 long AtBreakpoint(const Optimum& o, std::span<const ControlSpec> bounds, double* at) {
   for (size_t i = 0; i < bounds.size() && i < o.controls.size(); ++i) {
     const ControlSpec& c = bounds[i];
     for (double bp : c.breakpoints) {
-      if (NearBreakpoint(c, bp, o.controls[i], 1e-3)) {
+      if (NearBreakpoint(c, bp, o.controls[i], kOnValueWindow)) {
         *at = bp;
         return long(i);
       }
@@ -542,7 +545,8 @@ bool HeldUpright(std::span<const ControlSpec> bounds, const Optimum& o) {
   if (o.upright || !o.ok() || !(o.equilibrium.motion.heel_rad <= kZeroHeelRad)) return false;
   for (size_t i = 0; i < bounds.size() && i < o.controls.size(); ++i) {
     const ControlSpec& c = bounds[i];
-    if (c.leeward_at_lower && o.controls[i] <= c.lower + 1e-3 * (c.upper - c.lower)) return true;
+    if (c.leeward_at_lower && o.controls[i] <= c.lower + kOnValueWindow * (c.upper - c.lower))
+      return true;
   }
   return false;
 }

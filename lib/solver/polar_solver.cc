@@ -27,7 +27,7 @@ using orc::units::Radians;
 constexpr double kDipTolerance = 1e-3;
 // A bend of the heel along the angles (its second difference) larger than
 // this may be a switch between two branches of optima (RetryDips).
-constexpr double kBranchHeelRad = 0.0261799;  // 1.5 degrees
+constexpr double kBranchHeelRad = Radians(1.5);
 constexpr int kDipPasses = 4;
 
 long Key(double twa) { return std::lround(Degrees(twa) * 1000); }
@@ -448,15 +448,13 @@ class WindSolver {
       const bool dip = v < (1 - kDipTolerance) * std::min(lo, hi);
       // The heel's second difference: smooth along one branch (it rises
       // steeply towards the beat, but steadily), large where it switches.
-      const double bend = sailed(i - 1)->equilibrium.motion.heel_rad -
-                          2 * here->equilibrium.motion.heel_rad +
-                          sailed(i + 1)->equilibrium.motion.heel_rad;
-      if (!dip && !(std::fabs(bend) > kBranchHeelRad)) return false;
+      const double h_lo = sailed(i - 1)->equilibrium.motion.heel_rad;
+      const double h = here->equilibrium.motion.heel_rad;
+      const double h_hi = sailed(i + 1)->equilibrium.motion.heel_rad;
+      if (!dip && !(std::fabs(h_lo - 2 * h + h_hi) > kBranchHeelRad)) return false;
       // From both neighbours for a dip; for a bend from the one across the
       // larger step of heel, the other branch.
-      const double h = here->equilibrium.motion.heel_rad;
-      const bool below_larger = std::fabs(sailed(i - 1)->equilibrium.motion.heel_rad - h) >
-                                std::fabs(sailed(i + 1)->equilibrium.motion.heel_rad - h);
+      const bool below_larger = std::fabs(h_lo - h) > std::fabs(h_hi - h);
       Optimum best = *here;
       bool better = false;
       for (size_t n : {i - 1, i + 1}) {

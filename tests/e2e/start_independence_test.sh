@@ -22,11 +22,8 @@ every_knot=$(seq -s, 2 1 24)
 for dir in "$src"/pipelines/sample-fleet/*/; do
   boat=$(basename "$dir")
   d=$work/$boat
-  mkdir -p "$d"
   b=$dir/boat.txtpb
-  expect_rc 0 "$bin/off2hull" "$dir/boat.off" -o "$d/hull.pb"
-  expect_rc 0 "$bin/lpp" "$d/hull.pb" "$b" -o "$d/lpp.pb"
-  expect_rc 0 "$bin/riganal" "$b" "$d/lpp.pb" -o "$d/rig.pb"
+  stages "$boat" "$d"
   for run in default every_knot; do
     tws=()
     [ "$run" = every_knot ] && tws=(--tws "$every_knot")

@@ -10,13 +10,6 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 source "$src/tests/e2e/lib.sh"
 
-stages() {  # stages BOAT DIR: off2hull, lpp and riganal of a sample boat into DIR
-  local f=$src/pipelines/sample-fleet/$1
-  mkdir -p "$2"
-  expect_rc 0 "$bin/off2hull" "$f/boat.off" -o "$2/hull.pb"
-  expect_rc 0 "$bin/lpp" "$2/hull.pb" "$f/boat.txtpb" -o "$2/lpp.pb"
-  expect_rc 0 "$bin/riganal" "$f/boat.txtpb" "$2/lpp.pb" -o "$2/rig.pb"
-}
 nothing_written() {  # nothing_written FILE...
   for f in "$@"; do [ ! -e "$f" ] || fail "$f was written by a failed run"; done
   [ -z "$(ls -A "$work" | grep '\.tmp\.')" ] || fail "a temporary file was left behind"
