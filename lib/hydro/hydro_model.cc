@@ -327,6 +327,42 @@ double HydroModel::AppendageViscous(const StripBuffer& strips, double q_pa, doub
   return drag;
 }
 
+InducedInputs HydroModel::RootInputs(const HullCondition& c, double speed_ms, double tws_kt) const {
+  InducedInputs in;
+  in.fn = speed_ms / std::sqrt(units::kGravity * c.lsm1_m);
+  in.lvr = c.lsm1_m / std::cbrt(c.canoe_volume_m3);
+  in.tws_kt = tws_kt;
+  in.lsm1_m = c.lsm1_m;
+  in.keel_root_depth_m = c.keel_root_depth_m;
+  return in;
+}
+
+std::vector<double> HydroModel::RootKinkHeels(double speed_ms, double tws_ms, double fraction,
+                                              double lo, double hi) const {
+  const double v = std::max(speed_ms, kMinSpeed);
+  const double tws_kt = units::MsToKnots(tws_ms);
+  auto distances = [&](double heel) {
+    return induced_.RootDistances(RootInputs(Scalars(BlendAt(heel, fraction, false)), v, tws_kt));
+  };
+  std::vector<double> out;
+  if (!(hi > lo)) return out;
+  const std::vector<double> at_lo = distances(lo), at_hi = distances(hi);
+  for (size_t k = 0; k < at_lo.size() && k < at_hi.size(); ++k) {
+    if ((at_lo[k] > 0) == (at_hi[k] > 0)) continue;
+    // Bisection: the root depth falls with heel as the keel swings up,
+    // once across the window the optimiser asks about (a few degrees).
+    double a = lo, b = hi;
+    const bool positive_at_lo = at_lo[k] > 0;
+    for (int i = 0; i < 40 && b - a > 1e-9; ++i) {
+      const double m = 0.5 * (a + b);
+      ((distances(m)[k] > 0) == positive_at_lo ? a : b) = m;
+    }
+    out.push_back(0.5 * (a + b));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 HydroForces HydroModel::Evaluate(const HydroState& state) const {
   HydroForces f;
   const double v = std::max(state.speed_ms, kMinSpeed);
@@ -388,22 +424,17 @@ HydroForces HydroModel::Evaluate(const HydroState& state) const {
   if (hull_in_water) f.viscous_canoe_n = rf_hull;
 
   // Induced drag and the side-force shares (6.5).
-  InducedInputs in;
+  InducedInputs in = RootInputs(c, v, tws_kt);
   in.q_pa = q;
   in.side_force_n = side_force;
   in.heel_rad = state.heel_rad;
-  in.fn = v / std::sqrt(units::kGravity * c.lsm1_m);
-  in.lvr = c.lsm1_m / std::cbrt(c.canoe_volume_m3);
-  in.tws_kt = tws_kt;
   in.drive_side_ratio = state.side_force_n > 0 ? state.drive_force_n / state.side_force_n : 1e9;
-  in.lsm1_m = c.lsm1_m;
   in.btr = c.btr;
   in.canoe_volume_m3 = c.canoe_volume_m3;
   in.canoe_lateral_area_m2 = hull_in_water ? c.canoe_lateral_area_m2 : 0;
   in.canoe_effective_draft_m = c.canoe_effective_draft_m;
   in.hull_yaw_asymmetry_rad = c.hull_yaw_asymmetry_rad;
   in.effective_draft_m = c.effective_draft_m;
-  in.keel_root_depth_m = c.keel_root_depth_m;
   in.canard_root_depth_m = c.canard_root_depth_m;
   in.max_draft_m = c.max_draft_m;
   in.foils = !p_.foils.empty();

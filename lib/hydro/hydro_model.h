@@ -94,6 +94,13 @@ class HydroModel {
   // speed and heel (the full-foiling CL; infinite without foils).
   double FlyingCl(double speed_ms, double heel_rad) const;
   const HydroParameters& parameters() const { return p_; }
+  // The heels in [lo, hi] at which, at this speed and wind and the hull at
+  // this buoyancy fraction (not flying), the keel root meets the trough or
+  // the crest of eq 6.46's wave: tratio reaches its bound of 0 (eqs
+  // 6.41-6.42) and the induced drag kinks, its growth with heel slowing
+  // past it, so that an optimum may lie on either side.
+  std::vector<double> RootKinkHeels(double speed_ms, double tws_ms, double fraction, double lo,
+                                    double hi) const;
 
   // Speeds are taken at least this large (1 cm/s).
   static constexpr double kMinSpeed = 0.01;
@@ -117,6 +124,9 @@ class HydroModel {
   Blend BlendAt(double heel_rad, double fraction, bool flying) const;
   const HullCondition& Node(size_t i) const;  // conditions, then flying
   HullCondition Scalars(const Blend& b) const;
+  // The inputs of the induced-drag model that depend on the hull condition
+  // and the speed alone (KeelRootFactor's).
+  InducedInputs RootInputs(const HullCondition& c, double speed_ms, double tws_kt) const;
   void Strips(const Blend& b, StripBuffer& out) const;
   Residuary ResiduaryAt(const Blend& b, const HullCondition& c, const StripBuffer& strips,
                         double speed_ms, bool upwind) const;

@@ -96,6 +96,15 @@ class BoatModel {
   // this run, which is no failure (another run sails them).
   virtual bool InRegime(const Wind&, const Motion&, std::span<const double>) const { return true; }
 
+  // The heels in [lo, hi] at which the model's forces kink at this speed
+  // and these controls (a drag whose growth with heel changes abruptly, as
+  // the keel root meets the wave's trough in eqs 6.41-6.44): an optimum may
+  // lie on either side of one, and the optimiser solves the other side too.
+  virtual std::vector<double> HeelKinks(const Wind&, const Motion&, std::span<const double>,
+                                        double /*lo*/, double /*hi*/) const {
+    return {};
+  }
+
   // Why an equilibrium the solver found is no sailing state (a stalled
   // keel, say), or "" when it is one.
   virtual std::string Unsailable(const Wind&, const Motion&, std::span<const double>) const {

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <numbers>
 #include <optional>
 
 namespace orc::solver {
@@ -49,11 +50,13 @@ Layout MakeLayout(const BoatModel& model, const Request& request,
   l.lower(0) = options.equilibrium.min_speed_ms;
   l.upper(0) = model.MaxSpeed();
   l.scale(1) = kHeelScale;
-  l.lower(1) = 0.0;
   // The upright slack may have to take up many moment scales: a keel canted
   // to windward in a zephyr rights the boat with a moment far above the
   // sails' heeling moment (ForceScale follows the wind).
-  l.upper(1) = mode == Mode::kHeeled ? model.MaxHeel() : 1e4 * kUprightHeelScale;
+  l.lower(1) = mode == Mode::kHeeled ? std::max(request.heel_min_rad, 0.0) : 0.0;
+  l.upper(1) = mode == Mode::kHeeled ? std::min(request.heel_max_rad, model.MaxHeel())
+                                     : 1e4 * kUprightHeelScale;
+  l.upper(1) = std::max(l.upper(1), l.lower(1));
   for (size_t i = 0; i < l.controls; ++i) {
     const long k = 2 + long(i);
     l.lower(k) = bounds[i].lower;
@@ -640,6 +643,45 @@ Optimum OtherSides(const BoatModel& model, const Request& request,
   return o;
 }
 
+// How far from an optimum's heel a kink of the forces in heel is looked
+// for (BoatModel::HeelKinks). rc12's Code 0 at 16 kt and 90-96 degrees has
+// an optimum on each side of the heel where its keel root meets the wave's
+// trough (about 24 degrees), 0.5 to 1.5 degrees from it, the faster one
+// changing sides at 93 degrees. Over the sample fleet's polars, every
+// optimum beaten by the one across a kink lay within 1.5 degrees of the
+// kink (of 1,347 solves across a kink within 3 degrees, 152 won).
+constexpr double kHeelKinkWindowRad = 2 * std::numbers::pi / 180;
+
+// The optimum across each kink of the forces in heel near o's heel, from o
+// with the heel moved onto the kink, and the better of the two: a kink
+// where the drag's growth with heel slows holds an optimum on either side,
+// and a march along the angles stays on whichever it started on.
+Optimum OtherHeelSides(const BoatModel& model, const Request& request,
+                       std::span<const ControlSpec> bounds, Optimum o,
+                       const OptimizerOptions& options, ColdStarts* cold_starts) {
+  if (!o.ok() || o.upright) return o;
+  const double heel = o.equilibrium.motion.heel_rad;
+  const Wind wind{request.wind.tws_ms, o.twa_rad};
+  const std::vector<double> kinks = model.HeelKinks(
+      wind, o.equilibrium.motion, o.controls, heel - kHeelKinkWindowRad, heel + kHeelKinkWindowRad);
+  for (double kink : kinks) {
+    Request side = request;
+    (kink > heel ? side.heel_min_rad : side.heel_max_rad) = kink;
+    Optimum from = o;
+    from.side.clear();
+    from.equilibrium.motion.heel_rad = kink;  // the scales stay: the Hessian holds
+    bool hint = false;
+    const Optimum p =
+        OptimizeOnce(model, side, bounds, &from, options, Mode::kHeeled, &hint, cold_starts, false);
+    const int evaluations = o.evaluations + p.evaluations;
+    const int runs = o.sqp_runs + p.sqp_runs;
+    o = Better(request, o, p);
+    o.evaluations = evaluations;
+    o.sqp_runs = runs;
+  }
+  return o;
+}
+
 }  // namespace
 
 Optimum Optimize(const BoatModel& model, const Request& request,
@@ -651,7 +693,7 @@ Optimum Optimize(const BoatModel& model, const Request& request,
     o.other_side_deficit = 0;
     o = OtherSides(model, request, bounds, start, std::move(o), options, &cold_starts);
   }
-  return o;
+  return OtherHeelSides(model, request, bounds, std::move(o), options, &cold_starts);
 }
 
 Optimum MaximizeSpeed(const BoatModel& model, const Wind& wind, std::span<const ControlSpec> bounds,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -34,6 +35,10 @@ struct Request {
   Wind wind;  // for the VMG objectives, the angle the search starts at
   Objective objective = Objective::kSpeed;
   double twa_min_rad = 0, twa_max_rad = 0;  // VMG objectives only
+  // The heels the heeled problem may take, within [0, BoatModel::MaxHeel]:
+  // one side of a kink of the forces in heel (BoatModel::HeelKinks).
+  double heel_min_rad = 0;
+  double heel_max_rad = std::numeric_limits<double>::infinity();
 };
 
 // The best equilibrium at one wind (3.1: the optimiser adjusts flat, RED,

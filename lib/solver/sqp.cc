@@ -29,6 +29,22 @@ void DampedBfgs(const Eigen::VectorXd& s, const Eigen::VectorXd& y, Eigen::Matri
   *B += r * r.transpose() / sr - Bs * Bs.transpose() / sBs;
 }
 
+// The Lagrangian's gradient at the QP's solution d, on the variables that
+// do not end on a bound: the QP's optimality (B d + g = J' y + z, z zero off
+// the bounds) makes it -(B d) there.
+double FreeStationarity(const Eigen::MatrixXd& B, const Eigen::VectorXd& d,
+                        const Eigen::VectorXd& x, const Eigen::VectorXd& lo,
+                        const Eigen::VectorXd& hi) {
+  const Eigen::VectorXd bd = B * d;
+  double worst = 0;
+  for (long i = 0; i < d.size(); ++i) {
+    const double to = x(i) + d(i);
+    const double margin = 1e-12 * (1 + std::fabs(to));
+    if (to > lo(i) + margin && to < hi(i) - margin) worst = std::max(worst, std::fabs(bd(i)));
+  }
+  return worst;
+}
+
 Eigen::VectorXd Clamp(const Eigen::VectorXd& x, const Eigen::VectorXd& lo,
                       const Eigen::VectorXd& hi) {
   return x.cwiseMax(lo).cwiseMin(hi);
@@ -46,6 +62,8 @@ bool SqpOptions::IsValid(std::string* why) const {
     problem = "step_tolerance must be > 0";
   else if (!(objective_tolerance > 0))
     problem = "objective_tolerance must be > 0";
+  else if (!(stationarity_tolerance > 0))
+    problem = "stationarity_tolerance must be > 0";
   else if (!(difference_step > 0 && difference_step < 1e-2))
     problem = "difference_step must be in (0, 0.01)";
   else if (!(armijo > 0 && armijo < 0.5))
@@ -149,7 +167,9 @@ SqpResult SolveSqp(const SqpProblem& problem, const SqpStart& start, const SqpOp
     }
     if (!restoration && violation <= options.constraint_tolerance &&
         (step_size <= options.step_tolerance ||
-         std::fabs(cur.g.dot(d)) <= options.objective_tolerance)) {
+         std::fabs(cur.g.dot(d)) <= options.objective_tolerance) &&
+        FreeStationarity(B, d, cur.x, problem.lower, problem.upper) <=
+            options.stationarity_tolerance) {
       lambda = step.y;
       out.status = SqpStatus::kConverged;
       break;

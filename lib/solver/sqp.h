@@ -34,6 +34,11 @@ struct SqpOptions {
   // (a control that hardly matters wanders far for nothing).
   double step_tolerance = 1e-7;
   double objective_tolerance = 1e-9;
+  // And, either way, the Lagrangian's gradient on the variables the bounds
+  // leave free is this small: a step made small by a quasi-Newton Hessian
+  // far stiffer than the problem (a neighbour's, on a flat ridge of the
+  // objective) is no solution.
+  double stationarity_tolerance = 1e-6;
   double difference_step = 1e-7;  // forward-difference step in x
   // Merit-function line search (L1 penalty): sufficient decrease and the
   // number of halvings tried.

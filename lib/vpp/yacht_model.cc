@@ -144,6 +144,20 @@ bool YachtModel::InRegime(const solver::Wind& wind, const solver::Motion& motion
   return Compute(wind, motion, controls).hydro.flying;
 }
 
+std::vector<double> YachtModel::HeelKinks(const solver::Wind& wind, const solver::Motion& motion,
+                                          std::span<const double> controls, double lo,
+                                          double hi) const {
+  double fraction = 1;
+  if (!parts_.hydro->parameters().foils.empty()) {
+    const State s = Compute(wind, motion, controls);
+    if (s.hydro.flying) return {};
+    fraction = s.hydro.buoyancy_fraction;
+  }
+  return parts_.hydro->RootKinkHeels(motion.speed_ms, wind.tws_ms, fraction,
+                                     std::clamp(lo, 0.0, max_heel_rad_),
+                                     std::clamp(hi, 0.0, max_heel_rad_));
+}
+
 std::string YachtModel::Unsailable(const solver::Wind& wind, const solver::Motion& motion,
                                    std::span<const double> controls) const {
   const State s = Compute(wind, motion, controls);

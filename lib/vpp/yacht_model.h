@@ -67,6 +67,11 @@ class YachtModel : public solver::BoatModel {
                          solver::Residuals* d) const override;
   std::string Unsailable(const solver::Wind& wind, const solver::Motion& motion,
                          std::span<const double> controls) const override;
+  // The keel root at the wave's trough or crest (HydroModel::RootKinkHeels),
+  // the hull at the volume it floats at; none flying.
+  std::vector<double> HeelKinks(const solver::Wind& wind, const solver::Motion& motion,
+                                std::span<const double> controls, double lo,
+                                double hi) const override;
   // The full-foiling run (3.5.3) is in its regime only flying: where the
   // foils cannot carry the weight the boat is semi-foiling, another run.
   bool InRegime(const solver::Wind& wind, const solver::Motion& motion,

@@ -366,6 +366,44 @@ TEST(Optimizer, EverySideTakesTheBetterOfTwoLocalOptima) {
   }
 }
 
+// A kink of the drag in heel where its growth drops (the keel root meeting
+// the wave's trough, eqs 6.41-6.44) holds an optimum on either side: here
+// at 0.388 rad, flat 0.53, and at 0.417 rad, flat 0.57, 0.8 % faster (the
+// toy's closed form, checked on a grid of flat by hand). From the slower
+// one, a neighbour's continuation stays there unless the model reports the
+// kink: the optimiser then solves the other side too, and finds the faster
+// to 1e-6 relative (its tolerance on speed).
+TEST(Optimizer, AnOptimumAcrossAKinkOfTheDragInHeelIsFound) {
+  ToyBoat boat;
+  boat.heel_kink_at = 0.40;
+  boat.heel_kink_drop = 6;
+  boat.heel_curvature = 200;
+  boat.heel_centre = 0.40 - 0.0215;
+  const Wind wind{5, 1.2};
+  std::vector<ControlSpec> below = boat.Controls(), above = boat.Controls();
+  below[0].upper = 0.54;
+  below[0].start = 0.5;
+  above[0].lower = 0.56;
+  const Optimum low = MaximizeSpeed(boat, wind, below), high = MaximizeSpeed(boat, wind, above);
+  ASSERT_TRUE(low.optimal && high.optimal);
+  ASSERT_LT(low.equilibrium.motion.heel_rad, boat.heel_kink_at);
+  ASSERT_LT(low.controls[0], 0.535) << "a local optimum inside the side below the kink";
+  ASSERT_GT(high.controls[0], 0.565) << "a local optimum inside the side above the kink";
+  const double best = high.equilibrium.motion.speed_ms;
+  ASSERT_GT(best - low.equilibrium.motion.speed_ms, 5e-3 * best);
+  EXPECT_NEAR(best, boat.ExactSpeed(wind.tws_ms, wind.twa_rad, high.controls[0], 1), 1e-6 * best);
+
+  boat.hide_heel_kink = true;
+  const Optimum stays = MaximizeSpeed(boat, wind, &low);
+  ASSERT_TRUE(stays.ok());
+  EXPECT_LT(stays.equilibrium.motion.speed_ms, (1 - 1e-3) * best) << "the test can fail";
+  boat.hide_heel_kink = false;
+  const Optimum o = MaximizeSpeed(boat, wind, &low);
+  ASSERT_TRUE(o.optimal);
+  EXPECT_NEAR(o.equilibrium.motion.speed_ms, best, 1e-6 * best);
+  EXPECT_GT(o.equilibrium.motion.heel_rad, boat.heel_kink_at);
+}
+
 // HeelingBoat running, its drive with a corner at an angle (as the sail
 // coefficients' tables interpolated linearly in the apparent wind angle
 // have at their rows): the run VMG optimum lies on the corner, where the

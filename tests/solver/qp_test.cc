@@ -149,6 +149,41 @@ TEST(Sqp, ConvergesOnACurvedConstraint) {
   EXPECT_LT(r.iterations, 40);
 }
 
+// A flat ridge and a warm start's Hessian far too stiff along it (as a
+// neighbour's can be where two controls nearly trade one for the other:
+// foil9's crew and foil lift at zero heel): maximise x on x = 1 - 0.001 (y
+// - 0.5)^2, from y = 0.4 with the curvature 1e4 in y where the problem's is
+// 0.002. The first step is 2e-8, below the step tolerance, though the
+// Lagrangian's gradient there is 2e-4: the SQP goes on (the damped BFGS
+// softens the Hessian along each step) to the top in 12 iterations, x
+// within 1e-9 of 1. With the stationarity test off it stops where it
+// starts, 1e-5 short.
+TEST(Sqp, ASmallStepIsNoSolutionWhileTheGradientIsNot) {
+  SqpProblem p;
+  p.lower = Eigen::Vector2d(0, 0);
+  p.upper = Eigen::Vector2d(2, 1);
+  p.constraints = 1;
+  p.objective = [](const Eigen::VectorXd& x, Eigen::VectorXd* g) {
+    *g = Eigen::Vector2d(-1, 0);
+    return -x(0);
+  };
+  p.evaluate = [](const Eigen::VectorXd& x, Eigen::VectorXd* c) {
+    (*c)(0) = x(0) - (1 - 0.001 * std::pow(x(1) - 0.5, 2));
+    return true;
+  };
+  Eigen::Matrix2d stiff;
+  stiff << 1, 0, 0, 1e4;
+  const SqpStart start{Eigen::Vector2d(1 - 1e-5, 0.4), stiff, Eigen::VectorXd::Constant(1, -1)};
+  const SqpResult r = SolveSqp(p, start, {});
+  ASSERT_EQ(r.status, SqpStatus::kConverged) << SqpStatusName(r.status);
+  EXPECT_NEAR(r.x(0), 1, 1e-9);
+  EXPECT_LT(r.iterations, 20);  // 12
+  SqpOptions off;
+  off.stationarity_tolerance = 1e9;
+  const SqpResult early = SolveSqp(p, start, off);
+  EXPECT_LT(early.x(0), 1 - 5e-6) << "the test can fail";
+}
+
 // A sail that cannot drive: the constraint x^2 + y^2 + 1 = 0 has no root,
 // and its least violation within the bounds is at the origin. The SQP says
 // infeasible and stops there, in a few iterations rather than its limit.

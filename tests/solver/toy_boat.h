@@ -41,6 +41,24 @@ class ToyBoat : public BoatModel {
     return flat < kink_at ? 1 - kink_slope * (kink_at - flat) : 1.0;
   }
 
+  // A kink of the drag in heel (as where the keel root meets the wave's
+  // trough, eqs 6.41-6.44): the drag times exp(heel_curvature / 2 (phi -
+  // heel_centre)^2 - heel_kink_drop max(phi - heel_kink_at, 0)), its growth
+  // with heel dropping past heel_kink_at. Off while heel_kink_drop is 0;
+  // HeelKinks reports it unless hide_heel_kink.
+  double heel_curvature = 0, heel_centre = 0, heel_kink_at = 0, heel_kink_drop = 0;
+  bool hide_heel_kink = false;
+  double HeelDragFactor(double heel) const {
+    if (heel_kink_drop == 0) return 1;
+    return std::exp(0.5 * heel_curvature * std::pow(heel - heel_centre, 2) -
+                    heel_kink_drop * std::max(heel - heel_kink_at, 0.0));
+  }
+  std::vector<double> HeelKinks(const Wind&, const Motion&, std::span<const double>, double lo,
+                                double hi) const override {
+    if (heel_kink_drop == 0 || hide_heel_kink || heel_kink_at < lo || heel_kink_at > hi) return {};
+    return {heel_kink_at};
+  }
+
   double Drive(double twa) const { return std::max(0.0, std::sin(twa - twa0)) + lift; }
 
   ToyBoat() {
@@ -55,8 +73,9 @@ class ToyBoat : public BoatModel {
     if (v >= nan_from && v <= nan_to) return {std::nan(""), std::nan("")};
     const double side = c * q * cos2 * u[0] / 10;
     const double dip = 1 - dip_depth * std::exp(-std::pow((v - dip_speed) / dip_width, 2));
-    const double drag = b * v * v * (v > step_speed ? step_factor : 1.0) * dip +
-                        induced * side * side / std::max(v * v, 1e-4);
+    const double drag =
+        b * v * v * (v > step_speed ? step_factor : 1.0) * dip * HeelDragFactor(m.heel_rad) +
+        induced * side * side / std::max(v * v, 1e-4);
     return {a * q * cos2 * u[0] * KinkFactor(u[0]) * Drive(wind.twa_rad) - drag,
             c * q * cos2 * u[0] - (k * std::sin(m.heel_rad) + u[1] * r * std::cos(m.heel_rad))};
   }
@@ -84,7 +103,7 @@ class ToyBoat : public BoatModel {
   double ExactSpeed(double tws, double twa, double flat, double crew) const {
     const double h = ExactHeel(tws, flat, crew);
     return std::sqrt(a * tws * tws * std::pow(std::cos(h), 2) * flat * KinkFactor(flat) *
-                     Drive(twa) / b);
+                     Drive(twa) / (b * HeelDragFactor(h)));
   }
 
  private:
@@ -123,6 +142,10 @@ class CountedModel : public BoatModel {
   std::string Unsailable(const Wind& wind, const Motion& m,
                          std::span<const double> u) const override {
     return model_.Unsailable(wind, m, u);
+  }
+  std::vector<double> HeelKinks(const Wind& wind, const Motion& m, std::span<const double> u,
+                                double lo, double hi) const override {
+    return model_.HeelKinks(wind, m, u, lo, hi);
   }
 
  private:

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "lib/core/units.h"
 #include "lib/rules/rules.h"
@@ -34,35 +36,55 @@ orc::v1::Polar Solve(const std::string& name, std::vector<double> tws_kt) {
       .polar;
 }
 
-// The wind speeds 10, 20 and 24 kt against the whole list: every speed of
-// the best polar to 1e-5 (0.1 s/NM is 2e-4 at 500 s/NM), the beat and run
-// VMG to 1e-5. Found with the sail tables piecewise linear: dss10 at 24 kt
-// after 10 and 20 kt (not 22) at 10-13 kt at 92-94 deg, its neighbours at
-// 19-20 kt (mended by RetryDips); cr10 at 24 kt 66 deg 6.7e-4 slower, an
-// optimum at a kink of its tables (gone with the monotone cubic); dss10's
-// run VMG at 24 kt 3.6e-4 slower (7.6e-3 at 22 kt after 14 kt), where its
-// DSS foil's lift righted the boat downwind and the heeled problem held it
-// at zero heel with the crew to leeward and the lift cut (mended by the
-// optimiser's upright problem there). foil9 is left out: at 12-14 kt it
-// still depends on the start by up to 1e-3 (issue 8).
+// Every knot from 2 to 24: each even wind speed starts from the odd one
+// below it.
+std::vector<double> EveryKnot() {
+  std::vector<double> out;
+  for (int kt = 2; kt <= 24; ++kt) out.push_back(kt);
+  return out;
+}
+
+// Other wind lists against the whole one: every speed of the best polar
+// at the wind speeds they share to 1e-5 (0.1 s/NM is 2e-4 at 500 s/NM),
+// the beat and run VMG to 1e-5. Found with the sail tables piecewise
+// linear: dss10 at 24 kt after 10 and 20 kt (not 22) at 10-13 kt at 92-94
+// deg, its neighbours at 19-20 kt (mended by RetryDips); cr10 at 24 kt 66
+// deg 6.7e-4 slower, an optimum at a kink of its tables (gone with the
+// monotone cubic); dss10's run VMG at 24 kt 3.6e-4 slower (7.6e-3 at 22 kt
+// after 14 kt), where its DSS foil's lift righted the boat downwind and the
+// heeled problem held it at zero heel with the crew to leeward and the
+// lift cut (mended by the optimiser's upright problem there). Then rc12's
+// Code 0 at 16 kt after 15 kt, 90-96 deg, 5e-4, and maxi20 at 20 kt after
+// 10 kt, 78-80 deg, 4.2e-4: an optimum on each side of the heel where the
+// keel root meets the wave's trough (mended by solving across the kink,
+// BoatModel::HeelKinks); foil9 every knot, at 14 kt 72 deg 1.9e-5, an
+// SQP stopped short on a flat ridge of crew and foil lift (mended by the
+// SQP's stationarity test).
 TEST(WindList, TheOtherWindSpeedsDoNotMoveAPolar) {
-  for (const char* name : {"cr10", "wb12", "sb8", "dss10"}) {
+  const std::vector<std::pair<const char*, std::vector<double>>> cases = {
+      {"cr10", {10, 20, 24}},  {"wb12", {10, 20, 24}},   {"sb8", {10, 20, 24}},
+      {"dss10", {10, 20, 24}}, {"maxi20", {10, 20, 24}}, {"rc12", {15, 16, 17, 18}},
+      {"foil9", EveryKnot()}};
+  for (const auto& [name, list] : cases) {
     const orc::v1::Polar all = Solve(name, {});
-    const orc::v1::Polar some = Solve(name, {10, 20, 24});
+    const orc::v1::Polar some = Solve(name, list);
+    int compared = 0;
     for (const auto& w : some.winds()) {
       const orc::v1::WindPolar* same = nullptr;
       for (const auto& a : all.winds()) {
         if (std::fabs(a.tws_ms() - w.tws_ms()) < 1e-9) same = &a;
       }
-      ASSERT_NE(same, nullptr);
+      if (!same) continue;  // not a wind speed of the whole list
+      ++compared;
       ASSERT_EQ(same->twa_rad_size(), w.twa_rad_size()) << name << " " << MsToKnots(w.tws_ms());
       for (int i = 0; i < w.twa_rad_size(); ++i) {
         EXPECT_NEAR(w.speed_ms(i), same->speed_ms(i), 1e-5 * same->speed_ms(i))
             << name << " " << MsToKnots(w.tws_ms()) << " kt " << Degrees(w.twa_rad(i)) << " deg";
       }
-      EXPECT_NEAR(w.beat().vmg_ms(), same->beat().vmg_ms(), 1e-5 * same->beat().vmg_ms());
-      EXPECT_NEAR(w.run().vmg_ms(), same->run().vmg_ms(), 1e-5 * same->run().vmg_ms());
+      EXPECT_NEAR(w.beat().vmg_ms(), same->beat().vmg_ms(), 1e-5 * same->beat().vmg_ms()) << name;
+      EXPECT_NEAR(w.run().vmg_ms(), same->run().vmg_ms(), 1e-5 * same->run().vmg_ms()) << name;
     }
+    EXPECT_GE(compared, 1) << name;
   }
 }
 

@@ -111,6 +111,38 @@ TEST(YachtModel, SpinnakerHeelLimitIsSoftAndQuadratic) {
   }
 }
 
+// rc12's keel root meets the trough of eq 6.46's wave at about 24 degrees
+// of heel at 16 kt and 9.3 kt: there tratio reaches its bound of 0 (eqs
+// 6.41-6.42) and the keel-root factor stops falling, so the induced drag's
+// growth with heel drops (by about a third). HeelKinks reports that heel;
+// the slopes 0.05 degrees either side of it differ by more than 20 %, and
+// by less than 2 % a degree away from it, where the drag is smooth.
+TEST(YachtModel, HeelKinksAreWhereTheKeelRootMeetsTheWave) {
+  const auto& s = SampleBoatStages("rc12");
+  const VppModels models({&s.lpp, &s.rig, &s.boat}, rules::DefaultRules().rules, {});
+  const YachtModel& m = models.model(0, 0);
+  const solver::Wind wind{KnotsToMs(16), Radians(90)};
+  const double v = KnotsToMs(9.3);
+  const std::vector<double> u = {0.95, 0.93, 1};
+  const std::vector<double> kinks =
+      m.HeelKinks(wind, {v, Radians(23)}, u, Radians(20), Radians(26));
+  ASSERT_EQ(kinks.size(), 1u);
+  const double kink = kinks[0];
+  EXPECT_GT(kink, Radians(22));
+  EXPECT_LT(kink, Radians(26));
+  auto slope = [&](double heel) {  // of the induced drag, N per radian
+    const double h = Radians(0.01);
+    return (m.Compute(wind, {v, heel + h}, u).hydro.induced_n -
+            m.Compute(wind, {v, heel - h}, u).hydro.induced_n) /
+           (2 * h);
+  };
+  const double below = slope(kink - Radians(0.05)), above = slope(kink + Radians(0.05));
+  EXPECT_LT(above, 0.8 * below);
+  EXPECT_NEAR(slope(kink - Radians(1.05)), slope(kink - Radians(0.95)), 0.02 * below);
+  // None where the window holds no kink.
+  EXPECT_TRUE(m.HeelKinks(wind, {v, Radians(10)}, u, Radians(8), Radians(12)).empty());
+}
+
 // 3.4: one run for a conventional boat; the canting keel with daggerboards
 // and tanks sails keel on the centreline (boards up, tanks empty) and keel
 // The crew position's closed-form derivative is the residuals' own: the
