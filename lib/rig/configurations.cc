@@ -6,6 +6,7 @@
 #include "lib/core/units.h"
 #include "lib/rig/coefficients.h"
 #include "lib/rig/sail_plan.h"
+#include "lib/rig/spinnaker.h"
 
 namespace orc::rig {
 namespace {
@@ -160,10 +161,29 @@ void AddJibConfigurations(const Context& c, orc::v1::RigAnalysis* rig) {
     // pole of at least 0.9 J), else asymmetric on centreline.
     const bool pole =
         boat_rig.spl_m() > 0 || (boat_rig.has_wpl_m() && boat_rig.wpl_m() >= whisker_limit);
+    // A reading (docs/fidelity.md, item 8): a sail run with a spinnaker's
+    // coefficients is rated at least as the default spinnaker (5.2.3: "if
+    // the measured area is less than the default area the default spinnaker
+    // area is used"), here the asymmetric of eqs 5.16-5.18, and then it has
+    // that sail's centre of effort (eq 5.22). The text gives the jib
+    // downwind 1.064 times the jib's area and no floor; ORC's certificates
+    // of the feed's 21 boats without spinnakers (one of them international)
+    // are 12-22 % faster downwind in 4-8 kt than such a sail, and within 2 %
+    // of the default's.
+    const double jib_area = c.rules.jib().jib_downwind_area_factor() * jib.area_m2();
+    const SpinnakerDimensions d =
+        DefaultSpinnaker(orc::v1::SPINNAKER_KIND_ASYMMETRIC, boat_rig, c.rules.spinnaker());
+    const double default_area = SpinnakerArea(d.sl, d.sfl, d.shw);
+    double area = jib_area, zce = jib.zce_m();
+    if (default_area > jib_area) {
+      area = default_area;
+      zce = SpinnakerCeHeight(SpinnakerFunctionsFor(pole, area, default_area, boat_rig,
+                                                    c.hull.lsm1_m, c.rules.spinnaker()),
+                              c.hull.lsm1_m, c.rules.spinnaker());
+    }
     SailSet config =
         Start(c, "main + jib downwind", orc::v1::CONFIGURATION_KIND_JIB_DOWNWIND, true);
-    AddSail(jib.name() + " downwind", orc::v1::SAIL_ROLE_JIB_DOWNWIND,
-            c.rules.jib().jib_downwind_area_factor() * jib.area_m2(), jib.zce_m(),
+    AddSail(jib.name() + " downwind", orc::v1::SAIL_ROLE_JIB_DOWNWIND, area, zce,
             pole ? CoefficientsFromTable(c.rules.spinnaker().asymmetric_pole(),
                                          "Table 5.10 (jib downwind)")
                  : CoefficientsFromTable(c.rules.spinnaker().asymmetric_centreline(),

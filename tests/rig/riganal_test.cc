@@ -112,11 +112,14 @@ TEST(Riganal, LargestSailOfEachKindIsRun) {
 }
 
 // The jib downwind belongs to the "No Spinnaker" configuration (5.2.2): a
-// boat without spinnakers gets it, 1.064 x the jib from 60 degrees TWA; a
-// boat with one does not (7.2 lists the upwind sails and the largest
-// off-wind sail of each type). With no pole aboard (the rc12's) the
-// asymmetric-on-centreline coefficients; with a pole (the cr10's SPL) the
-// asymmetric-on-pole ones.
+// boat without spinnakers gets it, from 60 degrees TWA; a boat with one
+// does not (7.2 lists the upwind sails and the largest off-wind sail of
+// each type). With no pole aboard (the rc12's) the asymmetric-on-centreline
+// coefficients; with a pole (the cr10's SPL) the asymmetric-on-pole ones.
+// Its area is 1.064 x the jib's, but at least the default asymmetric
+// spinnaker's (eqs 5.16-5.18, by hand from ISP, J, SPL and TPS), whose
+// centre of effort it then has (eq 5.22: 0.517 ISP on the centreline, to
+// the 2014 cap of ISPc at 0.95 (P + BAS) only in the Power function).
 TEST(Riganal, JibDownwindOnlyWithoutSpinnakers) {
   for (const char* name : {"rc12", "cr10", "sb8"}) {
     const orc::v1::RigAnalysis rig = Analyse(name);
@@ -137,7 +140,13 @@ TEST(Riganal, JibDownwindOnlyWithoutSpinnakers) {
   ASSERT_GE(rig.configurations_size(), 2);
   const auto& jd = rig.configurations(1);
   EXPECT_TRUE(jd.non_spinnaker());
-  EXPECT_NEAR(jd.sails(1).area_m2(), 1.064 * rig.jib().area_m2(), 1e-12);
+  const orc::v1::Rig& r = SampleBoat("rc12").rig();
+  const double sl = 0.95 * std::hypot(r.isp_m(), r.j_m());
+  const double sfl = std::max(1.8 * std::max(r.spl_m(), r.j_m()), 1.6 * r.tps_m());
+  const double default_area = sl * (sfl + 4 * 0.75 * sfl) / 6;
+  ASSERT_GT(default_area, 1.064 * rig.jib().area_m2());
+  EXPECT_NEAR(jd.sails(1).area_m2(), default_area, 1e-9);
+  EXPECT_NEAR(jd.sails(1).zce_m(), 0.517 * r.isp_m(), 1e-9);
   EXPECT_NEAR(jd.limits().min_twa_rad(), units::Radians(60), 1e-12);
   EXPECT_NE(jd.sails(1).coefficients().source().find("Table 5.9"), std::string::npos);
   const orc::v1::RigAnalysis poled = without_spinnakers("cr10");
