@@ -13,6 +13,10 @@
 #   03080004NUI (SUI.json) the march towards the wind stopped at a verdict at
 #                          20 kt 66 deg and never solved 62-64, which the
 #                          survey sailed below (60): a gap da-nmp refused.
+# 04340004VLU has no spinnaker: with a jib downwind of 1.064 x its jib alone
+# its run VMG at 4-12 kt was 10-19 % slower than ORC's, at least the default
+# spinnaker's size it is within 3 % (docs/fidelity.md, item 8); it must stay
+# within 6 % (the feed's 90th percentile of run errors at those winds).
 # Skipped (77) without the shared feed: a user's clone has none.
 # Usage: feed_regressions_test.sh SOURCE_DIR BUILD_DIR
 set -u
@@ -37,4 +41,16 @@ expect_in "$work/out/summary.txt" "5 boats, 0 failed stages"
 for ref in 03440004WDT 04340004VLU 04140004V06 03620004VTT 03080004NUI; do
   [ -f "$work/out/$ref/cert.pb" ] || fail "no certificate for $ref"
 done
+python3 "$src/scripts/fidelity-table.py" --csv --orcdump "$bin/orcdump" "$work/fleet" "$work/out" \
+  > "$work/cells.csv" || fail "fidelity-table.py failed"
+python3 - "$work/cells.csv" <<'PY' || fail "04340004VLU's run is off ORC's (jib downwind, 5.2.2-5.2.3)"
+import csv, sys
+cells = {(r["boat"], r["column"], r["tws_kt"]): float(r["speed_error_pct"])
+         for r in csv.DictReader(open(sys.argv[1]))}
+bad = [(t, cells[("04340004VLU", "run", t)]) for t in ("4", "6", "8", "10", "12")
+       if abs(cells[("04340004VLU", "run", t)]) > 6]
+if bad:
+    print("04340004VLU run VMG error beyond 6 %:", bad)
+    sys.exit(1)
+PY
 echo "feed regressions: pass"
