@@ -346,16 +346,18 @@ std::vector<double> HydroModel::RootKinkHeels(double speed_ms, double tws_ms, do
   };
   std::vector<double> out;
   if (!(hi > lo)) return out;
-  const std::vector<double> at_lo = distances(lo), at_hi = distances(hi);
-  for (size_t k = 0; k < at_lo.size() && k < at_hi.size(); ++k) {
-    if ((at_lo[k] > 0) == (at_hi[k] > 0)) continue;
-    // Bisection: the root depth falls with heel as the keel swings up,
-    // once across the window the optimiser asks about (a few degrees).
+  const auto at_lo = distances(lo), at_hi = distances(hi);
+  if (!at_lo || !at_hi) return out;  // no keel-root loss, no kink
+  for (size_t k = 0; k < at_lo->size(); ++k) {
+    if (((*at_lo)[k] > 0) == ((*at_hi)[k] > 0)) continue;
+    // Bisection to 1e-9 rad: the root depth falls with heel as the keel
+    // swings up, once across the window the optimiser asks about (a few
+    // degrees).
     double a = lo, b = hi;
-    const bool positive_at_lo = at_lo[k] > 0;
+    const bool positive_at_lo = (*at_lo)[k] > 0;
     for (int i = 0; i < 40 && b - a > 1e-9; ++i) {
       const double m = 0.5 * (a + b);
-      ((distances(m)[k] > 0) == positive_at_lo ? a : b) = m;
+      (((*distances(m))[k] > 0) == positive_at_lo ? a : b) = m;
     }
     out.push_back(0.5 * (a + b));
   }

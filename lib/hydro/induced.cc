@@ -90,25 +90,25 @@ double InducedModel::WaveEnergy(double tws_kt) const {
                                  rules_.energy_exponent() * std::pow(tws, rules_.energy_power())));
 }
 
-std::vector<double> InducedModel::RootDistances(const InducedInputs& in) const {
-  if (config_.wave_trough() == 0) return {};
+std::optional<std::array<double, 2>> InducedModel::RootDistances(const InducedInputs& in) const {
+  if (config_.wave_trough() == 0) return std::nullopt;
   const double hdyn = rules_.hdyn_coefficient() * in.lsm1_m * hdyn_(in.fn) *
                       std::exp(rules_.hdyn_lvr_exponent() * in.lvr);  // eq 6.45
   const double hw = rules_.wave_height_factor() * std::max(in.tws_kt, 0.0) *
                     std::sqrt(2 * WaveEnergy(in.tws_kt) / (rho_ * units::kGravity));  // eq 6.46
-  return {in.keel_root_depth_m + hdyn - 0.5 * hw,
-          in.keel_root_depth_m + hdyn + 0.5 * hw};  // eqs 6.44, 6.43
+  return std::array<double, 2>{in.keel_root_depth_m + hdyn - 0.5 * hw,
+                               in.keel_root_depth_m + hdyn + 0.5 * hw};  // eqs 6.44, 6.43
 }
 
 double InducedModel::KeelRootFactor(const InducedInputs& in) const {
-  const std::vector<double> dist = RootDistances(in);
-  if (dist.empty()) return 1;  // twin daggerboards: no reduction
+  const std::optional<std::array<double, 2>> dist = RootDistances(in);
+  if (!dist) return 1;  // twin daggerboards: no reduction
   const double span = rules_.root_wave_lsm1() * in.lsm1_m;
   auto beff = [&](double d) {  // eqs 6.40-6.42
     const double tratio = std::clamp(2 * d / span, 0.0, rules_.tratio_max());
     return rules_.beff_base() + (1 - rules_.beff_base()) * std::sin(units::kPi * tratio);
   };
-  const double average = 0.5 * (beff(dist[0]) + beff(dist[1]));  // eq 6.39
+  const double average = 0.5 * (beff((*dist)[0]) + beff((*dist)[1]));  // eq 6.39
   // The configuration keeps this share of the loss: 1 (conventional), 0.5
   // (single canard: beff + 0.5 (1 - beff)).
   return 1 - config_.wave_trough() * (1 - average);

@@ -1,6 +1,7 @@
 #pragma once
 
-#include <vector>
+#include <array>
+#include <optional>
 
 #include "lib/core/interpolation.h"
 #include "lib/hydro/parameters.h"
@@ -63,11 +64,11 @@ class InducedModel {
   double RudderAreaFactor(double heel_rad) const;
   double LiftSlope(double aspect_ratio) const;  // dCL/dbeta per rad
   double KeelRootFactor(const InducedInputs& in) const;
-  // dist_min and dist_max of eqs 6.43-6.44 (the keel root below the wave's
-  // trough and crest); none where the configuration keeps no share of the
-  // loss (twin daggerboards). Where one of them is zero, tratio meets its
-  // lower bound of 0 (6.41-6.42) and the induced drag kinks.
-  std::vector<double> RootDistances(const InducedInputs& in) const;
+  // dist_min and dist_max of eqs 6.44 and 6.43, m (the keel root below the
+  // wave's trough and crest); none where the configuration keeps no share
+  // of the loss (twin daggerboards). Where one of them is zero, tratio
+  // meets its lower bound of 0 (6.41-6.42) and the induced drag kinks.
+  std::optional<std::array<double, 2>> RootDistances(const InducedInputs& in) const;
   double Funsteady(double tws_kt, double canoe_volume_m3) const;
   double Multiplier(double heel_rad, double drive_side_ratio) const;
   double WaveEnergy(double tws_kt) const;  // eq 6.47

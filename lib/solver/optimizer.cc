@@ -4,8 +4,9 @@
 #include <array>
 #include <cmath>
 #include <cstring>
-#include <numbers>
 #include <optional>
+
+#include "lib/core/units.h"
 
 namespace orc::solver {
 namespace {
@@ -650,7 +651,7 @@ Optimum OtherSides(const BoatModel& model, const Request& request,
 // changing sides at 93 degrees. Over the sample fleet's polars, every
 // optimum beaten by the one across a kink lay within 1.5 degrees of the
 // kink (of 1,347 solves across a kink within 3 degrees, 152 won).
-constexpr double kHeelKinkWindowRad = 2 * std::numbers::pi / 180;
+constexpr double kHeelKinkWindowRad = orc::units::Radians(2);
 
 // The optimum across each kink of the forces in heel near o's heel, from o
 // with the heel moved onto the kink, and the better of the two: a kink
