@@ -536,9 +536,17 @@ class WindSolver {
       }
     }
     if (!next || Angle(*next) - beat.twa_rad <= step + 1e-9) return;
+    // An angle solved before without a balance is solved again from below
+    // (03080004NUI at 22 kt with the type's GM: 70 deg, where the main and
+    // genoa's fine grid began from the survey, unbalanced between 68 and 72
+    // sailed).
     const Optimum* start = &beat;
     for (long k = long(std::floor(beat.twa_rad / step + 1e-9)) + 1; Key(k * step) < *next; ++k) {
-      if (solved_[c][r].count(Key(k * step))) continue;
+      const auto it = solved_[c][r].find(Key(k * step));
+      if (it != solved_[c][r].end() && it->second.ok()) {
+        start = &it->second;
+        continue;
+      }
       const Optimum o = SolvePoint(c, r, k * step, start, false);
       if (o.ok()) start = &solved_[c][r][Key(k * step)];
     }
@@ -673,7 +681,11 @@ class WindSolver {
 PolarOptions::PolarOptions()
     : twa_step_rad(Radians(2)),
       beat_min_rad(Radians(25)),
-      beat_max_rad(Radians(65)),
+      // Up to 85 degrees, not 65: a boat that cannot point (a tender one
+      // in 24 kt) has its beat VMG above 65 degrees, and without one
+      // da-nmp cannot rate it. Where the best VMG lies below 65 degrees,
+      // as on every boat able to beat, the wider range changes nothing.
+      beat_max_rad(Radians(85)),
       run_min_rad(Radians(120)),
       run_max_rad(Radians(180)),
       coarse_step_rad(Radians(10)),

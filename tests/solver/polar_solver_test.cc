@@ -131,25 +131,52 @@ TEST(PolarSolver, VmgOptimaAndTheBestPolar) {
   }
 }
 
+// The toy boat as a main and jib sailing from 30 degrees to max_deg, on its
+// own, solved at 10 kt.
+orc::v1::Polar MainAndJibAt10Knots(const ToyBoat& boat, double max_deg, PolarSummary* summary) {
+  const std::vector<Configuration> configurations{{"main + jib",
+                                                   orc::v1::SAIL_SET_KIND_UPWIND,
+                                                   Radians(30),
+                                                   Radians(max_deg),
+                                                   true,
+                                                   {{"", &boat, {}}}}};
+  PolarOptions options = FewWinds();
+  options.tws_ms = {units::KnotsToMs(10)};
+  return SolvePolar(configurations, options, summary);
+}
+
 TEST(PolarSolver, AConfigurationIsSailedOnlyWhereItDrives) {
   ToyBoat boat;
   boat.twa0 = Radians(40);  // no drive closer than 40 degrees
-  std::vector<Configuration> configurations{{"main + jib",
-                                             orc::v1::SAIL_SET_KIND_UPWIND,
-                                             Radians(30),
-                                             Radians(90),
-                                             true,
-                                             {{"", &boat, {}}}}};
   PolarSummary summary;
-  PolarOptions options = FewWinds();
-  options.tws_ms = {units::KnotsToMs(10)};
-  orc::v1::Polar polar = SolvePolar(configurations, options, &summary);
+  const orc::v1::Polar polar = MainAndJibAt10Knots(boat, 90, &summary);
   const auto& points = polar.winds(0).configurations(0).points();
   ASSERT_FALSE(points.empty());
   EXPECT_GT(points[0].twa_rad(), Radians(40));
   EXPECT_LE(points[0].twa_rad(), Radians(42) + 1e-9);
   EXPECT_EQ(summary.not_converged, 0);
   EXPECT_GT(polar.winds(0).twa_rad(0), Radians(40));
+}
+
+// A boat that cannot point (a tender boat in 24 kt, say) still has a beat:
+// its best VMG, wherever it lies below the beam. The closed form's speed
+// grows with sin(TWA - twa0), so v cos(TWA) peaks above twa0.
+TEST(PolarSolver, ABoatThatCannotPointHasItsBeatWhereItsVmgIsBest) {
+  ToyBoat boat;
+  boat.twa0 = Radians(66);  // no drive closer than 66 degrees
+  PolarSummary summary;
+  const orc::v1::Polar polar = MainAndJibAt10Knots(boat, 120, &summary);
+  const double tws = polar.winds(0).tws_ms();
+  double beat = 0, at = 0;
+  for (double deg = 66; deg <= 85; deg += 0.05) {
+    const double vmg = ExactBest(boat, tws, Radians(deg)) * std::cos(Radians(deg));
+    if (vmg > beat) beat = vmg, at = deg;
+  }
+  ASSERT_GT(at, 66);
+  ASSERT_LT(at, 85);  // an optimum inside the range, not at its end
+  // As VmgOptimaAndTheBestPolar: the scan's 0.05 degree step costs ~1e-7.
+  EXPECT_NEAR(polar.winds(0).beat().vmg_ms(), beat, 1e-6 * beat);
+  EXPECT_NEAR(units::Degrees(polar.winds(0).beat().twa_rad()), at, 0.1);
 }
 
 // Of two runs of one configuration (3.4), a run slower than the other by
