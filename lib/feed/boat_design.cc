@@ -176,8 +176,24 @@ void DesignRig(const BoatTargets& t, Division division, int age_year, orc::v1::B
   stays->set_mast_base(orc::v1::ADJUSTMENT_FIXED);
 }
 
+// The feed has no stability data but a stability index on about one
+// certificate in ten. The GM was once fitted until lpp's LPS met that index
+// or the division's median (120, 116, 105 degrees), but an LPS says little
+// of the GM on a hull synthesized without deck or coachroof: the fitted GM
+// ran from 0.3 to 2 times this one (10th to 90th percentile) among boats of
+// one type, and the speeds at 12-24 kt followed it (by sixths of that
+// ratio, 110 degrees at 20 kt from -4.5 to +7 % against ORC's). So the GM
+// is the type's. k on Cruiser/Racers (0.30 before) was chosen on the
+// samples C and D of docs/fidelity.md (277 boats) among 0.30, 0.36 and
+// 0.42 (the fitted GMs' median level): GPH median |error| 1.20, 1.04 and
+// 1.06 % on their 202 Cruiser/Racers, the beat at 12-20 kt -2.5 to -4.9,
+// -0.2 to -1.9 and -0.2 to +1.9 %. Judged on the other 1,184 boats the
+// feed makes: GPH median |error| 1.22 -> 1.11 %, 90th percentile 4.10 ->
+// 3.40 % (docs/fidelity.md, item 9). Racers keep 0.38 and sportboats 0.30.
 double TypicalGm(const BoatTargets& t, Division division) {
-  const double k = division == orc::v1::DIVISION_RACER ? 0.38 : 0.30;
+  const double k = division == orc::v1::DIVISION_RACER       ? 0.38
+                   : division == orc::v1::DIVISION_SPORTBOAT ? 0.30
+                                                             : 0.36;
   const double depth = std::clamp(std::sqrt(t.draft_m / (0.55 * t.max_beam_m)), 0.8, 1.25);
   return k * depth * t.max_beam_m;
 }
@@ -296,10 +312,7 @@ BoatDesign DesignFromCertificate(const orc::v1::Certificate& c) {
   bi->set_offset_file("boat.off");
   b.mutable_afloat()->set_water_density_kgm3(units::kSeaWaterDensity);
   const double index = c.data().stability_index();
-  t.lps_rad = units::Radians(index > 0                             ? std::clamp(index, 95.0, 150.0)
-                             : division == orc::v1::DIVISION_RACER ? 116.0
-                             : division == orc::v1::DIVISION_SPORTBOAT ? 105.0
-                                                                       : 120.0);
+  t.lps_rad = index > 0 ? units::Radians(index) : 0;
   SetIncliningTest(t, TypicalGm(t, division), &b);
   if (data.crew_weight_kg() > 0) b.mutable_crew()->set_crew_weight_kg(data.crew_weight_kg());
   if (division == orc::v1::DIVISION_SPORTBOAT) {

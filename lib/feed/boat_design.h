@@ -22,10 +22,9 @@ struct BoatTargets {
   double area_jib_m2 = 0;
   double area_symmetric_m2 = 0;   // 0: none
   double area_asymmetric_m2 = 0;  // 0: none
-  // Limit of positive stability: the stability index where published (read
-  // as the LPS, a stand-in: ORC adds capsize and size increments that the
-  // public text does not give), else the median index of the division on
-  // the shared feed (Cruiser/Racer 120, Racer 116, sportboat 105 degrees).
+  // The certificate's stability index as an LPS, 0 where it has none: for
+  // the fit table only, beside the LPS of the boat made (the stability is
+  // the type's GM, TypicalGm, not fitted to it).
   double lps_rad = 0;
 };
 
@@ -60,9 +59,11 @@ void DesignRig(const BoatTargets& targets, orc::v1::Division division, int age_y
 // degrees moved across 80 % of the beam, and half of it.
 void SetIncliningTest(const BoatTargets& targets, double gm_m, orc::v1::Boat* boat);
 
-// A first guess of GM for the type (0.30 B on Cruiser/Racers and sportboats,
-// 0.38 B on Racers, more with a deeper keel), refined by the fit until lpp's
-// LPS meets the target.
+// GM of the type in measurement trim, the made boat's stability (a
+// stand-in; boat_design.cc says how it was chosen): k B with k 0.36 on
+// Cruiser/Racers, 0.38 on Racers, 0.30 on sportboats, times
+// sqrt(draft / 0.55 B) within 0.8-1.25 (a deeper keel, a lower centre of
+// gravity).
 double TypicalGm(const BoatTargets& targets, orc::v1::Division division);
 
 }  // namespace orc::feed

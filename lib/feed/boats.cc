@@ -168,8 +168,7 @@ MadeBoat MakeBoat(const FeedCertificate& c, const BoatsOptions& options,
   double displacement = t.displacement_kg;
   double wetted = 0.96 * t.wetted_surface_m2;  // below the DWL; the sailing trim floats deeper
   double keel_scale = 1.0;
-  double gm = TypicalGm(t, boat.identity().division());
-  double prev_length = 0, prev_imsl = 0, prev_gm = 0, prev_lps = 0;
+  double prev_length = 0, prev_imsl = 0;
   std::string hull_note;
   Measured m;
   for (made.iterations = 1;; ++made.iterations) {
@@ -199,7 +198,6 @@ MadeBoat MakeBoat(const FeedCertificate& c, const BoatsOptions& options,
     hull_options.canoe_draft_m = built.canoe_draft_m;  // the next search starts there
     made.offsets = offsets::WriteOffsetFile(built.hull);
     const orc::v1::Hull hull = offsets::ParseOffsetFile(made.offsets, "boat.off", nullptr);
-    SetIncliningTest(t, gm, &boat);
     auto* afloat = boat.mutable_afloat();
     afloat->set_ffm_m(std::round(built.freeboard_forward_m * 1e4) / 1e4);
     afloat->set_fam_m(std::round(built.freeboard_aft_m * 1e4) / 1e4);
@@ -227,9 +225,7 @@ MadeBoat MakeBoat(const FeedCertificate& c, const BoatsOptions& options,
       rig->set_mdl2_m(std::round(rig->mdl2_m() * scale * 1000) / 1000);
       rig->set_mdt2_m(std::round(rig->mdt2_m() * scale * 1000) / 1000);
     }
-    const double e_s = a.lps_rad - t.lps_rad;
-    const bool done = mast_fits && std::fabs(e_s) < units::Radians(2) &&
-                      std::fabs(e_l) < options.length_tolerance &&
+    const bool done = mast_fits && std::fabs(e_l) < options.length_tolerance &&
                       std::fabs(e_d) < options.displacement_tolerance &&
                       std::fabs(e_w) < options.wetted_surface_tolerance;
     if (done || made.iterations >= options.max_iterations) break;
@@ -243,14 +239,6 @@ MadeBoat MakeBoat(const FeedCertificate& c, const BoatsOptions& options,
     prev_imsl = a.imsl_m;
     length = std::clamp(length + (t.imsl_m - a.imsl_m) / slope, 0.6 * t.loa_m, 1.15 * t.loa_m);
     displacement *= t.displacement_kg / a.displacement_kg;
-    // LPS grows with GM, about a degree per 1.7 cm: a secant again.
-    double gm_slope = 1.0;  // rad per m
-    if (prev_gm > 0 && std::fabs(gm - prev_gm) > 1e-6) {
-      gm_slope = std::clamp((a.lps_rad - prev_lps) / (gm - prev_gm), 0.2, 5.0);
-    }
-    prev_gm = gm;
-    prev_lps = a.lps_rad;
-    gm = std::clamp(gm - e_s / gm_slope, 0.2, 5.0);
     if (hull_note.empty()) {
       wetted *= t.wetted_surface_m2 / a.wetted_surface_m2;
     } else {
@@ -282,8 +270,7 @@ MadeBoat MakeBoat(const FeedCertificate& c, const BoatsOptions& options,
         FormatNumber(
             std::round(1e4 * Relative(made.achieved.wetted_surface_m2, t.wetted_surface_m2)) /
             100) +
-        " % off the certificate, LPS " +
-        FormatFixed(units::Degrees(made.achieved.lps_rad - t.lps_rad), 1) + " deg off its target");
+        " % off the certificate");
     made.boat_text = BoatText(boat, made, boat.identity().name());
   } else if (!hull_note.empty() || warned) {
     made.boat_text = BoatText(boat, made, boat.identity().name());

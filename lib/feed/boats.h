@@ -75,7 +75,9 @@ BoatsResult RunBoats(const std::vector<std::string>& feeds, const BoatsOptions& 
 // replaced, so that a make over the fleet reruns only what changed.
 void WriteFleet(const BoatsResult& result, const std::string& fleet_dir);
 
-// FLEET/boats.csv.
+// FLEET/boats.csv. Its lps_deg is the certificate's stability index (0
+// where it has none), lps_fit_deg the made boat's LPS: a comparison only,
+// the stability is not fitted to it (TypicalGm).
 std::string FitTable(const std::vector<MadeBoat>& boats);
 
 }  // namespace orc::feed

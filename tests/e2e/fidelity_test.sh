@@ -54,18 +54,18 @@ gph = [abs(float(r["GPH_delta_pct"])) for r in report if r["GPH_delta_pct"]]
 if len(gph) != 20:
     bad.append(f"{len(gph)} of 20 boats compared")
 else:
-    check("GPH median |error| %", statistics.median(gph), 2.5)
+    check("GPH median |error| %", statistics.median(gph), 1.5)
     # The 90th percentile, not the worst: the sample's Infiniti 52 sails with
     # a DSS foil, which vpp-solve does not model yet (README).
-    check("GPH 90th percentile |error| %", sorted(gph)[17], 6.0)
+    check("GPH 90th percentile |error| %", sorted(gph)[17], 4.5)
 by = {}
 for c in cells:
     by.setdefault((c["column"], int(c["tws_kt"])), []).append(float(c["speed_error_pct"]))
 for tws in (6, 8, 10, 12, 14, 16, 20):
-    check(f"beat VMG median error at {tws} kt %", statistics.median(by[("beat", tws)]), 7.0)
-    check(f"run VMG median error at {tws} kt %", statistics.median(by[("run", tws)]), 4.0)
+    check(f"beat VMG median error at {tws} kt %", statistics.median(by[("beat", tws)]), 6.0)
+    check(f"run VMG median error at {tws} kt %", statistics.median(by[("run", tws)]), 3.0)
 every = [abs(x) for v in by.values() for x in v]
-check("median |speed error| over all cells %", statistics.median(every), 4.0)
+check("median |speed error| over all cells %", statistics.median(every), 3.2)
 if bad:
     print("regressed: " + "; ".join(bad))
     sys.exit(1)

@@ -89,11 +89,13 @@ void ExpectMatchesCertificate(const Pipeline& p, const std::string& ref) {
   }
   EXPECT_EQ(p.boat.identity().certificate_type() == orc::v1::CERTIFICATE_TYPE_CLUB,
             id.cert_type() == "CLUB");
-  // The stability of the type, or of the published stability index: the
-  // fit stops within 2 degrees on lpp's 5 degree curve; the stage's 2 degree
-  // curve may place the LPS up to 2 degrees away from that.
-  const double lps = DesignFromCertificate(p.published).targets.lps_rad;
-  EXPECT_NEAR(units::Degrees(p.lpp.stability().lps_rad()), units::Degrees(lps), 4.0);
+  // The stability of the type: the inclining test gives TypicalGm's GM.
+  // Its heels are worked out for the certificate's displacement, which lpp
+  // floats to within the fit's 0.2 %; 0.5 % leaves room for the heels'
+  // rounding (1e-4 degrees).
+  const BoatDesign design = DesignFromCertificate(p.published);
+  const double gm = TypicalGm(design.targets, p.boat.identity().division());
+  EXPECT_NEAR(p.lpp.inputs().inclining_gm_m(), gm, 0.005 * gm);
 }
 
 // The fixture feed (two certificates and a bad record), made once.
