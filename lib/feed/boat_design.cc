@@ -122,9 +122,18 @@ void DesignRig(const BoatTargets& t, Division division, int age_year, orc::v1::B
   // where eq 5.17's default would take over), both longer for a wide foot.
   // The foot is at most 2.7 times the tack distance (a spinnaker's is up to
   // 2.8): a longer pole or sprit where the area asks for a wider sail.
+  // Mid-girths (stand-ins): a symmetric runner's shoulders are nearly as
+  // wide as its foot, SHW 0.9 SFL, so it is not also run as a headsail set
+  // flying (5.2.5, SHW/SFL below 0.85); the asymmetric one at 0.78 stands
+  // for the code zero or reacher that most inventories with asymmetrics
+  // hold and 5.2.5 runs (the feed gives only the largest area). With the
+  // symmetric at 0.8 too, its flying-headsail run made the boats with
+  // symmetrics only the fastest against ORC on every reach, while ORC
+  // rates them below their asymmetric sisters (docs/fidelity.md, item 10).
   if (t.area_symmetric_m2 > 0) {
+    constexpr double kShwSfl = 0.9;
     const double sl = 0.95 * std::hypot(isp, j);
-    const double sfl = t.area_symmetric_m2 / (0.7 * sl);  // SHW 0.8 SFL
+    const double sfl = t.area_symmetric_m2 / ((1 + 4 * kShwSfl) / 6 * sl);
     rig->set_spl_m(Round(std::max(j, sfl / 2.7)));
     auto* s = sails->add_spinnakers();
     s->set_name("S1");
@@ -133,7 +142,7 @@ void DesignRig(const BoatTargets& t, Division division, int age_year, orc::v1::B
     s->set_slu_m(Round(sl));
     s->set_sle_m(Round(sl));
     s->set_sfl_m(Round(sfl));
-    s->set_shw_m(Round(0.8 * sfl));
+    s->set_shw_m(Round(kShwSfl * sfl));
   }
   if (t.area_asymmetric_m2 > 0) {
     double tps = 1.1 * j, slu = 0, sle = 0, sfl = 0;

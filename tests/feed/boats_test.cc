@@ -98,6 +98,35 @@ void ExpectMatchesCertificate(const Pipeline& p, const std::string& ref) {
   EXPECT_NEAR(p.lpp.inputs().inclining_gm_m(), gm, 0.005 * gm);
 }
 
+// A symmetric runner's mid-girth is nearly its foot, so 5.2.5 does not run
+// it again as a headsail set flying (SHW/SFL below 0.85); the asymmetric
+// one stands for a code zero that it does run. Both keep the published
+// area through eq 5.12, SL (SFL + 4 SHW) / 6, to the rounding of the
+// measurements (1e-4 m, about 1e-5 of each: 1e-4 of the area is ample).
+TEST(Boats, ASymmetricSpinnakerIsNotAlsoAFlyingHeadsail) {
+  BoatTargets t;
+  t.loa_m = 10.6;
+  t.area_main_m2 = 40;
+  t.area_jib_m2 = 30;
+  t.area_symmetric_m2 = 100;
+  t.area_asymmetric_m2 = 110;
+  orc::v1::Boat boat;
+  DesignRig(t, orc::v1::DIVISION_CRUISER_RACER, 2010, &boat);
+  ASSERT_EQ(boat.sails().spinnakers_size(), 2);
+  for (const auto& s : boat.sails().spinnakers()) {
+    const bool symmetric = s.kind() == orc::v1::SPINNAKER_KIND_SYMMETRIC;
+    SCOPED_TRACE(s.name());
+    if (symmetric) {
+      EXPECT_GE(s.shw_m() / s.sfl_m(), 0.85);
+    } else {
+      EXPECT_LT(s.shw_m() / s.sfl_m(), 0.85);
+    }
+    const double area = 0.5 * (s.slu_m() + s.sle_m()) * (s.sfl_m() + 4 * s.shw_m()) / 6;
+    const double published = symmetric ? t.area_symmetric_m2 : t.area_asymmetric_m2;
+    EXPECT_NEAR(area, published, 1e-4 * published);
+  }
+}
+
 // The fixture feed (two certificates and a bad record), made once.
 struct Made {
   BoatsResult result;
