@@ -45,6 +45,24 @@ double JBelowDefaultSpinnaker(double j, double isp, double area) {
   return j;
 }
 
+// The inclining test giving this metacentric height (m) in measurement
+// trim: readings as a measurer takes them, a weight heeling the boat about
+// 2 degrees moved across 80 % of the beam, and half of it.
+void SetIncliningTest(const BoatTargets& t, double gm, orc::v1::Boat* boat) {
+  // A weight giving about 2 degrees of heel, in 5 kg steps.
+  const double arm = Round(0.8 * t.max_beam_m, 0.01);
+  const double weight =
+      std::max(5.0, std::round(t.displacement_kg * gm * std::tan(units::Radians(2)) / arm / 5) * 5);
+  auto* test = boat->mutable_afloat()->mutable_inclining();
+  test->clear_readings();
+  for (double w : {weight, weight, 0.5 * weight, 0.5 * weight}) {
+    auto* r = test->add_readings();
+    r->set_weight_kg(w);
+    r->set_arm_m(arm);
+    r->set_heel_deg(Round(units::Degrees(std::atan(w * arm / (t.displacement_kg * gm))), 1e-4));
+  }
+}
+
 }  // namespace
 
 void DesignRig(const BoatTargets& t, Division division, int age_year, orc::v1::Boat* boat) {
@@ -205,21 +223,6 @@ double TypicalGm(const BoatTargets& t, Division division) {
                                                              : 0.36;
   const double depth = std::clamp(std::sqrt(t.draft_m / (0.55 * t.max_beam_m)), 0.8, 1.25);
   return k * depth * t.max_beam_m;
-}
-
-void SetIncliningTest(const BoatTargets& t, double gm, orc::v1::Boat* boat) {
-  // A weight giving about 2 degrees of heel, in 5 kg steps.
-  const double arm = Round(0.8 * t.max_beam_m, 0.01);
-  const double weight =
-      std::max(5.0, std::round(t.displacement_kg * gm * std::tan(units::Radians(2)) / arm / 5) * 5);
-  auto* test = boat->mutable_afloat()->mutable_inclining();
-  test->clear_readings();
-  for (double w : {weight, weight, 0.5 * weight, 0.5 * weight}) {
-    auto* r = test->add_readings();
-    r->set_weight_kg(w);
-    r->set_arm_m(arm);
-    r->set_heel_deg(Round(units::Degrees(std::atan(w * arm / (t.displacement_kg * gm))), 1e-4));
-  }
 }
 
 BoatDesign DesignFromCertificate(const orc::v1::Certificate& c) {

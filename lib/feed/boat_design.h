@@ -54,12 +54,7 @@ BoatDesign DesignFromCertificate(const orc::v1::Certificate& certificate);
 void DesignRig(const BoatTargets& targets, orc::v1::Division division, int age_year,
                orc::v1::Boat* boat);
 
-// The inclining test giving this metacentric height in measurement trim:
-// readings as a measurer takes them, a weight heeling the boat about 2
-// degrees moved across 80 % of the beam, and half of it.
-void SetIncliningTest(const BoatTargets& targets, double gm_m, orc::v1::Boat* boat);
-
-// GM of the type in measurement trim, the made boat's stability (a
+// GM of the type in measurement trim, m: the made boat's stability (a
 // stand-in; boat_design.cc says how it was chosen): k B with k 0.36 on
 // Cruiser/Racers, 0.38 on Racers, 0.30 on sportboats, times
 // sqrt(draft / 0.55 B) within 0.8-1.25 (a deeper keel, a lower centre of
