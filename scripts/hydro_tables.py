@@ -92,20 +92,15 @@ def network(path):
     print("    }")
 
 
-# How far the 2017 and 2020 editions deepened the dimple ("the bubble has
-# been further decreased", 6.8.1): the TWS inside the dimple term is divided
-# by this on top of the length scales below. Fitted on certificates (the
-# stand-in's source in the rules file says on which, and how it was judged).
-DIMPLE_FIT = 1.45
-
-
 def wave_energy():
     # Eq 6.47's linear law with its dimple, normalised to 1 at 10 kt on the
     # linear law (TWS / 10), the dimple moved to higher winds for shorter
-    # boats (TWS scaled by s inside the dimple term) and by the fit above.
-    for length, scale in ((25, 1.35), (45, 1.2), (75, 1.1)):
+    # boats (TWS divided by s inside the dimple term). Nothing is fitted: a
+    # factor on s fitted on certificates (1.45, 2026-12-25) was withdrawn
+    # when the hull side area was read as eq 5.28's integral
+    # (docs/fidelity.md items 3 and 11).
+    for length, s in ((25, 1.35), (45, 1.2), (75, 1.1)):
         tws = list(range(0, 32, 2))
-        s = scale * DIMPLE_FIT
         energy = [t / 10 * (1 - 0.8375 * 1.174 ** (-0.00248 * (t / s) ** 3.5)) for t in tws]
         print(f"    baselines {{ length_ft: {length}")
         print("      tws_kt: [" + ", ".join(str(t) for t in tws) + "]")

@@ -120,6 +120,11 @@ double AverageFreeboard(const hull::HullGeometry& g, const hull::Waterplane& pla
   return den > 0 ? num / den : 0;
 }
 
+double HullSideArea(double average_freeboard_m, double loa_m,
+                    const orc::v1::StabilityRules& rules) {
+  return average_freeboard_m * loa_m * 0.5 * (rules.hsa_weight_stern() + rules.hsa_weight_bow());
+}
+
 std::vector<orc::v1::SheerPoint> SheerTable(const hull::HullGeometry& g,
                                             const hull::Waterplane& measurement,
                                             const hull::Waterplane& sailing) {

@@ -42,6 +42,14 @@ double SheerHalfBreadth(const hull::HullGeometry& g, double x);
 double AverageFreeboard(const hull::HullGeometry& g, const hull::Waterplane& plane,
                         const orc::v1::StabilityRules& rules);
 
+// The hull side area of eqs 5.28 and 5.30, HSA = the integral over LOA of
+// freeboard w(x), from the average freeboard of AverageFreeboard: with w
+// linear from stern to bow its integral is LOA (w_stern + w_bow) / 2, half
+// the LOA with the text's 0.375 and 0.625. The text also writes the area as
+// fb LOA, which holds only for weights averaging 1; the integral is taken
+// (docs/fidelity.md item 11: the two readings on the certificates).
+double HullSideArea(double average_freeboard_m, double loa_m, const orc::v1::StabilityRules& rules);
+
 // The sheer table of every station above the two trims.
 std::vector<orc::v1::SheerPoint> SheerTable(const hull::HullGeometry& g,
                                             const hull::Waterplane& measurement,

@@ -151,7 +151,7 @@ orc::v1::Hydrostatics Describe(const DescribeContext& c, const hull::Waterplane&
   }
   const double fb = AverageFreeboard(model.geometry(), plane, rules.stability());
   h.set_freeboard_average_m(fb);
-  h.set_hull_side_area_m2(fb * c.loa_m);
+  h.set_hull_side_area_m2(HullSideArea(fb, c.loa_m, rules.stability()));  // eqs 5.28, 5.30
 
   // Yaw asymmetry: centres of buoyancy of the two halves of the waterline.
   HalfMoments fwd, aft;

@@ -44,7 +44,8 @@ orc::v1::Windage AnalyseWindage(const orc::v1::Boat& boat, const HullInputs& hul
   hull_element->set_zce_m(rules.hull_zce_factor() * hull.fbav_m);
   hull_element->set_zce_heel_m(rules.hull_zce_factor() * hull.bmax_m);
   hull_element->set_note(
-      "side area HSA0 upright (eq 5.28); heeled, HSA(phi) = fb(phi) LOA (eq 5.30)");
+      "side area HSA0 upright (eq 5.28, the integral of the weighted freeboard); heeled, HSA(phi) "
+      "of eq 5.30");
 
   // A rotating mast has no windage: its side area is in the mainsail (5.3).
   if (!rig.rotating_mast()) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <tuple>
@@ -19,8 +20,8 @@ using orc::units::Radians;
 
 // Angles are keyed to a thousandth of a degree so that the fine grid, the
 // certificate angles and the survey's angles meet exactly.
-// A dip in a run's polar between two neighbouring angles deeper than this
-// (relative) is taken for a second, slower equilibrium and solved again
+// A dip in a run's polar below the chord of two neighbouring angles deeper
+// than this (relative) is taken for a second, slower equilibrium and solved again
 // (RetryDips); shallower ones are the models' own (at 1e-4 they are common
 // and solving them again finds nothing better). Passes over the angles at
 // most.
@@ -418,17 +419,21 @@ class WindSolver {
   }
 
   // A run's speed has no dip between two neighbouring angles: an angle
-  // slower than both is the optimum of the start the march gave it, a
-  // second, slower equilibrium (dss10 at 24 kt: 10-13 kt at 92-94 deg
-  // between neighbours at 19-20 kt, when the wind speeds solved before it
-  // were 10 and 20 kt). And where the heel bends sharply along the angles
+  // below the chord of its neighbours is the optimum of the start the march
+  // gave it, a second, slower equilibrium (dss10 at 24 kt: 10-13 kt at
+  // 92-94 deg between neighbours at 19-20 kt, when the wind speeds solved
+  // before it were 10 and 20 kt; foil9 at 12 kt after 11 kt, 100 deg on
+  // the asymmetric: 10.49 kt between 10.48 and 10.64, the crew to leeward
+  // and the foil's lift up, 0.8 % below the 10.57 of the optimum continued
+  // from 102 deg). And where the heel bends sharply along the angles
   // (kBranchHeelRad) the optimum may have switched between two branches,
   // the slower of which is the start's (cb11 at 22 kt: 42 deg at 23.2 deg
   // of heel, 3.3e-3 slower than at 20.8 as at 40 deg). Such an angle is
   // solved again from its neighbours (a dip) or from the neighbour across
   // the larger step of heel (a bend), the faster optimum kept, in both
   // directions until nothing improves, so that a run of several is mended
-  // from its faster end.
+  // from its faster end; the first and the last angle against the line
+  // through their next two.
   void RetryDips(size_t c, size_t r, const std::vector<double>& angles) {
     RunPolar& p = solved_[c][r];
     auto sailed = [&](size_t i) {
@@ -439,26 +444,11 @@ class WindSolver {
       const Optimum* o = sailed(i);
       return o ? o->equilibrium.motion.speed_ms : 0.0;
     };
-    auto mend = [&](size_t i) {
-      const Optimum* here = sailed(i);
-      if (!here) return false;
-      const double v = here->equilibrium.motion.speed_ms;
-      const double lo = speed(i - 1), hi = speed(i + 1);
-      if (!(lo > 0 && hi > 0)) return false;
-      const bool dip = v < (1 - kDipTolerance) * std::min(lo, hi);
-      // The heel's second difference: smooth along one branch (it rises
-      // steeply towards the beat, but steadily), large where it switches.
-      const double h_lo = sailed(i - 1)->equilibrium.motion.heel_rad;
-      const double h = here->equilibrium.motion.heel_rad;
-      const double h_hi = sailed(i + 1)->equilibrium.motion.heel_rad;
-      if (!dip && !(std::fabs(h_lo - 2 * h + h_hi) > kBranchHeelRad)) return false;
-      // From both neighbours for a dip; for a bend from the one across the
-      // larger step of heel, the other branch.
-      const bool below_larger = std::fabs(h_lo - h) > std::fabs(h_hi - h);
-      Optimum best = *here;
+    // Solves angle i again from each start of `from`, keeping the fastest.
+    auto retry = [&](size_t i, std::initializer_list<size_t> from) {
+      Optimum best = *sailed(i);
       bool better = false;
-      for (size_t n : {i - 1, i + 1}) {
-        if (!dip && (n == i - 1) != below_larger) continue;
+      for (size_t n : from) {
         const Optimum start = *sailed(n);
         const Optimum o = SolvePoint(c, r, angles[i], &start, false);
         if (o.ok() && o.equilibrium.motion.speed_ms > best.equilibrium.motion.speed_ms) {
@@ -469,10 +459,47 @@ class WindSolver {
       p[Key(angles[i])] = best;
       return better;
     };
+    auto mend = [&](size_t i) {
+      const Optimum* here = sailed(i);
+      if (!here) return false;
+      const double v = here->equilibrium.motion.speed_ms;
+      const double lo = speed(i - 1), hi = speed(i + 1);
+      if (!(lo > 0 && hi > 0)) return false;
+      const double t = (angles[i] - angles[i - 1]) / (angles[i + 1] - angles[i - 1]);
+      const bool dip = v < (1 - kDipTolerance) * (lo + t * (hi - lo));
+      // The heel's second difference: smooth along one branch (it rises
+      // steeply towards the beat, but steadily), large where it switches.
+      const double h_lo = sailed(i - 1)->equilibrium.motion.heel_rad;
+      const double h = here->equilibrium.motion.heel_rad;
+      const double h_hi = sailed(i + 1)->equilibrium.motion.heel_rad;
+      if (dip) return retry(i, {i - 1, i + 1});
+      if (!(std::fabs(h_lo - 2 * h + h_hi) > kBranchHeelRad)) return false;
+      // A bend: from the neighbour across the larger step of heel, the
+      // other branch.
+      return retry(i, {std::fabs(h_lo - h) > std::fabs(h_hi - h) ? i - 1 : i + 1});
+    };
+    // The first and last angles have one neighbour: a dip is a speed below
+    // the line through the next two (foil9 at 24 kt, 180 deg on the
+    // asymmetric after 23 kt: 9.57 kt, the foil's lift up and the crew to
+    // leeward, where the line through 176 and 178 deg gives 9.83 and the
+    // optimum continued from 178 deg is 9.87).
+    auto mend_end = [&](size_t i, size_t n1, size_t n2) {
+      const Optimum* here = sailed(i);
+      const double v1 = speed(n1), v2 = speed(n2);
+      if (!here || !(v1 > 0 && v2 > 0)) return false;
+      const double line = v1 + (v1 - v2) * (angles[i] - angles[n1]) / (angles[n1] - angles[n2]);
+      if (!(here->equilibrium.motion.speed_ms < (1 - kDipTolerance) * line)) return false;
+      return retry(i, {n1});
+    };
     for (int pass = 0; pass < kDipPasses; ++pass) {
       bool improved = false;
       for (size_t i = 1; i + 1 < angles.size(); ++i) improved |= mend(i);
       for (size_t i = angles.size() - 1; i-- > 1;) improved |= mend(i);
+      if (angles.size() >= 3) {
+        const size_t last = angles.size() - 1;
+        improved |= mend_end(0, 1, 2);
+        improved |= mend_end(last, last - 1, last - 2);
+      }
       if (!improved) break;
     }
   }

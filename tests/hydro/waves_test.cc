@@ -29,9 +29,9 @@ WavesInputs BaseBoat() {
 
 TEST(Waves, BaseBoatByHand) {
   // f(Vt) at 20 kt, 30 ft: a quarter of the way from the 25 ft baseline of
-  // the rules (1.5685 at 20 kt) to the 45 ft one (1.7840); RAW = 0.64 x 2 x
+  // the rules (1.9885 at 20 kt) to the 45 ft one (1.9991); RAW = 0.64 x 2 x
   // 1025 x 9.81 x 9.144 x f(Vt) x 0.55 x 0.00146.
-  const double energy = 0.75 * 1.5685 + 0.25 * 1.7840;
+  const double energy = 0.75 * 1.9885 + 0.25 * 1.9991;
   EXPECT_NEAR(Model().WaveEnergy(20, 30), energy, 1e-12);
   // 1e-12 relative: the same arithmetic (the base boat's other terms are
   // zero to rounding).

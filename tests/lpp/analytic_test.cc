@@ -240,7 +240,9 @@ TEST(WigleyHydrostatics, FormCoefficientsAndSymmetry) {
   EXPECT_NEAR(h.yaw_rad(), 0, 1e-12);
   // The upright sheer is the Wigley's depth everywhere.
   EXPECT_NEAR(h.freeboard_average_m(), w.depth, 1e-9);
-  EXPECT_NEAR(h.hull_side_area_m2(), w.depth * w.length, 1e-9);
+  // Eq 5.28: the integral of freeboard w(x), w from 0.375 to 0.625: half of
+  // depth x length.
+  EXPECT_NEAR(h.hull_side_area_m2(), 0.5 * w.depth * w.length, 1e-9);
 }
 
 // The LPP on sterns that close (see tests/hull/immersion_test.cc): the
