@@ -459,14 +459,18 @@ class WindSolver {
       p[Key(angles[i])] = best;
       return better;
     };
+    // Whether angle i, sailed, is slower than the line through the sailed
+    // angles a and b (its chord between them, or its extension) by more
+    // than the dip tolerance.
+    auto below_line = [&](size_t i, size_t a, size_t b) {
+      const double va = speed(a), vb = speed(b);
+      const double line = va + (vb - va) * (angles[i] - angles[a]) / (angles[b] - angles[a]);
+      return speed(i) < (1 - kDipTolerance) * line;
+    };
     auto mend = [&](size_t i) {
       const Optimum* here = sailed(i);
-      if (!here) return false;
-      const double v = here->equilibrium.motion.speed_ms;
-      const double lo = speed(i - 1), hi = speed(i + 1);
-      if (!(lo > 0 && hi > 0)) return false;
-      const double t = (angles[i] - angles[i - 1]) / (angles[i + 1] - angles[i - 1]);
-      const bool dip = v < (1 - kDipTolerance) * (lo + t * (hi - lo));
+      if (!here || !sailed(i - 1) || !sailed(i + 1)) return false;
+      const bool dip = below_line(i, i - 1, i + 1);
       // The heel's second difference: smooth along one branch (it rises
       // steeply towards the beat, but steadily), large where it switches.
       const double h_lo = sailed(i - 1)->equilibrium.motion.heel_rad;
@@ -484,11 +488,7 @@ class WindSolver {
     // leeward, where the line through 176 and 178 deg gives 9.83 and the
     // optimum continued from 178 deg is 9.87).
     auto mend_end = [&](size_t i, size_t n1, size_t n2) {
-      const Optimum* here = sailed(i);
-      const double v1 = speed(n1), v2 = speed(n2);
-      if (!here || !(v1 > 0 && v2 > 0)) return false;
-      const double line = v1 + (v1 - v2) * (angles[i] - angles[n1]) / (angles[n1] - angles[n2]);
-      if (!(here->equilibrium.motion.speed_ms < (1 - kDipTolerance) * line)) return false;
+      if (!sailed(i) || !sailed(n1) || !sailed(n2) || !below_line(i, n1, n2)) return false;
       return retry(i, {n1});
     };
     for (int pass = 0; pass < kDipPasses; ++pass) {

@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "lib/core/units.h"
@@ -70,12 +69,16 @@ std::vector<double> EveryKnot() {
 // 2e-4, the rounding of a certificate's 0.1 s/NM at 500 s/NM; the others to
 // 1e-5.
 TEST(WindList, TheOtherWindSpeedsDoNotMoveAPolar) {
-  const std::vector<std::pair<const char*, std::vector<double>>> cases = {
-      {"cr10", {10, 20, 24}},  {"wb12", {10, 20, 24}},   {"sb8", {10, 20, 24}},
-      {"dss10", {10, 20, 24}}, {"maxi20", {10, 20, 24}}, {"rc12", {15, 16, 17, 18}},
-      {"foil9", EveryKnot()}};
-  for (const auto& [name, list] : cases) {
-    const double tolerance = std::string(name) == "foil9" ? 2e-4 : 1e-5;
+  struct Case {
+    const char* name;
+    std::vector<double> list;
+    double tolerance = 1e-5;
+  };
+  const std::vector<Case> cases = {{"cr10", {10, 20, 24}},      {"wb12", {10, 20, 24}},
+                                   {"sb8", {10, 20, 24}},       {"dss10", {10, 20, 24}},
+                                   {"maxi20", {10, 20, 24}},    {"rc12", {15, 16, 17, 18}},
+                                   {"foil9", EveryKnot(), 2e-4}};
+  for (const auto& [name, list, tolerance] : cases) {
     const orc::v1::Polar all = Solve(name, {});
     const orc::v1::Polar some = Solve(name, list);
     int compared = 0;
